@@ -1,0 +1,24 @@
+// Image: an RGBA8 picture, top row first — what every back end returns and every PNG holds.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace phong {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> pixels; // width * height * 4 bytes, RGBA, row 0 is the top row
+
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h) * 4, 0) {}
+
+    std::uint8_t* at(int x, int y) { return &pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4]; }
+    const std::uint8_t* at(int x, int y) const {
+        return &pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
+    }
+    bool empty() const { return width == 0 || height == 0; }
+};
+
+} // namespace phong

@@ -1,0 +1,21 @@
+// Material: the chapter's m-colours (md, ms, ma, me) and shininess sh.
+#pragma once
+
+#include <phong/texture.hpp>
+
+#include <glm/glm.hpp>
+
+#include <memory>
+
+namespace phong {
+
+struct Material {
+    std::shared_ptr<const Texture> diffuseMap; // md = texel × diffuse; null = white
+    glm::vec3 diffuse{1.0f};                   // md factor (MTL Kd)
+    glm::vec3 specular{1.0f};                  // ms (MTL Ks)
+    glm::vec3 ambient{0.2f};                   // ma (MTL Ka)
+    glm::vec3 emissive{0.0f};                  // me (MTL Ke)
+    float shininess = 3.0f;                    // sh (MTL Ns), > 0
+};
+
+} // namespace phong

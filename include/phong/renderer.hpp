@@ -1,0 +1,42 @@
+// Renderer: the seam between phong and its back ends (gl, soft). Callers never know which.
+#pragma once
+
+#include <phong/image.hpp>
+#include <phong/scene.hpp>
+
+#include <memory>
+#include <string>
+
+namespace phong {
+
+enum class Shading {
+    Fragment, // the chapter's per-fragment lighting
+    Vertex,   // per-vertex lighting: d and s interpolated, d ⊗ md + s per fragment
+    None,     // texturing only: colour = md
+    Flat,     // per-fragment lighting with the triangle's geometric normal
+};
+
+enum class Cull { None, Back, Front };
+
+struct RenderOptions {
+    int width = 800;
+    int height = 600;
+    Shading shading = Shading::Fragment;
+    Cull cull = Cull::None;
+    bool twoSided = false; // flip the normal toward the viewer on back faces
+    int threads = 0;       // soft back end; 0 = all cores
+};
+
+class Renderer {
+public:
+    virtual ~Renderer() = default;
+    // Renders one frame; the image is RGBA8, top row first. Throws phong::Error on failure.
+    virtual Image render(const Scene& scene, const RenderOptions& options) = 0;
+    // "gl: <GL_RENDERER string>" or "soft: <SIMD level>, N threads" — for bench and --verbose.
+    virtual std::string description() const = 0;
+};
+
+std::unique_ptr<Renderer> makeGlRenderer();   // throws phong::Error (exit 4) if EGL/GLES fail
+std::unique_ptr<Renderer> makeSoftRenderer();
+
+} // namespace phong

@@ -1,0 +1,1 @@
+phong_folder(image PNG::PNG JPEG::JPEG)

@@ -1,0 +1,1 @@
+phong_folder(scene phong_image)

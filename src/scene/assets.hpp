@@ -1,0 +1,25 @@
+// Built-in assets and mesh files: what `MESH` on the command line can name (DESIGN.md §3).
+#pragma once
+
+#include <phong/scene.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+// The procedural brick colour map (red-brown bricks in running bond, grey mortar), RGBA8.
+Image makeBrickImage(int size = 512);
+std::shared_ptr<const Texture> brickTexture(); // built once, shared
+
+// OBJ (+ MTL) → one Object per material used, world = identity. Strict: every malformed
+// line throws inputError("FILE", line, what) (exit 3). Textures named by map_Kd are read
+// relative to the .mtl's folder.
+std::vector<Object> loadObj(const std::string& path);
+
+// `builtin:teapot|sphere|cube|plane` or a path to a mesh file → the objects to draw.
+// Built-ins get their default material (the teapot: the brick texture).
+std::vector<Object> loadMesh(const std::string& spec);
+
+} // namespace phong

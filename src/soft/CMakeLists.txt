@@ -1,0 +1,1 @@
+phong_folder(soft phong_scene Threads::Threads)

@@ -1,0 +1,14 @@
+# Test support shared by every test executable: image comparison with diff images, temp dirs.
+file(GLOB support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(phong_testing STATIC ${support})
+target_link_libraries(phong_testing PUBLIC phong_image GTest::gtest)
+target_compile_definitions(phong_testing PUBLIC PHONG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                PHONG_BINARY="$<TARGET_FILE:phong>")
+
+# End-to-end tests: the CLI, golden images, soft vs gl.
+file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(phong_integration_test ${tests})
+target_link_libraries(phong_integration_test PRIVATE phong_cli phong_testing GTest::gtest_main)
+add_dependencies(phong_integration_test phong)
+gtest_discover_tests(phong_integration_test WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                     PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
