@@ -1,4 +1,7 @@
 find_package(benchmark REQUIRED)
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT benches)
+  return()
+endif()
 add_executable(phong_microbench ${benches})
 target_link_libraries(phong_microbench PRIVATE phong_soft phong_scene benchmark::benchmark_main)

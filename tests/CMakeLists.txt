@@ -7,8 +7,10 @@ target_compile_definitions(phong_testing PUBLIC PHONG_GOLDEN_DIR="${CMAKE_CURREN
 
 # End-to-end tests: the CLI, golden images, soft vs gl.
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(phong_integration_test ${tests})
-target_link_libraries(phong_integration_test PRIVATE phong_cli phong_testing GTest::gtest_main)
-add_dependencies(phong_integration_test phong)
-gtest_discover_tests(phong_integration_test WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-                     PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+if(tests)
+  add_executable(phong_integration_test ${tests})
+  target_link_libraries(phong_integration_test PRIVATE phong_cli phong_testing GTest::gtest_main)
+  add_dependencies(phong_integration_test phong)
+  gtest_discover_tests(phong_integration_test WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                       PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+endif()

@@ -12,7 +12,10 @@ namespace phong {
 struct Mesh {
     std::vector<glm::vec3> positions;  // object space
     std::vector<glm::vec3> normals;    // object space, unit length, one per position
-    std::vector<glm::vec2> uvs;        // one per position; (0,0) = the image's bottom-left (OpenGL)
+    // One per position (or empty). Internal convention: t = 0 is the texture's first row, which
+    // is the image's top row (images are stored top row first, and the gl back end uploads
+    // them as they are). glTF's uvs are already this; the OBJ loader stores (u, 1 − v).
+    std::vector<glm::vec2> uvs;
     std::vector<std::uint32_t> indices; // three per triangle, counter-clockwise = front
     std::string name;
 
