@@ -26,7 +26,8 @@ if(PHONG_TESTS)
 endif()
 
 add_library(phong_warnings INTERFACE)
-target_compile_options(phong_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
+# -Wno-restrict: GCC 12 reports false positives inside libstdc++ string concatenation at -O3 (GCC PR105651).
+target_compile_options(phong_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers -Wno-restrict)
 if(PHONG_WERROR)
   target_compile_options(phong_warnings INTERFACE -Werror)
 endif()

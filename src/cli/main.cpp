@@ -1,1 +1,38 @@
-int main() { return 0; }
+// phong: the chapter's Phong lighting on OpenGL ES 3 and on its own CPU pipeline.
+// Exit codes (DESIGN.md §3): 0 ok, 2 bad usage, 3 bad input file, 4 rendering failure.
+#include "cli/commands.hpp"
+
+#include <phong/error.hpp>
+
+#include <iostream>
+#include <new>
+
+int main(int argc, char** argv) {
+    CLI::App app{"phong renders lit, textured meshes with the Phong lighting model of chapter IX\n"
+                 "(\"Lighting\") of J. Han's Introduction to Computer Graphics with OpenGL ES."};
+    app.set_version_flag("--version", std::string("phong ") + PHONG_VERSION);
+    app.require_subcommand(1);
+    phong::cli::RenderCommand render(app);
+    phong::cli::BenchCommand bench(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e); // --help, --version
+        std::cerr << "phong: " << e.what() << " (see phong --help)\n";
+        return int(phong::ExitCode::Usage);
+    }
+    try {
+        if (render.chosen()) return render.run();
+        if (bench.chosen()) return bench.run();
+    } catch (const phong::Error& e) {
+        std::cerr << "phong: " << e.what() << "\n";
+        return int(e.code());
+    } catch (const std::bad_alloc&) {
+        std::cerr << "phong: out of memory\n";
+        return int(phong::ExitCode::Backend);
+    } catch (const std::exception& e) {
+        std::cerr << "phong: internal error: " << e.what() << "\n";
+        return int(phong::ExitCode::Backend);
+    }
+    return int(phong::ExitCode::Usage);
+}

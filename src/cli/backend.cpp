@@ -1,0 +1,29 @@
+#include "cli/backend.hpp"
+
+#include "gl/probe.hpp"
+
+#include <thread>
+
+namespace phong::cli {
+
+int resolveThreads(int threads) {
+    if (threads > 0) return threads;
+    unsigned cores = std::thread::hardware_concurrency();
+    return cores > 0 ? int(cores) : 1;
+}
+
+BackendChoice chooseBackend(const std::string& name) {
+    if (name == "gl") return {makeGlRenderer(), "gl: asked for with --backend gl"};
+    if (name == "soft") return {makeSoftRenderer(), "soft: asked for with --backend soft"};
+    gl::Probe probe = gl::probe();
+    if (probe.available && probe.hardware)
+        return {makeGlRenderer(), "gl: auto chose the hardware GPU (" + probe.renderer + ")"};
+    if (probe.available)
+        return {makeSoftRenderer(),
+                "soft: auto chose the CPU pipeline because gl is a software rasterizer (" + probe.renderer + ")"};
+    std::string attempts;
+    for (const std::string& a : probe.attempts) attempts += (attempts.empty() ? "" : "; ") + a;
+    return {makeSoftRenderer(), "soft: auto chose the CPU pipeline because EGL gave no context (" + attempts + ")"};
+}
+
+} // namespace phong::cli
