@@ -1,7 +1,8 @@
 # Test support shared by every test executable: image comparison with diff images, temp dirs.
 file(GLOB support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(phong_testing STATIC ${support})
-target_link_libraries(phong_testing PUBLIC phong_image GTest::gtest)
+target_include_directories(phong_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # "support/..." for every test
+target_link_libraries(phong_testing PUBLIC phong_image phong_scene GTest::gtest)
 target_compile_definitions(phong_testing PUBLIC PHONG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                 PHONG_BINARY="$<TARGET_FILE:phong>")
 

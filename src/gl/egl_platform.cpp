@@ -124,16 +124,20 @@ std::shared_ptr<EglConnection> openConnection() {
     auto c = std::make_shared<EglConnection>();
     // Client extensions are listed on EGL_NO_DISPLAY (EGL_EXT_client_extensions); null if none.
     const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    auto getPlatformDisplay = hasExtension(clientExts, "EGL_EXT_platform_base")
-                                  ? reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-                                        eglGetProcAddress("eglGetPlatformDisplayEXT"))
-                                  : nullptr;
+    auto getPlatformDisplay =
+        hasExtension(clientExts, "EGL_EXT_platform_base")
+            ? reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"))
+            : nullptr;
     if (trySurfaceless(*c, getPlatformDisplay, clientExts) || tryDevices(*c, getPlatformDisplay, clientExts) ||
         tryDisplay(*c, "default", eglGetDisplay(EGL_DEFAULT_DISPLAY), "eglGetDisplay"))
         return c;
+    throw EglUnavailable(std::move(c->attempts));
+}
+
+std::string joinAttempts(const std::vector<std::string>& tried) {
     std::string message = "EGL: no OpenGL ES 3.0 context: ";
-    for (std::size_t i = 0; i < c->attempts.size(); ++i) message += (i ? "; " : "") + c->attempts[i];
-    throw backendError(message);
+    for (std::size_t i = 0; i < tried.size(); ++i) message += (i ? "; " : "") + tried[i];
+    return message;
 }
 
 std::mutex connectionMutex;
@@ -148,6 +152,9 @@ std::shared_ptr<EglConnection> connection() {
 }
 
 } // namespace
+
+EglUnavailable::EglUnavailable(std::vector<std::string> tried)
+    : Error(ExitCode::Backend, joinAttempts(tried)), attempts_(std::move(tried)) {}
 
 EglPlatform::EglPlatform() : connection_(connection()) {
     eglBindAPI(EGL_OPENGL_ES_API);

@@ -3,6 +3,8 @@
 // that the driver (gl_renderer.cpp) makes current before each frame. Knows nothing of GL.
 #pragma once
 
+#include <phong/error.hpp>
+
 #include <EGL/egl.h>
 
 #include <memory>
@@ -15,8 +17,19 @@ namespace phong::gl {
 // is not reference-counted, so the last platform to go terminates it.
 struct EglConnection;
 
+// What EglPlatform throws when no display works: a backendError whose message lists the
+// attempts, which it also keeps one by one for probe().
+class EglUnavailable : public Error {
+  public:
+    explicit EglUnavailable(std::vector<std::string> tried);
+    const std::vector<std::string>& attempts() const { return attempts_; }
+
+  private:
+    std::vector<std::string> attempts_;
+};
+
 class EglPlatform {
-public:
+  public:
     // Tries, in order, EGL_PLATFORM_SURFACELESS_MESA, each EGL_EXT_device_enumeration device
     // and eglGetDisplay(EGL_DEFAULT_DISPLAY). Throws backendError("EGL: surfaceless: ...;
     // device 0: ...; default: ...") when none gives an OpenGL ES 3 context.
@@ -33,7 +46,7 @@ public:
     // Each display tried and its answer: "surfaceless: ok", "device 0: eglInitialize: ...".
     const std::vector<std::string>& attempts() const;
 
-private:
+  private:
     std::shared_ptr<EglConnection> connection_;
     EGLContext context_ = EGL_NO_CONTEXT;
 };

@@ -9,8 +9,8 @@
 
 namespace phong::gl {
 
-std::string eglErrorName(EGLint code);  // "EGL_BAD_DISPLAY", or "EGL error 0x300c"
-std::string glErrorName(GLenum code);   // "GL_INVALID_ENUM", or "GL error 0x500"
+std::string eglErrorName(EGLint code); // "EGL_BAD_DISPLAY", or "EGL error 0x300c"
+std::string glErrorName(GLenum code);  // "GL_INVALID_ENUM", or "GL error 0x500"
 
 // Throws backendError("gl: STAGE: GL_INVALID_OPERATION") if glGetError reports anything;
 // drains every pending error so that the next stage starts clean.

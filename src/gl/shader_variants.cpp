@@ -43,10 +43,14 @@ std::string expandIncludes(std::string_view text, std::string_view file, int dep
 
 std::string_view shadingDefine(Shading shading) {
     switch (shading) {
-    case Shading::Fragment: return "PHONG_SHADING_FRAGMENT";
-    case Shading::Vertex: return "PHONG_SHADING_VERTEX";
-    case Shading::None: return "PHONG_SHADING_NONE";
-    case Shading::Flat: return "PHONG_SHADING_FLAT";
+    case Shading::Fragment:
+        return "PHONG_SHADING_FRAGMENT";
+    case Shading::Vertex:
+        return "PHONG_SHADING_VERTEX";
+    case Shading::None:
+        return "PHONG_SHADING_NONE";
+    case Shading::Flat:
+        return "PHONG_SHADING_FLAT";
     }
     return "PHONG_SHADING_FRAGMENT";
 }
@@ -54,7 +58,8 @@ std::string_view shadingDefine(Shading shading) {
 std::string shaderVariant(std::string_view file, Shading shading) {
     std::string text = expandIncludes(embedded(file), file);
     // GLSL ES requires #version to be the first line; the mode's #define goes right after.
-    if (!text.starts_with("#version")) throw backendError("gl: shader " + std::string(file) + " does not start with #version");
+    if (!text.starts_with("#version"))
+        throw backendError("gl: shader " + std::string(file) + " does not start with #version");
     std::size_t eol = text.find('\n');
     text.insert(eol + 1, "#define " + std::string(shadingDefine(shading)) + " 1\n");
     return text;

@@ -17,8 +17,8 @@ inline constexpr int kPointCount = 306;
 // Which part of the teapot each run of patches is, for tests and for readers of the data.
 enum class Part { Rim, UpperBody, LowerBody, Handle, Spout, Knob, Lid, Bottom };
 inline constexpr Part partOf(int patch) {
-    constexpr std::array<Part, 8> parts{Part::Rim,    Part::UpperBody, Part::LowerBody, Part::Handle,
-                                        Part::Spout,  Part::Knob,      Part::Lid,       Part::Bottom};
+    constexpr std::array<Part, 8> parts{Part::Rim,   Part::UpperBody, Part::LowerBody, Part::Handle,
+                                        Part::Spout, Part::Knob,      Part::Lid,       Part::Bottom};
     return parts[static_cast<std::size_t>(patch / 4)]; // four patches per part
 }
 
@@ -72,6 +72,7 @@ struct Point {
 };
 
 // Four points a line; the comment is the index of the first.
+// clang-format off
 inline constexpr std::array<Point, kPointCount> kPoints{{
     /*   0 */ {1.4, 0.0, 2.4}, {1.4, -0.784, 2.4}, {0.784, -1.4, 2.4}, {0.0, -1.4, 2.4},
     /*   4 */ {1.3375, 0.0, 2.53125}, {1.3375, -0.749, 2.53125}, {0.749, -1.3375, 2.53125}, {0.0, -1.3375, 2.53125},
@@ -152,5 +153,6 @@ inline constexpr std::array<Point, kPointCount> kPoints{{
     /* 300 */ {0.84, -1.5, 0.15}, {1.5, -0.84, 0.15}, {0.84, -1.5, 0.075}, {1.5, -0.84, 0.075},
     /* 304 */ {0.798, -1.425, 0.0}, {1.425, -0.798, 0.0},
 }};
+// clang-format on
 
 } // namespace phong::teapot_data

@@ -22,17 +22,17 @@ inline constexpr int kMaxLights = 8;
 // GLSL: struct Light. std140 aligns each vec3 to 16 bytes; a scalar after a vec3 fills its
 // fourth slot, which is where type, cosInner and cosOuter sit.
 struct LightStd140 {
-    glm::vec3 direction;     // directional: world-space direction to the light
-    std::int32_t type;       // 0 directional, 1 point, 2 spot (kDirectional... in GLSL)
-    glm::vec3 position;      // point, spot: world-space position
-    float cosInner;          // spot: full intensity inside
-    glm::vec3 sd;            // diffuse colour
-    float cosOuter;          // spot: zero outside
-    glm::vec3 ss;            // specular colour
+    glm::vec3 direction; // directional: world-space direction to the light
+    std::int32_t type;   // 0 directional, 1 point, 2 spot (kDirectional... in GLSL)
+    glm::vec3 position;  // point, spot: world-space position
+    float cosInner;      // spot: full intensity inside
+    glm::vec3 sd;        // diffuse colour
+    float cosOuter;      // spot: zero outside
+    glm::vec3 ss;        // specular colour
     float pad0;
-    glm::vec3 sa;            // ambient colour
+    glm::vec3 sa; // ambient colour
     float pad1;
-    glm::vec3 attenuation;   // kc, kl, kq
+    glm::vec3 attenuation; // kc, kl, kq
     float pad2;
     glm::vec3 spotDirection; // spot: the direction the light shines
     float pad3;
@@ -63,9 +63,12 @@ static_assert(sizeof(LightBlockStd140) == 16 + kMaxLights * 112);
 
 inline std::int32_t lightTypeCode(LightType type) {
     switch (type) {
-    case LightType::Directional: return 0;
-    case LightType::Point: return 1;
-    case LightType::Spot: return 2;
+    case LightType::Directional:
+        return 0;
+    case LightType::Point:
+        return 1;
+    case LightType::Spot:
+        return 2;
     }
     return 0;
 }

@@ -115,6 +115,11 @@ inline VertexLighting vertexLighting(vec3 n, vec3 v, vec3 worldPos, const Surfac
 
 inline vec3 vertexLitColour(const VertexLighting& lit, vec3 md) { return lit.d * md + lit.s; }
 
+// Flat shading's n (`--shading flat`): the triangle's world-space geometric normal for
+// counter-clockwise winding, from its corners wi = vec3(worldMat · vec4(pi, 1)). Both back
+// ends compute it on the CPU with this function and use it without re-normalizing.
+inline vec3 flatNormal(vec3 w0, vec3 w1, vec3 w2) { return glm::normalize(glm::cross(w1 - w0, w2 - w0)); }
+
 // clamp(colour, 0, 1) → unorm8, round to nearest even (llvmpipe's cvtps2dq).
 inline std::uint8_t toUnorm8(float c) {
     float x = glm::clamp(c, 0.0f, 1.0f) * 255.0f;

@@ -4,9 +4,14 @@
 //
 // Consumes: a Texture (its mip chain) and the texture coordinates of the quad's 4 pixels.
 // Produces: 4 RGBA colours in [0, 1] (unorm8 values / 255).
+//
+// The exact rules (and where in Mesa 22.3 they come from) are written at the top of
+// sampler.cpp; sampler_simd.cpp is the SSE2 form of the same arithmetic.
 #pragma once
 
 #include <phong/texture.hpp>
+
+#include <cstdint>
 
 namespace phong::soft {
 
@@ -22,6 +27,31 @@ struct QuadColours {
 };
 
 // Samples with the texture's own filter and wrap (Texture::filter, Texture::wrap).
+// Never allocates; NaN/Inf coordinates give a deterministic in-range texel, never a crash.
 QuadColours sampleQuad(const Texture& texture, const QuadCoords& coords);
+
+// The quad's level of detail as llvmpipe computes it (0.5·fast_log2(rho²), rho measured in
+// level-0 texels per pixel). lod ≤ 0 means magnification. Exposed for tests.
+float quadLod(const Texture& texture, const QuadCoords& coords);
+
+// Which two levels a LOD blends and the 8-bit weight of the second (0 = level0 only).
+struct MipBlend {
+    int level0 = 0;
+    int level1 = 0;
+    int weight = 0; // 0..255
+};
+MipBlend mipBlend(float lod, int levelCount);
+
+namespace detail {
+// The same sampling written one pixel at a time with plain C++: the portable path (used where
+// SSE2 is missing, and for Filter::Nearest) and the reference the SIMD path is tested against.
+QuadColours sampleQuadScalar(const Texture& texture, const QuadCoords& coords);
+#if defined(__SSE2__)
+// Filter::Trilinear and Filter::Bilinear, 4 pixels at once with SSE2 (baseline x86-64).
+QuadColours sampleQuadSse2(const Texture& texture, const QuadCoords& coords);
+#endif
+// a + ((b − a)·w + 128) >> 8, llvmpipe's 8-bit lerp (pmulhrsw form), w in 0..255.
+inline int lerp8(int a, int b, int w) { return a + (((b - a) * w + 128) >> 8); }
+} // namespace detail
 
 } // namespace phong::soft

@@ -1,0 +1,96 @@
+// Framebuffer object and readback (see fbo.hpp).
+#include "gl/fbo.hpp"
+
+#include "gl/gl_error.hpp"
+
+#include <phong/error.hpp>
+
+#include <algorithm>
+#include <string>
+
+namespace phong::gl {
+
+namespace {
+
+void checkSize(int width, int height) {
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    if (width < 1 || height < 1 || width > maxSize || height > maxSize)
+        throw backendError("gl: image size " + std::to_string(width) + "x" + std::to_string(height) +
+                           " is outside 1.." + std::to_string(maxSize) + " (GL_MAX_RENDERBUFFER_SIZE)");
+}
+
+std::string framebufferStatusName(GLenum status) {
+    switch (status) {
+    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT:
+        return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT:
+        return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS:
+        return "GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS";
+    case GL_FRAMEBUFFER_UNSUPPORTED:
+        return "GL_FRAMEBUFFER_UNSUPPORTED";
+    case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE:
+        return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE";
+    default:
+        return "status " + std::to_string(status);
+    }
+}
+
+GLuint renderbuffer(GLenum format, int width, int height) {
+    GLuint name = 0;
+    glGenRenderbuffers(1, &name);
+    glBindRenderbuffer(GL_RENDERBUFFER, name);
+    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    return name;
+}
+
+} // namespace
+
+Framebuffer::~Framebuffer() { release(); }
+
+void Framebuffer::release() {
+    if (fbo_) glDeleteFramebuffers(1, &fbo_);
+    if (colour_) glDeleteRenderbuffers(1, &colour_);
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+    fbo_ = colour_ = depth_ = 0;
+    width_ = height_ = 0;
+}
+
+void Framebuffer::bind(int width, int height) {
+    checkSize(width, height);
+    if (fbo_ && width == width_ && height == height_) {
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+        return;
+    }
+    release();
+    colour_ = renderbuffer(GL_RGBA8, width, height);
+    depth_ = renderbuffer(GL_DEPTH_COMPONENT24, width, height);
+    glGenFramebuffers(1, &fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    width_ = width;
+    height_ = height;
+    checkGl("creating the " + std::to_string(width) + "x" + std::to_string(height) + " framebuffer");
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        release();
+        throw backendError("gl: framebuffer (RGBA8 + DEPTH_COMPONENT24) is incomplete: " +
+                           framebufferStatusName(status));
+    }
+}
+
+Image Framebuffer::readBack() const {
+    Image image(width_, height_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    checkGl("glReadPixels");
+    // GL's row 0 is the bottom of the picture; Image's is the top.
+    std::size_t rowBytes = std::size_t(width_) * 4;
+    for (int y = 0; y < height_ / 2; ++y)
+        std::swap_ranges(image.at(0, y), image.at(0, y) + rowBytes, image.at(0, height_ - 1 - y));
+    return image;
+}
+
+} // namespace phong::gl

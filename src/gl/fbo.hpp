@@ -1,0 +1,38 @@
+// The frame's render target: consumes a size; produces a framebuffer object with an RGBA8
+// colour renderbuffer and a DEPTH_COMPONENT24 depth renderbuffer, and reads it back into a
+// phong::Image, top row first.
+#pragma once
+
+#include <phong/image.hpp>
+
+#include <GLES3/gl3.h>
+
+namespace phong::gl {
+
+// Owns the FBO and its renderbuffers; kept across frames and rebuilt when the size changes.
+class Framebuffer {
+  public:
+    Framebuffer() = default;
+    ~Framebuffer();
+    Framebuffer(const Framebuffer&) = delete;
+    Framebuffer& operator=(const Framebuffer&) = delete;
+
+    // Binds a width×height target, (re)creating it if the size changed. Throws backendError
+    // if the size is below 1 or above GL_MAX_RENDERBUFFER_SIZE, or the FBO is incomplete.
+    void bind(int width, int height);
+
+    // glReadPixels(RGBA, UNSIGNED_BYTE) with pack alignment 1, rows flipped so that row 0 is
+    // the top (GL's row 0 is the bottom).
+    Image readBack() const;
+
+  private:
+    void release();
+
+    GLuint fbo_ = 0;
+    GLuint colour_ = 0;
+    GLuint depth_ = 0;
+    int width_ = 0;
+    int height_ = 0;
+};
+
+} // namespace phong::gl

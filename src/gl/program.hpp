@@ -1,0 +1,49 @@
+// GLSL programs: consumes vertex and fragment shader sources; produces a linked program
+// object, or a backendError that carries the compiler's or linker's log on one line.
+#pragma once
+
+#include <phong/renderer.hpp>
+
+#include <GLES3/gl3.h>
+
+#include <string>
+
+namespace phong::gl {
+
+// Owns one linked program object; the context that made it must be current when it dies.
+class Program {
+  public:
+    Program() = default;
+    explicit Program(GLuint name) : name_(name) {}
+    ~Program();
+    Program(Program&& other) noexcept : name_(other.name_) { other.name_ = 0; }
+    Program& operator=(Program&& other) noexcept;
+    Program(const Program&) = delete;
+    Program& operator=(const Program&) = delete;
+
+    GLuint name() const { return name_; }
+    GLint uniform(const char* uniformName) const { return glGetUniformLocation(name_, uniformName); }
+
+  private:
+    GLuint name_ = 0;
+};
+
+// Compiles and links; `what` names the program in messages ("phong, fragment shading").
+// Throws backendError("gl: compiling WHAT (fragment shader) failed: <log>").
+Program compileProgram(const std::string& vertexSource, const std::string& fragmentSource, const std::string& what);
+
+// The phong program of shaders/phong.vert + phong.frag for one shading mode, with its
+// LightBlock bound to uniform buffer binding kLightBlockBinding and colorMap to unit 0, and
+// the locations of its uniforms (-1 where a mode does not use one).
+inline constexpr GLuint kLightBlockBinding = 0;
+
+struct PhongProgram {
+    Program program;
+    GLint worldMat = -1, viewMat = -1, projMat = -1, normalMat = -1, eyePos = -1;
+    GLint matDiffuse = -1, matSpecular = -1, matAmbient = -1, matEmissive = -1, matShininess = -1;
+    GLint twoSided = -1;
+};
+
+PhongProgram compilePhongProgram(Shading shading);
+
+} // namespace phong::gl

@@ -1,0 +1,55 @@
+// Tests of loadMesh: built-ins with the brick map, file formats chosen by extension, and the
+// errors for what it cannot load.
+
+#include "scene/assets.hpp"
+#include "scene/obj_test_files.hpp"
+
+#include <gtest/gtest.h>
+
+namespace phong {
+namespace {
+
+using testing::errorMessage;
+
+TEST(LoadMesh, BuiltinsAreTheBuiltinMeshesWearingTheBrickMap) {
+    struct Builtin {
+        const char* spec;
+        std::size_t triangles;
+    } builtins[] = {{"builtin:teapot", makeTeapot().triangleCount()},
+                    {"builtin:sphere", makeSphere().triangleCount()},
+                    {"builtin:cube", makeCube().triangleCount()},
+                    {"builtin:plane", makePlane().triangleCount()}};
+    for (const Builtin& b : builtins) {
+        SCOPED_TRACE(b.spec);
+        std::vector<Object> objects = loadMesh(b.spec);
+        ASSERT_EQ(objects.size(), 1u);
+        EXPECT_EQ(objects[0].mesh->triangleCount(), b.triangles);
+        EXPECT_EQ(objects[0].material.diffuseMap, brickTexture()); // the shared one, not a copy
+        EXPECT_EQ(objects[0].world, glm::mat4(1.0f));
+    }
+}
+
+TEST(LoadMesh, UnknownBuiltinIsAUsageErrorListingTheAcceptedOnes) {
+    EXPECT_EQ(errorMessage([] { loadMesh("builtin:torus"); }, ExitCode::Usage),
+              "MESH: unknown built-in 'builtin:torus' (accepted: teapot, sphere, cube, plane)");
+}
+
+TEST(LoadMesh, ObjFilesAreRecognisedWhateverTheCaseOfTheExtension) {
+    std::filesystem::path dir =
+        testing::writeFiles("mesh-loader-obj", {{"MODEL.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}});
+    std::vector<Object> objects = loadMesh((dir / "MODEL.OBJ").string());
+    ASSERT_EQ(objects.size(), 1u);
+    EXPECT_EQ(objects[0].mesh->triangleCount(), 1u);
+    EXPECT_EQ(objects[0].material.diffuseMap, nullptr); // files bring their own materials
+}
+
+TEST(LoadMesh, GltfAndUnknownFormatsAreInputErrors) {
+    EXPECT_EQ(errorMessage([] { loadMesh("scene.gltf"); }, ExitCode::BadInput),
+              "scene.gltf: glTF is not supported yet");
+    EXPECT_EQ(errorMessage([] { loadMesh("scene.GLB"); }, ExitCode::BadInput), "scene.GLB: glTF is not supported yet");
+    EXPECT_EQ(errorMessage([] { loadMesh("bunny.ply"); }, ExitCode::BadInput),
+              "bunny.ply: unknown mesh format (accepted: .obj, builtin:...)");
+}
+
+} // namespace
+} // namespace phong

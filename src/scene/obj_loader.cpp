@@ -1,0 +1,260 @@
+// Wavefront OBJ → phong::Objects, our own strict reader (DESIGN.md §5 says why not a library).
+//
+// Consumes: an .obj file and the .mtl files and colour maps it names.
+// Produces: one Object per material that faces actually use, in first-use order; faces
+//           before any `usemtl` use the default Material (white md, no map).
+//
+// Decisions (each one an error message in obj_loader_test.cpp):
+// - Statements: v (3 or 4 numbers, or 6: "x y z r g b" with the colour ignored), vt (2 or 3),
+//   vn (3), f, mtllib, usemtl. Accepted and ignored: g o s l p mg lod shadow_obj trace_obj
+//   bevel c_interp d_interp (grouping, smoothing groups, points and lines have no bearing on
+//   lit triangles). Anything else, free-form geometry included, is "unsupported statement".
+// - Faces: v, v/vt, v//vn, v/vt/vn, negative indices relative to the elements read so far.
+//   All vertices of one face use the same form: a face with uvs on some corners only has no
+//   sensible texture mapping. Polygons become triangle fans (0, i, i+1).
+// - Vertices are de-duplicated per (v, vt, vn) triple, per object.
+// - Normals: a vertex without vn (or whose vn is zero) gets the area-weighted smooth normal
+//   of computeSmoothNormals over *all* the object's triangles around its OBJ position index.
+//   Welding by position index, not by (v, vt), keeps uv seams from showing as normal seams;
+//   vertices that have a vn keep it (normalized).
+// - Missing vt → uv (0, 0). OBJ's v runs up from the image's bottom: stored as (u, 1 − v).
+// - A file without faces is an error: there would be nothing to draw.
+
+#include "scene/assets.hpp"
+#include "scene/mtl_loader.hpp"
+#include "scene/obj_parse.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <string_view>
+#include <unordered_map>
+
+namespace phong {
+namespace {
+
+using obj::Statement;
+using obj::StatementReader;
+
+constexpr std::array<std::string_view, 12> kIgnored{"g",   "o",          "s",         "l",     "p",        "mg",
+                                                    "lod", "shadow_obj", "trace_obj", "bevel", "c_interp", "d_interp"};
+
+// One corner of a face: 0-based indices into the file's v, vt and vn lists; −1 = absent.
+struct Corner {
+    int v = -1, vt = -1, vn = -1;
+    bool operator==(const Corner&) const = default;
+};
+
+struct CornerHash {
+    std::size_t operator()(const Corner& c) const {
+        return (std::size_t(unsigned(c.v)) * 73856093u) ^ (std::size_t(unsigned(c.vt)) * 19349663u) ^
+               (std::size_t(unsigned(c.vn)) * 83492791u);
+    }
+};
+
+// "v", "v/vt", "v//vn" or "v/vt/vn", for messages.
+std::string formOf(const Corner& c) { return c.vt < 0 ? (c.vn < 0 ? "v" : "v//vn") : (c.vn < 0 ? "v/vt" : "v/vt/vn"); }
+
+// The triangles of one material, and what smoothing needs to know about their vertices.
+struct ObjectBuilder {
+    std::string materialName; // empty: the default material
+    Mesh mesh;
+    std::unordered_map<Corner, std::uint32_t, CornerHash> vertexOf;
+    std::vector<int> positionOf;   // per mesh vertex: its OBJ position index
+    std::vector<bool> needsNormal; // per mesh vertex: no usable vn
+};
+
+class ObjReader {
+  public:
+    ObjReader(const std::string& path, std::string text) : in_(path, std::move(text)) {}
+    std::vector<Object> read();
+
+  private:
+    void statement(const Statement& s);
+    void vertex(const Statement& s);
+    void face(const Statement& s);
+    void materialLibraries(const Statement& s);
+    void useMaterial(const Statement& s);
+    Corner corner(const Statement& s, std::string_view token) const;
+    int index(const Statement& s, std::string_view text, std::string_view token, std::size_t count,
+              const char* what) const;
+    std::uint32_t meshVertex(const Statement& s, ObjectBuilder& object, const Corner& c);
+    static void smoothMissingNormals(ObjectBuilder& object);
+
+    StatementReader in_;
+    std::vector<glm::vec3> positions_;
+    std::vector<glm::vec2> uvs_;
+    std::vector<glm::vec3> normals_; // normalized; zero where the file's vn was zero
+    obj::MaterialLibrary library_;
+    std::vector<std::string> librariesRead_;
+    std::vector<ObjectBuilder> objects_;
+    std::string material_; // the current `usemtl`; empty = default
+};
+
+std::vector<Object> ObjReader::read() {
+    Statement s;
+    while (in_.next(s)) statement(s);
+    if (objects_.empty()) throw inputError(in_.path(), 0, "contains no faces");
+    obj::TextureCache textures;
+    std::vector<Object> result;
+    for (ObjectBuilder& object : objects_) {
+        smoothMissingNormals(object);
+        Object o;
+        o.material = object.materialName.empty()
+                         ? Material{}
+                         : obj::resolveMaterial(library_.find(object.materialName)->second, textures);
+        object.mesh.name =
+            object.materialName.empty() ? std::filesystem::path(in_.path()).stem().string() : object.materialName;
+        o.mesh = std::make_shared<const Mesh>(std::move(object.mesh));
+        result.push_back(std::move(o));
+    }
+    return result;
+}
+
+void ObjReader::statement(const Statement& s) {
+    if (s.keyword == "v" || s.keyword == "vt" || s.keyword == "vn") return vertex(s);
+    if (s.keyword == "f") return face(s);
+    if (s.keyword == "mtllib") return materialLibraries(s);
+    if (s.keyword == "usemtl") return useMaterial(s);
+    for (std::string_view k : kIgnored)
+        if (s.keyword == k) return;
+    throw in_.error(s, "unsupported statement '" + std::string(s.keyword) + "'");
+}
+
+void ObjReader::vertex(const Statement& s) {
+    std::size_t n = s.args.size();
+    for (std::string_view token : s.args) in_.number(s, token); // every number is checked, used or not
+    if (s.keyword == "v") {
+        if (n != 3 && n != 4 && n != 6)
+            throw in_.error(s, "'v' needs 3 or 4 numbers (6 with a vertex colour), got " + std::to_string(n));
+        positions_.push_back(in_.vec3(s, 0));
+    } else if (s.keyword == "vt") {
+        if (n != 2 && n != 3) throw in_.error(s, "'vt' needs 2 or 3 numbers, got " + std::to_string(n));
+        uvs_.push_back({in_.number(s, s.args[0]), 1.0f - in_.number(s, s.args[1])});
+    } else {
+        if (n != 3) throw in_.error(s, "'vn' needs 3 numbers, got " + std::to_string(n));
+        glm::vec3 normal = in_.vec3(s, 0);
+        float length = glm::length(normal);
+        normals_.push_back(length > 0.0f ? normal / length : glm::vec3(0.0f));
+    }
+}
+
+int ObjReader::index(const Statement& s, std::string_view text, std::string_view token, std::size_t count,
+                     const char* what) const {
+    long long i = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), i);
+    if (ec != std::errc() || end != text.data() + text.size())
+        throw in_.error(s, "bad index '" + std::string(text) + "' in face vertex '" + std::string(token) + "'");
+    if (i == 0) throw in_.error(s, "index 0 in face vertex '" + std::string(token) + "' (OBJ indices start at 1)");
+    long long resolved = i > 0 ? i - 1 : (long long)count + i;
+    if (resolved < 0 || resolved >= (long long)count)
+        throw in_.error(s, std::string(what) + " index " + std::to_string(i) + " out of range (" +
+                               std::to_string(count) + " defined so far)");
+    return int(resolved);
+}
+
+Corner ObjReader::corner(const Statement& s, std::string_view token) const {
+    std::size_t slash1 = token.find('/');
+    std::size_t slash2 = slash1 == std::string_view::npos ? slash1 : token.find('/', slash1 + 1);
+    bool tooMany = slash2 != std::string_view::npos && token.find('/', slash2 + 1) != std::string_view::npos;
+    std::string_view v = token.substr(0, slash1);
+    std::string_view vt = slash1 == std::string_view::npos ? "" : token.substr(slash1 + 1, slash2 - slash1 - 1);
+    std::string_view vn = slash2 == std::string_view::npos ? "" : token.substr(slash2 + 1);
+    bool vtMissing = slash1 != std::string_view::npos && slash2 == std::string_view::npos && vt.empty(); // "1/"
+    bool vnMissing = slash2 != std::string_view::npos && vn.empty(); // "1//", "1/2/"
+    if (tooMany || v.empty() || vtMissing || vnMissing)
+        throw in_.error(s, "bad face vertex '" + std::string(token) + "' (accepted: v, v/vt, v//vn, v/vt/vn)");
+    Corner c;
+    c.v = index(s, v, token, positions_.size(), "position");
+    if (!vt.empty()) c.vt = index(s, vt, token, uvs_.size(), "texture coordinate");
+    if (!vn.empty()) c.vn = index(s, vn, token, normals_.size(), "normal");
+    return c;
+}
+
+std::uint32_t ObjReader::meshVertex(const Statement& s, ObjectBuilder& object, const Corner& c) {
+    auto [it, added] = object.vertexOf.try_emplace(c, std::uint32_t(object.mesh.positions.size()));
+    if (!added) return it->second;
+    if (object.mesh.positions.size() >= std::numeric_limits<std::uint32_t>::max())
+        throw in_.error(s, "more vertices than 32-bit indices can address");
+    bool hasNormal = c.vn >= 0 && normals_[std::size_t(c.vn)] != glm::vec3(0.0f);
+    object.mesh.positions.push_back(positions_[std::size_t(c.v)]);
+    object.mesh.uvs.push_back(c.vt >= 0 ? uvs_[std::size_t(c.vt)] : glm::vec2(0.0f));
+    object.mesh.normals.push_back(hasNormal ? normals_[std::size_t(c.vn)] : glm::vec3(0.0f));
+    object.positionOf.push_back(c.v);
+    object.needsNormal.push_back(!hasNormal);
+    return it->second;
+}
+
+void ObjReader::face(const Statement& s) {
+    if (s.args.size() < 3) throw in_.error(s, "'f' needs at least 3 vertices, got " + std::to_string(s.args.size()));
+    std::vector<Corner> corners;
+    for (std::string_view token : s.args) {
+        corners.push_back(corner(s, token));
+        if (formOf(corners.back()) != formOf(corners.front()))
+            throw in_.error(s, "face mixes vertex forms '" + formOf(corners.front()) + "' and '" +
+                                   formOf(corners.back()) + "'");
+    }
+    auto it = std::find_if(objects_.begin(), objects_.end(),
+                           [&](const ObjectBuilder& o) { return o.materialName == material_; });
+    ObjectBuilder& object = it != objects_.end() ? *it : objects_.emplace_back(ObjectBuilder{material_});
+    std::uint32_t first = meshVertex(s, object, corners[0]);
+    std::uint32_t previous = meshVertex(s, object, corners[1]);
+    for (std::size_t i = 2; i < corners.size(); ++i) {
+        std::uint32_t current = meshVertex(s, object, corners[i]);
+        object.mesh.indices.insert(object.mesh.indices.end(), {first, previous, current});
+        previous = current;
+    }
+}
+
+void ObjReader::materialLibraries(const Statement& s) {
+    if (s.args.empty()) throw in_.error(s, "'mtllib' needs a file name");
+    std::filesystem::path folder = std::filesystem::path(in_.path()).parent_path();
+    // Several names, or one name with spaces in it (as some exporters write): the whole rest
+    // of the line wins when it names a file.
+    std::vector<std::string_view> names = s.args;
+    if (names.size() > 1 && std::filesystem::is_regular_file(folder / s.rest)) names = {s.rest};
+    for (std::string_view name : names) {
+        std::string path = (folder / name).string();
+        if (std::find(librariesRead_.begin(), librariesRead_.end(), path) != librariesRead_.end()) continue;
+        std::string text, reason;
+        if (!obj::readWholeFile(path, text, reason))
+            throw in_.error(s, "cannot open material library '" + std::string(name) + "': " + reason);
+        obj::parseMtl(path, std::move(text), library_);
+        librariesRead_.push_back(path);
+    }
+}
+
+void ObjReader::useMaterial(const Statement& s) {
+    if (s.rest.empty()) throw in_.error(s, "'usemtl' needs a material name");
+    if (library_.find(s.rest) == library_.end())
+        throw in_.error(s, "unknown material '" + std::string(s.rest) + "' (not in any mtllib read so far)");
+    material_ = std::string(s.rest);
+}
+
+void ObjReader::smoothMissingNormals(ObjectBuilder& object) {
+    if (std::find(object.needsNormal.begin(), object.needsNormal.end(), true) == object.needsNormal.end()) return;
+    // A mesh of the object's OBJ positions (each once) and its triangles, for computeSmoothNormals.
+    Mesh welded;
+    std::unordered_map<int, std::uint32_t> weldedIndex;
+    for (std::size_t i = 0; i < object.positionOf.size(); ++i) {
+        auto [it, added] = weldedIndex.try_emplace(object.positionOf[i], std::uint32_t(welded.positions.size()));
+        if (added) welded.positions.push_back(object.mesh.positions[i]);
+    }
+    for (std::uint32_t i : object.mesh.indices) welded.indices.push_back(weldedIndex[object.positionOf[i]]);
+    computeSmoothNormals(welded);
+    for (std::size_t i = 0; i < object.mesh.normals.size(); ++i)
+        if (object.needsNormal[i]) object.mesh.normals[i] = welded.normals[weldedIndex[object.positionOf[i]]];
+}
+
+} // namespace
+
+std::vector<Object> loadObj(const std::string& path) {
+    std::string text, reason;
+    if (!obj::readWholeFile(path, text, reason)) throw inputError(path, 0, "cannot open: " + reason);
+    return ObjReader(path, std::move(text)).read();
+}
+
+} // namespace phong

@@ -1,0 +1,56 @@
+// What the OBJ and MTL readers share: the text of a file as numbered statements, and strict
+// numbers. Consumes a file's bytes; produces `keyword args…` statements with their line
+// numbers, so that every error can say `FILE:LINE: what is wrong`.
+#pragma once
+
+#include <phong/error.hpp>
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phong::obj {
+
+// One logical line. `#` starts a comment anywhere on a physical line; a physical line that
+// then ends in `\` continues on the next one.
+struct Statement {
+    int line = 0; // the first physical line, 1-based
+    std::string_view keyword;
+    std::vector<std::string_view> args; // whitespace-separated
+    std::string_view rest;              // everything after the keyword, trimmed: names with spaces
+};
+
+// Reads the whole file into `text`; on failure returns false and says why (strerror).
+bool readWholeFile(const std::string& path, std::string& text, std::string& reason);
+
+class StatementReader {
+  public:
+    StatementReader(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {}
+
+    // The next non-empty statement; false at the end. Views stay valid until the next call.
+    bool next(Statement& out);
+
+    const std::string& path() const { return path_; }
+    Error error(const Statement& at, const std::string& what) const { return inputError(path_, at.line, what); }
+
+    // A finite float that is the whole token: std::from_chars, so no locale, no silent zero for
+    // junk ("1.0x"), and no NaN or infinity ("nan", "1e999").
+    float number(const Statement& at, std::string_view token) const;
+    glm::vec3 vec3(const Statement& at, std::size_t first) const; // args[first..first+2]
+
+  private:
+    bool nextPhysicalLine(std::string_view& line);
+
+    std::string path_;
+    std::string text_;
+    std::size_t pos_ = 0;
+    int lineNumber_ = 0;
+    std::string joined_; // a statement continued over several lines
+};
+
+std::vector<std::string_view> splitWhitespace(std::string_view text);
+
+} // namespace phong::obj

@@ -1,0 +1,85 @@
+// Fragment stage, pass 2 of a tile: the chapter's fragment shader (shaders/phong.frag) run
+// once per covered pixel, with the triangle that won the depth test.
+//
+// Consumes: the tile's id buffer (rasterizer.hpp), the tile's triangles and their vertices'
+//           varyings, the materials, colour maps (through sampler.hpp) and lights.
+// Produces: shaded quads for the framebuffer.
+//
+// Work goes by 2×2 quads at even (x, y) in GL window coordinates, as on a GPU: for each
+// triangle present in a quad, its perspective-correct interpolants are evaluated at all 4
+// pixel centres (helper pixels included), the colour map is sampled once per quad (one LOD
+// from those 4 uvs), and the Phong model runs 4 pixels wide (simd.hpp), mirroring phong.hpp.
+#pragma once
+
+#include "soft/pipeline.hpp"
+#include "soft/primitive_assembly.hpp"
+#include "soft/rasterizer.hpp"
+#include "soft/framebuffer.hpp"
+
+#include <phong/renderer.hpp>
+#include <phong/scene.hpp>
+
+#include <span>
+#include <vector>
+
+namespace phong::soft {
+
+// A light as the fragment shader reads it, its directions normalized once.
+struct ShadingLight {
+    Light light;
+    glm::vec3 l{0.0f};          // directional: normalize(direction)
+    glm::vec3 spotDir{0.0f};    // spot: normalize(spotDirection)
+};
+
+// One object's uniforms (phong.frag's material and colour map) and where its vertices are.
+struct ObjectShading {
+    const Mesh* mesh = nullptr;
+    const VertexBuffer* vertices = nullptr;
+    glm::mat4 world{1.0f};
+    const Texture* colourMap = nullptr; // null: a constant texel (a 1×1 map, e.g. whiteTexture)
+    glm::vec3 constantTexel{1.0f};
+    Material material;
+};
+
+struct FrameShading {
+    std::vector<ObjectShading> objects;
+    std::vector<ShadingLight> lights;
+    Shading shading = Shading::Fragment;
+    bool twoSided = false;
+};
+
+FrameShading frameShading(const Scene& scene, const RenderOptions& options, std::span<const VertexBuffer> vertices,
+                          std::span<const Mesh* const> meshes);
+
+// A triangle of the tile's list and the chunk that holds its clipper-made vertices.
+struct TileTriangle {
+    const SetupTriangle* triangle;
+    const TriangleChunk* chunk;
+};
+
+// Per-thread scratch: the interpolant planes of the tile's triangles, built when a triangle
+// is first seen in pass 2 (most triangles of a dense mesh are never visible).
+class FragmentStage {
+public:
+    void shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
+                   int tileX, int tileY, const Framebuffer& fb);
+
+    struct Interpolants {
+        Plane oneOverW;
+        Plane attribute[varying::max]; // attribute / w
+        glm::vec3 flatNormal{0.0f};
+        bool front = true;
+        std::uint16_t object = 0;
+    };
+
+private:
+    const Interpolants& interpolants(const FrameShading& frame, const TileTriangle& t, std::uint32_t index);
+
+    std::vector<Interpolants> cache_;
+    std::vector<std::uint8_t> ready_;
+};
+
+// The fragment shader for one quad of one triangle (exposed for tests).
+QuadColour shadeQuad(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y);
+
+} // namespace phong::soft

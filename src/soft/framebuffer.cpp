@@ -1,0 +1,43 @@
+// Framebuffer: clear and store with llvmpipe's float → unorm8 conversion (cvtps2dq).
+#include "soft/framebuffer.hpp"
+
+#include "shading/phong.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace phong::soft {
+
+Framebuffer makeFramebuffer(Image& image, glm::vec4 background) {
+    Framebuffer fb;
+    fb.image = &image;
+    for (int i = 0; i < 4; ++i) fb.background[i] = shading::toUnorm8(background[i]);
+    return fb;
+}
+
+void clearTileColour(const Framebuffer& fb, int tileX, int tileY, int tileSize) {
+    Image& img = *fb.image;
+    int x1 = std::min(tileX + tileSize, img.width), y1 = std::min(tileY + tileSize, img.height);
+    for (int y = tileY; y < y1; ++y) {
+        std::uint8_t* row = img.at(tileX, img.height - 1 - y);
+        for (int x = tileX; x < x1; ++x, row += 4) std::memcpy(row, fb.background, 4);
+    }
+}
+
+void storeQuad(const Framebuffer& fb, int x, int y, unsigned laneMask, const QuadColour& c) {
+    using namespace simd;
+    const F4 scale = splat(255.0f);
+    alignas(16) std::int32_t r[4], g[4], b[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(r), _mm_cvtps_epi32(clamp(c.r, 0.0f, 1.0f) * scale));
+    _mm_store_si128(reinterpret_cast<__m128i*>(g), _mm_cvtps_epi32(clamp(c.g, 0.0f, 1.0f) * scale));
+    _mm_store_si128(reinterpret_cast<__m128i*>(b), _mm_cvtps_epi32(clamp(c.b, 0.0f, 1.0f) * scale));
+    Image& img = *fb.image;
+    for (int i = 0; i < 4; ++i) {
+        int px = x + (i & 1), py = y + (i >> 1);
+        if (!(laneMask & (1u << i)) || px >= img.width || py >= img.height) continue;
+        std::uint8_t* p = img.at(px, img.height - 1 - py);
+        p[0] = std::uint8_t(r[i]), p[1] = std::uint8_t(g[i]), p[2] = std::uint8_t(b[i]), p[3] = 255;
+    }
+}
+
+} // namespace phong::soft

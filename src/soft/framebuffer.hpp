@@ -1,0 +1,38 @@
+// Framebuffer: the colour buffer the fragment stage writes and the Image render() returns.
+//
+// Consumes: shaded quads (float colours per pixel of a 2×2 quad, GL window coordinates,
+//           y up) and the clear colour.
+// Produces: the RGBA8 Image, row 0 = top: toUnorm8 (clamp, round to nearest even) of the
+//           colour, alpha 255 on covered pixels, the background elsewhere. The flip from GL
+//           window rows to image rows happens as each quad is stored (row H − 1 − y), which
+//           is what the gl back end's flip after glReadPixels does, without a second pass.
+#pragma once
+
+#include "soft/simd.hpp"
+
+#include <phong/image.hpp>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+
+namespace phong::soft {
+
+struct Framebuffer {
+    Image* image = nullptr;
+    std::uint8_t background[4] = {0, 0, 0, 0};
+};
+
+Framebuffer makeFramebuffer(Image& image, glm::vec4 background);
+
+// Fills the pixels of tile (tileX, tileY) (GL window coordinates) with the background.
+void clearTileColour(const Framebuffer& fb, int tileX, int tileY, int tileSize);
+
+struct QuadColour {
+    simd::F4 r, g, b;
+};
+
+// Stores the lanes of `laneMask` (bit i = quad pixel i: (x,y), (x+1,y), (x,y+1), (x+1,y+1)).
+void storeQuad(const Framebuffer& fb, int x, int y, unsigned laneMask, const QuadColour& c);
+
+} // namespace phong::soft

@@ -1,0 +1,80 @@
+// Primitive assembly: unclipped triangles go straight to setup with the vertex stage's window
+// coordinates; the others are clipped and fanned as draw_pipe_clip.c emits them.
+#include "soft/primitive_assembly.hpp"
+
+#include "soft/clipper.hpp"
+#include "soft/setup.hpp"
+
+namespace phong::soft {
+
+namespace {
+
+// Appends a clipper-made vertex to the chunk; returns its kClipped reference.
+std::uint32_t keep(const ClipVertex& v, VertexBuffer& clipped) {
+    std::size_t i = clipped.size();
+    clipped.positions.push_back(v.position);
+    clipped.varyings.insert(clipped.varyings.end(), v.varyings, v.varyings + clipped.stride);
+    return std::uint32_t(i) | kClipped;
+}
+
+void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std::uint32_t ref[3], std::uint32_t prim,
+                  TriangleChunk& chunk) {
+    SetupTriangle t;
+    int order[3];
+    if (!setupTriangle(window, in.cull, in.width, in.height, t, order)) return;
+    for (int i = 0; i < 3; ++i) t.vertex[i] = ref[order[i]];
+    t.primitive = prim;
+    t.object = in.object;
+    chunk.triangles.push_back(t);
+}
+
+bool validWindow(const glm::vec4& w) { return w.w > 0.0f && finite(w); }
+
+void clipAndSetup(const AssemblyInput& in, const std::uint32_t idx[3], std::uint32_t mask, std::uint32_t prim,
+                  TriangleChunk& chunk) {
+    const VertexBuffer& vb = *in.vertices;
+    const VertexPosition* pos[3];
+    const float* vary[3];
+    for (int i = 0; i < 3; ++i) pos[i] = &vb.positions[idx[i]], vary[i] = vb.varyingsOf(idx[i]);
+    ClipPolygon poly;
+    if (!clipTriangle(pos, vary, vb.stride, mask, in.width, in.height, poly)) return;
+    for (int i = 0; i < poly.count; ++i)
+        if (!validWindow(poly.vertices[std::size_t(i)].position.window)) return;
+    std::uint32_t ref[kMaxClipVertices];
+    for (int i = 0; i < poly.count; ++i) ref[i] = keep(poly.vertices[std::size_t(i)], chunk.clipped);
+    // draw_pipe_clip.c emits the fan (v[i−1], v[i], v[0]).
+    for (int i = 2; i < poly.count; ++i) {
+        const int corner[3] = {i - 1, i, 0};
+        glm::vec4 window[3];
+        std::uint32_t r[3];
+        for (int k = 0; k < 3; ++k) {
+            window[k] = poly.vertices[std::size_t(corner[k])].position.window;
+            r[k] = ref[corner[k]];
+        }
+        setupAndKeep(in, window, r, prim, chunk);
+    }
+}
+
+} // namespace
+
+void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t last, TriangleChunk& chunk) {
+    const VertexBuffer& vb = *in.vertices;
+    const std::vector<std::uint32_t>& indices = in.mesh->indices;
+    for (std::size_t t = first; t < last; ++t) {
+        const std::uint32_t idx[3] = {indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]};
+        const VertexPosition& a = vb.positions[idx[0]];
+        const VertexPosition& b = vb.positions[idx[1]];
+        const VertexPosition& c = vb.positions[idx[2]];
+        if (!finite(a.clip) || !finite(b.clip) || !finite(c.clip)) continue;
+        if (a.clipMask & b.clipMask & c.clipMask) continue; // all outside one plane
+        std::uint32_t mask = a.clipMask | b.clipMask | c.clipMask;
+        if (mask) {
+            clipAndSetup(in, idx, mask, std::uint32_t(t), chunk);
+            continue;
+        }
+        const glm::vec4 window[3] = {a.window, b.window, c.window};
+        setupAndKeep(in, window, idx, std::uint32_t(t), chunk);
+    }
+}
+
+} // namespace phong::soft

@@ -1,0 +1,128 @@
+// Rasterizer: block descent with 64-bit trivial accept/reject per block and 32-bit SIMD edge
+// evaluation inside partially covered 4×4 blocks.
+#include "soft/rasterizer.hpp"
+
+#include <emmintrin.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace phong::soft {
+
+namespace {
+
+constexpr std::uint32_t kDepthClear = (1u << 24) - 1;
+
+// An edge over one block: E at the block's first pixel and its extremes over the block.
+struct EdgeAtBlock {
+    std::int64_t e0, min, max;
+};
+
+EdgeAtBlock edgeAtBlock(const EdgeFunction& f, int x, int y, int size) {
+    std::int64_t e0 = f.c - std::int64_t(f.dcdx) * x + std::int64_t(f.dcdy) * y;
+    std::int64_t stepX = -std::int64_t(f.dcdx) * (size - 1), stepY = std::int64_t(f.dcdy) * (size - 1);
+    return {e0, e0 + std::min<std::int64_t>(stepX, 0) + std::min<std::int64_t>(stepY, 0),
+            e0 + std::max<std::int64_t>(stepX, 0) + std::max<std::int64_t>(stepY, 0)};
+}
+
+enum class Cover { None, Partial, Full };
+
+// Classifies a size×size block; `partial` gets a bit per edge that crosses it.
+Cover classify(const SetupTriangle& t, int x, int y, int size, EdgeAtBlock at[3], unsigned& partial) {
+    partial = 0;
+    for (int i = 0; i < 3; ++i) {
+        at[i] = edgeAtBlock(t.edge[i], x, y, size);
+        if (at[i].max <= 0) return Cover::None;
+        if (at[i].min <= 0) partial |= 1u << i;
+    }
+    return partial ? Cover::Partial : Cover::Full;
+}
+
+// 16-bit coverage of a 4×4 block (bit 4·row + column) from the crossing edges. As
+// lp_rast_tri_tmp.h (RASTER_64) does, E − 1 and the steps drop their 8 zero low bits so the
+// per-pixel sums fit 32 bits: sign(E − 1 + n·dcdx) = sign(((E − 1) >> 8) + n·(dcdx >> 8)).
+unsigned coverage4x4(const SetupTriangle& t, const EdgeAtBlock at[3], unsigned partial) {
+    __m128i inside[4];
+    for (__m128i& row : inside) row = _mm_set1_epi32(-1);
+    for (int i = 0; i < 3; ++i) {
+        if (!(partial & (1u << i))) continue;
+        std::int32_t base = std::int32_t((at[i].e0 - 1) >> kFixedOrder);
+        std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
+        __m128i e = _mm_add_epi32(_mm_set1_epi32(base), _mm_setr_epi32(0, sx, 2 * sx, 3 * sx));
+        for (__m128i& row : inside) {
+            row = _mm_andnot_si128(_mm_srai_epi32(e, 31), row);
+            e = _mm_add_epi32(e, _mm_set1_epi32(sy));
+        }
+    }
+    __m128i packed = _mm_packs_epi16(_mm_packs_epi32(inside[0], inside[1]), _mm_packs_epi32(inside[2], inside[3]));
+    return unsigned(_mm_movemask_epi8(packed));
+}
+
+// Depth test of a 4×4 block at tile-local (lx, ly) for the pixels in `mask`.
+void depthTest4x4(const SetupTriangle& t, std::uint32_t id, int x, int y, int lx, int ly, unsigned mask,
+                  TileBuffers& b) {
+    const __m128 dx = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f);
+    const __m128 xs = _mm_add_ps(_mm_set1_ps(float(x)), dx);
+    const __m128 zx = _mm_add_ps(_mm_set1_ps(t.z.a0), _mm_mul_ps(_mm_set1_ps(t.z.dadx), xs));
+    const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
+    const __m128i idv = _mm_set1_epi32(std::int32_t(id));
+    for (int r = 0; r < 4; ++r, mask >>= 4) {
+        if (!(mask & 0xF)) continue;
+        __m128 z = _mm_add_ps(zx, _mm_mul_ps(_mm_set1_ps(t.z.dady), _mm_set1_ps(float(y + r))));
+        z = _mm_min_ps(_mm_max_ps(z, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+        __m128i zq = _mm_cvtps_epi32(_mm_mul_ps(z, _mm_set1_ps(16777215.0f)));
+        __m128i lanes = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(std::int32_t(mask & 0xF)), bits), bits);
+        std::size_t at = std::size_t((ly + r) * kTileSize + lx);
+        __m128i* depth = reinterpret_cast<__m128i*>(&b.depth[at]);
+        __m128i* ids = reinterpret_cast<__m128i*>(&b.id[at]);
+        __m128i d = _mm_load_si128(depth);
+        __m128i pass = _mm_and_si128(lanes, _mm_cmplt_epi32(zq, d));
+        _mm_store_si128(depth, _mm_or_si128(_mm_and_si128(pass, zq), _mm_andnot_si128(pass, d)));
+        __m128i old = _mm_load_si128(ids);
+        _mm_store_si128(ids, _mm_or_si128(_mm_and_si128(pass, idv), _mm_andnot_si128(pass, old)));
+    }
+}
+
+void block4(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, int tileY, TileBuffers& b) {
+    EdgeAtBlock at[3];
+    unsigned partial;
+    Cover c = classify(t, x, y, 4, at, partial);
+    if (c == Cover::None) return;
+    unsigned mask = c == Cover::Full ? 0xFFFFu : coverage4x4(t, at, partial);
+    if (mask) depthTest4x4(t, id, x, y, x - tileX, y - tileY, mask, b);
+}
+
+// The 4×4 blocks of a 16×16 block that lie in the triangle's bounds.
+void block16(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, int tileY, TileBuffers& b) {
+    EdgeAtBlock at[3];
+    unsigned partial;
+    Cover c = classify(t, x, y, 16, at, partial);
+    if (c == Cover::None) return;
+    int x0 = std::max(x, t.minX & ~3), x1 = std::min(x + 15, int(t.maxX));
+    int y0 = std::max(y, t.minY & ~3), y1 = std::min(y + 15, int(t.maxY));
+    for (int by = y0; by <= y1; by += 4)
+        for (int bx = x0; bx <= x1; bx += 4) {
+            if (c == Cover::Full) depthTest4x4(t, id, bx, by, bx - tileX, by - tileY, 0xFFFFu, b);
+            else block4(t, id, bx, by, tileX, tileY, b);
+        }
+}
+
+} // namespace
+
+void clearTile(TileBuffers& buffers) {
+    std::fill(std::begin(buffers.depth), std::end(buffers.depth), kDepthClear);
+    std::fill(std::begin(buffers.id), std::end(buffers.id), 0u);
+}
+
+std::uint32_t depthUnorm24(float z) {
+    return std::uint32_t(_mm_cvtss_si32(_mm_set_ss(std::clamp(z, 0.0f, 1.0f) * 16777215.0f)));
+}
+
+void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b) {
+    int x0 = std::max(tileX, t.minX & ~15), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
+    int y0 = std::max(tileY, t.minY & ~15), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
+    for (int y = y0; y <= y1; y += 16)
+        for (int x = x0; x <= x1; x += 16) block16(t, id, x, y, tileX, tileY, b);
+}
+
+} // namespace phong::soft

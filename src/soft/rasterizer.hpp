@@ -1,0 +1,33 @@
+// Rasterizer, pass 1 of a tile ("hidden surface first"): llvmpipe's rasterizer *consumes*
+// the bins setup built (lp_rast_tri.c, lp_rast_tri_tmp.h): per triangle a block descent
+// 64 → 16 → 4 that trivially rejects or accepts blocks by the edge functions, and a SIMD
+// 4×4 coverage mask where an edge crosses. Instead of shading, each covered pixel takes
+// part in the depth test (LESS, against a 24-bit unorm depth as llvmpipe compares a
+// DEPTH_COMPONENT24 buffer) and the winner's id is kept. Pass 2 (fragment_stage) then
+// shades every pixel once, with the triangle that won.
+//
+// Consumes: the tile's triangles in draw order (SetupTriangle: edges, z plane, bounds).
+// Produces: the tile's depth buffer and triangle-id buffer (0 = nothing drawn).
+#pragma once
+
+#include "soft/pipeline.hpp"
+
+namespace phong::soft {
+
+struct TileBuffers {
+    alignas(64) std::uint32_t depth[kTileSize * kTileSize]; // z_w as 24-bit unorm
+    alignas(64) std::uint32_t id[kTileSize * kTileSize];    // 1 + the triangle's index in the tile's list
+};
+
+// depth = 2^24 − 1 (the clear value 1.0), id = 0.
+void clearTile(TileBuffers& buffers);
+
+// z_w → the 24-bit unorm llvmpipe stores: round(clamp(z, 0, 1) · (2^24 − 1)), to nearest even
+// (lp_bld_conv.c: lp_build_clamped_float_to_unsigned_norm for 24 bits).
+std::uint32_t depthUnorm24(float z);
+
+// Depth-tests the triangle's pixels inside tile (tileX, tileY) (pixel origin), writing `id`
+// where it wins.
+void rasterizeTriangle(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers);
+
+} // namespace phong::soft

@@ -1,0 +1,117 @@
+// Triangle setup: fixed-point snap, area and culling, bounding box, edge functions with the
+// fill rule (lp_setup_tri.c: calc_fixed_position, triangle_both, do_triangle_ccw).
+#include "soft/setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace phong::soft {
+
+namespace {
+
+// Snapped positions stay within [−64, 16448] px: the clipper keeps vertices inside the
+// viewport (≤ 16384 px), so edge deltas × 256 fit int32 as lp_rast_plane's dcdx does.
+constexpr float kMinCoord = -64.0f;
+constexpr float kMaxCoord = 16448.0f;
+
+struct FixedTriangle {
+    std::int32_t x[3], y[3];
+};
+
+// lp_setup_tri.c: calc_fixed_position — (v − pixel_offset)·FIXED_ONE rounded to nearest
+// even (cvtps2dq), so pixel centres land on integers.
+bool snap(const glm::vec4 window[3], FixedTriangle& f) {
+    for (int i = 0; i < 3; ++i) {
+        float x = window[i].x, y = window[i].y;
+        if (!(x >= kMinCoord && x <= kMaxCoord && y >= kMinCoord && y <= kMaxCoord)) return false;
+        f.x[i] = std::int32_t(std::nearbyint((x - 0.5f) * float(kFixedOne)));
+        f.y[i] = std::int32_t(std::nearbyint((y - 0.5f) * float(kFixedOne)));
+    }
+    return true;
+}
+
+// llvmpipe's area: dx01·dy20 − dx20·dy01, negative for counter-clockwise in GL window
+// coordinates (y up).
+std::int64_t fixedArea(const FixedTriangle& f) {
+    std::int64_t dx01 = f.x[0] - f.x[1], dy01 = f.y[0] - f.y[1];
+    std::int64_t dx20 = f.x[2] - f.x[0], dy20 = f.y[2] - f.y[0];
+    return dx01 * dy20 - dx20 * dy01;
+}
+
+bool culled(Cull cull, bool front) {
+    return (cull == Cull::Back && !front) || (cull == Cull::Front && front);
+}
+
+// do_triangle_ccw's bounding box: x0 = min >> 8 inclusive, x1 = (max − 1) >> 8 inclusive,
+// the same in y (bottom_edge_rule = 0), then trimmed to the framebuffer.
+bool boundingBox(const FixedTriangle& f, int width, int height, SetupTriangle& t) {
+    int x0 = std::min({f.x[0], f.x[1], f.x[2]}) >> kFixedOrder;
+    int x1 = (std::max({f.x[0], f.x[1], f.x[2]}) - 1) >> kFixedOrder;
+    int y0 = std::min({f.y[0], f.y[1], f.y[2]}) >> kFixedOrder;
+    int y1 = (std::max({f.y[0], f.y[1], f.y[2]}) - 1) >> kFixedOrder;
+    x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+    x1 = std::min(x1, width - 1), y1 = std::min(y1, height - 1);
+    if (x0 > x1 || y0 > y1) return false;
+    t.minX = std::int16_t(x0), t.maxX = std::int16_t(x1), t.minY = std::int16_t(y0), t.maxY = std::int16_t(y1);
+    return true;
+}
+
+// do_triangle_ccw's half-edge constants. llvmpipe treats row 0 as its top; in GL window
+// coordinates (y up) its top-left rule therefore includes left and *bottom* edges.
+EdgeFunction edgeFunction(const FixedTriangle& f, int i) {
+    int j = (i + 1) % 3;
+    std::int32_t dcdx = f.y[i] - f.y[j];
+    std::int32_t dcdy = f.x[i] - f.x[j];
+    EdgeFunction e;
+    e.c = std::int64_t(dcdx) * f.x[i] - std::int64_t(dcdy) * f.y[i];
+    if (dcdx < 0 || (dcdx == 0 && dcdy > 0)) ++e.c; // the inclusive edges
+    e.dcdx = dcdx * kFixedOne;
+    e.dcdy = dcdy * kFixedOne;
+    return e;
+}
+
+} // namespace
+
+bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]) {
+    FixedTriangle f;
+    if (!snap(window, f)) return false;
+    std::int64_t area = fixedArea(f);
+    if (area == 0) return false;
+    bool front = area < 0;
+    if (culled(cull, front)) return false;
+    order[0] = 0, order[1] = 1, order[2] = 2;
+    if (front) { // lp_setup_tri.c: rotate_fixed_position_01 — draw (v1, v0, v2)
+        std::swap(f.x[0], f.x[1]);
+        std::swap(f.y[0], f.y[1]);
+        std::swap(order[0], order[1]);
+    }
+    if (!boundingBox(f, width, height, out)) return false;
+    for (int i = 0; i < 3; ++i) out.edge[i] = edgeFunction(f, i);
+    PlaneSetup s = planeSetup(window[order[0]], window[order[1]], window[order[2]]);
+    out.z = makePlane(s, window[order[0]].z, window[order[1]].z, window[order[2]].z);
+    out.front = front ? 1 : 0;
+    return true;
+}
+
+PlaneSetup planeSetup(const glm::vec4& w0, const glm::vec4& w1, const glm::vec4& w2) {
+    PlaneSetup s;
+    s.x0 = w0.x - 0.5f;
+    s.y0 = w0.y - 0.5f;
+    s.dx01 = w0.x - w1.x;
+    s.dy01 = w0.y - w1.y;
+    s.dx20 = w2.x - w0.x;
+    s.dy20 = w2.y - w0.y;
+    s.oneOverArea = 1.0f / (s.dx01 * s.dy20 - s.dx20 * s.dy01);
+    return s;
+}
+
+Plane makePlane(const PlaneSetup& s, float a0, float a1, float a2) {
+    float da01 = a0 - a1, da20 = a2 - a0;
+    Plane p;
+    p.dadx = (da01 * s.dy20 - s.dy01 * da20) * s.oneOverArea;
+    p.dady = (da20 * s.dx01 - s.dx20 * da01) * s.oneOverArea;
+    p.a0 = a0 - (p.dadx * s.x0 + p.dady * s.y0);
+    return p;
+}
+
+} // namespace phong::soft

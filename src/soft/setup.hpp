@@ -1,0 +1,34 @@
+// Triangle setup, after llvmpipe's lp_setup_tri.c: it *builds* what the rasterizer consumes.
+//
+// Consumes: a triangle's three window-space vertices (x_w, y_w, z_w, 1/w) in GL window
+//           coordinates, and the cull mode.
+// Produces: a SetupTriangle — vertices snapped to 8 sub-pixel bits, 64-bit edge functions
+//           with the fill rule folded in, the pixel bounding box, the z_w plane — or nothing
+//           when the triangle is culled, has zero area, or misses the framebuffer.
+//           And, for the fragment stage, the float plane equations of any attribute.
+#pragma once
+
+#include "soft/pipeline.hpp"
+
+#include <phong/renderer.hpp>
+
+namespace phong::soft {
+
+// Sets up `out.edge`, `out.z`, the bounds and `out.front`; `order` receives the vertex
+// permutation setup rasterizes with (llvmpipe turns clockwise triangles by swapping v0, v1).
+bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]);
+
+// The shared part of every attribute plane of one triangle (lp_state_setup.c's dx01, dy20,
+// 1/area), from the float window coordinates with llvmpipe's half-pixel offset.
+struct PlaneSetup {
+    float x0 = 0.0f, y0 = 0.0f;
+    float dx01 = 0.0f, dy01 = 0.0f, dx20 = 0.0f, dy20 = 0.0f;
+    float oneOverArea = 0.0f;
+};
+
+PlaneSetup planeSetup(const glm::vec4& w0, const glm::vec4& w1, const glm::vec4& w2);
+
+// The plane through (vertex i, a_i): linear in window space.
+Plane makePlane(const PlaneSetup& s, float a0, float a1, float a2);
+
+} // namespace phong::soft

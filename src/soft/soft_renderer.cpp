@@ -1,0 +1,179 @@
+// The soft back end: the chapter's pipeline on the CPU, one visible call per stage.
+//
+//   vertex stage      (per object, parallel over vertices)        vertex_stage.hpp
+//   primitive assembly, clipping, setup, binning (parallel over chunks of triangles)
+//                                                                 primitive_assembly.hpp, clipper.hpp, setup.hpp, binner.hpp
+//   per tile (parallel over tiles):
+//     rasterizer: depth test + triangle ids, in draw order       rasterizer.hpp
+//     fragment stage: shade each covered pixel once              fragment_stage.hpp
+//     framebuffer: clear, toUnorm8, flip to top-row-first        framebuffer.hpp
+//
+// Every parallel step writes only its own chunk or tile, and tiles walk chunks in order,
+// so the image is byte-identical for any thread count.
+#include "soft/binner.hpp"
+#include "soft/fragment_stage.hpp"
+#include "soft/primitive_assembly.hpp"
+#include "soft/rasterizer.hpp"
+#include "soft/thread_pool.hpp"
+#include "soft/vertex_stage.hpp"
+
+#include <phong/error.hpp>
+#include <phong/renderer.hpp>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <thread>
+
+namespace phong::soft {
+
+namespace {
+
+constexpr int kMaxSize = 16384;          // llvmpipe's largest render target
+constexpr std::size_t kVertexChunk = 4096;
+constexpr std::size_t kTriangleChunk = 8192;
+
+void validate(const RenderOptions& o) {
+    if (o.width < 1 || o.height < 1 || o.width > kMaxSize || o.height > kMaxSize)
+        throw usageError("--size: width and height must be between 1 and " + std::to_string(kMaxSize) + " (got " +
+                         std::to_string(o.width) + "x" + std::to_string(o.height) + ")");
+    if (o.threads < 0) throw usageError("--threads: must be 0 (all cores) or more");
+}
+
+int threadCount(const RenderOptions& o) {
+    int n = o.threads > 0 ? o.threads : int(std::thread::hardware_concurrency());
+    return std::clamp(n, 1, 256);
+}
+
+// The mesh as the vertex stage reads it: smooth normals when it has none; indices checked.
+const Mesh& prepareMesh(const Object& object, std::vector<std::unique_ptr<Mesh>>& owned) {
+    if (!object.mesh) throw backendError("soft: an object has no mesh");
+    const Mesh& mesh = *object.mesh;
+    if (mesh.indices.size() % 3 != 0) throw backendError("soft: mesh '" + mesh.name + "' has a partial triangle");
+    for (std::uint32_t i : mesh.indices)
+        if (i >= mesh.positions.size()) throw backendError("soft: mesh '" + mesh.name + "' has an index out of range");
+    if (mesh.normals.size() == mesh.positions.size()) return mesh;
+    owned.push_back(std::make_unique<Mesh>(mesh));
+    computeSmoothNormals(*owned.back());
+    return *owned.back();
+}
+
+struct ChunkJob {
+    std::uint16_t object;
+    std::size_t first, last;
+};
+
+// Per-thread scratch for the tile pass.
+struct TileScratch {
+    std::unique_ptr<TileBuffers> buffers = std::make_unique<TileBuffers>();
+    std::vector<TileTriangle> triangles;
+    FragmentStage fragments;
+};
+
+class SoftRenderer final : public Renderer {
+public:
+    Image render(const Scene& scene, const RenderOptions& options) override;
+    std::string description() const override {
+        return "soft: sse2, " + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
+    }
+
+private:
+    void ensureThreads(int n);
+    std::vector<VertexBuffer> runVertexStages(const Scene& scene, const RenderOptions& options,
+                                              std::span<const Mesh* const> meshes);
+    std::vector<TriangleChunk> runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes,
+                                           std::span<const VertexBuffer> vertices, const TileGrid& grid);
+    void runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
+                  const Framebuffer& fb);
+
+    int threads_ = int(std::max(1u, std::thread::hardware_concurrency()));
+    std::unique_ptr<ThreadPool> pool_;
+    std::vector<TileScratch> scratch_;
+};
+
+void SoftRenderer::ensureThreads(int n) {
+    if (pool_ && pool_->size() == n) return;
+    pool_.reset();
+    pool_ = std::make_unique<ThreadPool>(n);
+    scratch_.clear();
+    scratch_.resize(std::size_t(n));
+    threads_ = n;
+}
+
+std::vector<VertexBuffer> SoftRenderer::runVertexStages(const Scene& scene, const RenderOptions& options,
+                                                        std::span<const Mesh* const> meshes) {
+    std::vector<VertexBuffer> out(scene.objects.size());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        VertexUniforms u = vertexUniforms(scene.objects[i], scene, options);
+        const Mesh& mesh = *meshes[i];
+        out[i].stride = varyingStride(options.shading, options.twoSided);
+        out[i].resize(mesh.positions.size());
+        std::size_t chunks = (mesh.positions.size() + kVertexChunk - 1) / kVertexChunk;
+        pool_->parallelFor(chunks, [&](std::size_t c, int) {
+            runVertexStage(mesh, u, c * kVertexChunk, std::min(mesh.positions.size(), (c + 1) * kVertexChunk), out[i]);
+        });
+    }
+    return out;
+}
+
+std::vector<TriangleChunk> SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes,
+                                                     std::span<const VertexBuffer> vertices, const TileGrid& grid) {
+    std::vector<ChunkJob> jobs;
+    for (std::size_t o = 0; o < meshes.size(); ++o)
+        for (std::size_t t = 0; t < meshes[o]->triangleCount(); t += kTriangleChunk)
+            jobs.push_back({std::uint16_t(o), t, std::min(meshes[o]->triangleCount(), t + kTriangleChunk)});
+    std::vector<TriangleChunk> chunks(jobs.size());
+    pool_->parallelFor(jobs.size(), [&](std::size_t j, int) {
+        const ChunkJob& job = jobs[j];
+        AssemblyInput in{meshes[job.object], &vertices[job.object], job.object, options.width, options.height, options.cull};
+        chunks[j].clipped.stride = vertices[job.object].stride;
+        assembleTriangles(in, job.first, job.last, chunks[j]);
+        binChunk(grid, chunks[j]);
+    });
+    return chunks;
+}
+
+void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
+                            const Framebuffer& fb) {
+    pool_->parallelFor(std::size_t(grid.count()), [&](std::size_t tile, int thread) {
+        TileScratch& s = scratch_[std::size_t(thread)];
+        int tileX = int(tile % std::size_t(grid.tilesX)) * kTileSize, tileY = int(tile / std::size_t(grid.tilesX)) * kTileSize;
+        clearTile(*s.buffers);
+        s.triangles.clear();
+        for (const TriangleChunk& chunk : chunks) // chunks in submission order: draw order
+            for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k) {
+                const SetupTriangle& t = chunk.triangles[chunk.binTriangles[k]];
+                s.triangles.push_back({&t, &chunk});
+                rasterizeTriangle(t, std::uint32_t(s.triangles.size()), tileX, tileY, *s.buffers);
+            }
+        clearTileColour(fb, tileX, tileY, kTileSize);
+        s.fragments.shadeTile(frame, s.triangles, *s.buffers, tileX, tileY, fb);
+    });
+}
+
+Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) {
+    validate(options);
+    if (scene.objects.size() > 0xFFFF) throw backendError("soft: more than 65535 objects in one scene");
+    ensureThreads(threadCount(options));
+
+    std::vector<std::unique_ptr<Mesh>> owned;
+    std::vector<const Mesh*> meshes;
+    for (const Object& object : scene.objects) meshes.push_back(&prepareMesh(object, owned));
+
+    TileGrid grid = tileGrid(options.width, options.height);
+    std::vector<VertexBuffer> vertices = runVertexStages(scene, options, meshes);
+    std::vector<TriangleChunk> chunks = runGeometry(options, meshes, vertices, grid);
+    FrameShading frame = frameShading(scene, options, vertices, meshes);
+
+    Image image(options.width, options.height);
+    runTiles(frame, chunks, grid, makeFramebuffer(image, scene.background));
+    return image;
+}
+
+} // namespace
+
+} // namespace phong::soft
+
+namespace phong {
+std::unique_ptr<Renderer> makeSoftRenderer() { return std::make_unique<soft::SoftRenderer>(); }
+} // namespace phong

@@ -1,0 +1,121 @@
+// The soft back end end to end: depth order, determinism across thread counts, the exact
+// Phong value at a known pixel, odd image sizes, and impossible requests.
+#include "shading/phong.hpp"
+
+#include <phong/error.hpp>
+#include <phong/renderer.hpp>
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace phong {
+namespace {
+
+// The plane y = 0 seen from straight above: eye (0, 30, 0), looking down −y.
+Scene topDownScene() {
+    Scene scene;
+    scene.camera.eye = {0.0f, 30.0f, 0.0f};
+    scene.camera.at = {0.0f, 0.0f, 0.0f};
+    scene.camera.up = {0.0f, 0.0f, -1.0f};
+    return scene;
+}
+
+Object planeObject(float half, float height, glm::vec3 colour) {
+    Object o;
+    o.mesh = std::make_shared<Mesh>(makePlane(half));
+    o.material.diffuse = colour;
+    o.world = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, height, 0.0f));
+    return o;
+}
+
+Image render(const Scene& scene, int w, int h, int threads = 2, Shading shading = Shading::Fragment) {
+    RenderOptions options;
+    options.width = w;
+    options.height = h;
+    options.threads = threads;
+    options.shading = shading;
+    return makeSoftRenderer()->render(scene, options);
+}
+
+TEST(SoftRenderer, NearerTriangleWinsWhateverTheDrawOrder) {
+    Scene a = topDownScene();
+    a.objects = {planeObject(20.0f, 0.0f, {1, 0, 0}), planeObject(5.0f, 4.0f, {0, 1, 0})};
+    for (Object& o : a.objects) o.material.specular = o.material.ambient = glm::vec3(0.0f); // diffuse only
+    Scene b = a;
+    std::swap(b.objects[0], b.objects[1]);
+    Image ia = render(a, 65, 65), ib = render(b, 65, 65);
+    EXPECT_EQ(ia.pixels, ib.pixels);
+    const std::uint8_t* centre = ia.at(32, 32);
+    EXPECT_EQ(centre[0], 0); // green plane in front: no red
+    EXPECT_GT(centre[1], 100);
+}
+
+TEST(SoftRenderer, ImagesAreByteIdenticalForAnyThreadCount) {
+    Scene scene;
+    Object teapot;
+    teapot.mesh = std::make_shared<Mesh>(makeTeapot(6));
+    scene.objects = {teapot};
+    for (Shading shading : {Shading::Fragment, Shading::Vertex, Shading::Flat}) {
+        Image one = render(scene, 200, 150, 1, shading);
+        for (int threads : {2, 3, 8}) EXPECT_EQ(render(scene, 200, 150, threads, shading).pixels, one.pixels) << threads;
+    }
+}
+
+TEST(SoftRenderer, LitPlaneCentreEqualsThePhongModel) {
+    Scene scene = topDownScene();
+    scene.objects = {planeObject(20.0f, 0.0f, {0.8f, 0.6f, 0.4f})};
+    scene.objects[0].material.shininess = 5.0f;
+    Image img = render(scene, 101, 101); // odd: pixel 50's centre is the image centre
+    shading::SurfaceColours m{glm::vec3(0.8f, 0.6f, 0.4f), glm::vec3(1.0f), glm::vec3(0.2f), glm::vec3(0.0f), 5.0f};
+    glm::vec3 expected = shading::phongTerms({0, 1, 0}, {0, 1, 0}, {0, 0, 0}, m, scene.lights).colour();
+    const std::uint8_t* p = img.at(50, 50);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(p[c], shading::toUnorm8(expected[c])) << "channel " << c;
+    EXPECT_EQ(p[3], 255);
+}
+
+TEST(SoftRenderer, SizesThatAreNotTileMultiplesHaveCleanEdges) {
+    Scene scene = topDownScene();
+    scene.objects = {planeObject(60.0f, 0.0f, {1, 1, 1})};
+    scene.lights[0].direction = {0, 1, 0};
+    scene.objects[0].material.specular = glm::vec3(0.0f); // flat colour: every pixel the same
+    for (auto [w, h] : {std::pair{97, 61}, {1, 1}, {65, 130}, {3, 200}}) {
+        Image img = render(scene, w, h, 3);
+        const std::uint8_t* ref = img.at(0, 0);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int c = 0; c < 4; ++c) ASSERT_EQ(img.at(x, y)[c], ref[c]) << w << "x" << h << " at " << x << "," << y;
+        EXPECT_EQ(ref[3], 255);
+    }
+}
+
+TEST(SoftRenderer, EmptySceneIsTheBackground) {
+    Scene scene;
+    scene.objects.clear();
+    scene.background = {0.0f, 0.5f, 1.0f, 0.25f};
+    Image img = render(scene, 33, 17);
+    for (int y = 0; y < 17; ++y)
+        for (int x = 0; x < 33; ++x) {
+            const std::uint8_t* p = img.at(x, y);
+            ASSERT_TRUE(p[0] == 0 && p[1] == 128 && p[2] == 255 && p[3] == 64);
+        }
+}
+
+TEST(SoftRenderer, ImpossibleSizesAreErrorsNotCrashes) {
+    Scene scene;
+    for (auto [w, h] : {std::pair{0, 10}, {10, 0}, {-5, 5}, {100000, 10}, {10, 1 << 20}})
+        EXPECT_THROW(render(scene, w, h), Error) << w << "x" << h;
+}
+
+TEST(SoftRenderer, DescriptionNamesSimdAndThreads) {
+    auto r = makeSoftRenderer();
+    Scene scene;
+    RenderOptions o;
+    o.width = 8, o.height = 8, o.threads = 2;
+    r->render(scene, o);
+    EXPECT_NE(r->description().find("soft: "), std::string::npos);
+    EXPECT_NE(r->description().find("2 threads"), std::string::npos);
+}
+
+} // namespace
+} // namespace phong
