@@ -91,7 +91,9 @@ class ObjReader {
     obj::MaterialLibrary library_;
     std::vector<std::string> librariesRead_;
     std::vector<ObjectBuilder> objects_;
-    std::string material_; // the current `usemtl`; empty = default
+    std::string material_;            // the current `usemtl`; empty = default
+    ObjectBuilder* object_ = nullptr; // material_'s builder; null after usemtl (so before any emplace_back)
+    std::vector<float> numbers_;      // the current statement's, reused
 };
 
 std::vector<Object> ObjReader::read() {
@@ -126,17 +128,19 @@ void ObjReader::statement(const Statement& s) {
 
 void ObjReader::vertex(const Statement& s) {
     std::size_t n = s.args.size();
-    for (std::string_view token : s.args) in_.number(s, token); // every number is checked, used or not
+    numbers_.clear();
+    for (std::string_view token : s.args) numbers_.push_back(in_.number(s, token)); // each checked, used or not
+    const std::vector<float>& x = numbers_;
     if (s.keyword == "v") {
         if (n != 3 && n != 4 && n != 6)
             throw in_.error(s, "'v' needs 3 or 4 numbers (6 with a vertex colour), got " + std::to_string(n));
-        positions_.push_back(in_.vec3(s, 0));
+        positions_.push_back({x[0], x[1], x[2]});
     } else if (s.keyword == "vt") {
         if (n != 2 && n != 3) throw in_.error(s, "'vt' needs 2 or 3 numbers, got " + std::to_string(n));
-        uvs_.push_back({in_.number(s, s.args[0]), 1.0f - in_.number(s, s.args[1])});
+        uvs_.push_back({x[0], 1.0f - x[1]});
     } else {
         if (n != 3) throw in_.error(s, "'vn' needs 3 numbers, got " + std::to_string(n));
-        glm::vec3 normal = in_.vec3(s, 0);
+        glm::vec3 normal{x[0], x[1], x[2]};
         float length = glm::length(normal);
         normals_.push_back(length > 0.0f ? normal / length : glm::vec3(0.0f));
     }
@@ -197,9 +201,12 @@ void ObjReader::face(const Statement& s) {
             throw in_.error(s, "face mixes vertex forms '" + formOf(corners.front()) + "' and '" +
                                    formOf(corners.back()) + "'");
     }
-    auto it = std::find_if(objects_.begin(), objects_.end(),
-                           [&](const ObjectBuilder& o) { return o.materialName == material_; });
-    ObjectBuilder& object = it != objects_.end() ? *it : objects_.emplace_back(ObjectBuilder{material_});
+    if (!object_) {
+        auto it = std::find_if(objects_.begin(), objects_.end(),
+                               [&](const ObjectBuilder& o) { return o.materialName == material_; });
+        object_ = it != objects_.end() ? &*it : &objects_.emplace_back(ObjectBuilder{material_});
+    }
+    ObjectBuilder& object = *object_;
     std::uint32_t first = meshVertex(s, object, corners[0]);
     std::uint32_t previous = meshVertex(s, object, corners[1]);
     for (std::size_t i = 2; i < corners.size(); ++i) {
@@ -232,6 +239,7 @@ void ObjReader::useMaterial(const Statement& s) {
     if (library_.find(s.rest) == library_.end())
         throw in_.error(s, "unknown material '" + std::string(s.rest) + "' (not in any mtllib read so far)");
     material_ = std::string(s.rest);
+    object_ = nullptr;
 }
 
 void ObjReader::smoothMissingNormals(ObjectBuilder& object) {

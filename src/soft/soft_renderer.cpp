@@ -24,6 +24,9 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 namespace phong::soft {
 
@@ -160,13 +163,19 @@ Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) {
     std::vector<const Mesh*> meshes;
     for (const Object& object : scene.objects) meshes.push_back(&prepareMesh(object, owned));
 
+    auto T0 = std::chrono::steady_clock::now();
     TileGrid grid = tileGrid(options.width, options.height);
     std::vector<VertexBuffer> vertices = runVertexStages(scene, options, meshes);
+    auto T1 = std::chrono::steady_clock::now();
     std::vector<TriangleChunk> chunks = runGeometry(options, meshes, vertices, grid);
+    auto T2 = std::chrono::steady_clock::now();
     FrameShading frame = frameShading(scene, options, vertices, meshes);
 
     Image image(options.width, options.height);
+    auto T3 = std::chrono::steady_clock::now();
     runTiles(frame, chunks, grid, makeFramebuffer(image, scene.background));
+    auto T4 = std::chrono::steady_clock::now();
+    if (getenv("PROF")) fprintf(stderr, "vs %.2f geom %.2f img %.2f tiles %.2f\n", std::chrono::duration<double,std::milli>(T1-T0).count(), std::chrono::duration<double,std::milli>(T2-T1).count(), std::chrono::duration<double,std::milli>(T3-T2).count(), std::chrono::duration<double,std::milli>(T4-T3).count());
     return image;
 }
 
