@@ -5,6 +5,7 @@
 #include <phong/error.hpp>
 
 #include <iostream>
+#include <string>
 #include <new>
 
 int main(int argc, char** argv) {
@@ -14,6 +15,11 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     phong::cli::RenderCommand render(app);
     phong::cli::BenchCommand bench(app);
+    std::string first = argc > 1 ? argv[1] : "";
+    if (!first.empty() && first[0] != '-' && first != "render" && first != "bench") {
+        std::cerr << "phong: unknown command '" << argv[1] << "' (accepted: render, bench; see phong --help)\n";
+        return int(phong::ExitCode::Usage);
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -6,10 +6,7 @@
 
 #include <phong/error.hpp>
 
-#include <glm/gtc/constants.hpp>
 
-#include <algorithm>
-#include <cmath>
 
 namespace phong::cli {
 
@@ -100,35 +97,7 @@ void applyMaterialOptions(const SceneOptions& o, Material& m, const std::shared_
     }
 }
 
-Bounds sceneBounds(const std::vector<Object>& objects) {
-    Bounds box;
-    bool first = true;
-    for (const Object& object : objects) {
-        if (object.mesh->positions.empty()) continue;
-        Bounds b = bounds(*object.mesh);
-        box.min = first ? b.min : glm::min(box.min, b.min);
-        box.max = first ? b.max : glm::max(box.max, b.max);
-        first = false;
-    }
-    return box;
-}
-
 } // namespace
-
-Camera frameBounds(const Bounds& box, float fovyDegrees, float aspect) {
-    Camera c;
-    c.fovy = fovyDegrees;
-    float radius = std::max(glm::length(box.max - box.min) * 0.5f, 1e-3f);
-    // The sphere must fit the narrower of the two fields of view, with a 10% margin.
-    float halfFov = glm::radians(fovyDegrees) * 0.5f;
-    float narrowHalf = aspect < 1.0f ? std::atan(std::tan(halfFov) * aspect) : halfFov;
-    float distance = 1.1f * radius / std::sin(narrowHalf);
-    c.at = box.centre();
-    c.eye = c.at + glm::normalize(glm::vec3(1.0f)) * distance;
-    c.near = std::max(distance - 1.5f * radius, distance * 0.01f);
-    c.far = distance + 1.5f * radius;
-    return c;
-}
 
 RenderOptions buildRenderOptions(const SceneOptions& o) {
     RenderOptions r;
@@ -155,7 +124,7 @@ Scene buildScene(const SceneOptions& o) {
     scene.objects = loadMesh(o.mesh);
     for (Object& object : scene.objects) applyMaterialOptions(o, object.material, texture);
     bool builtin = o.mesh.rfind("builtin:", 0) == 0;
-    scene.camera = (builtin || anyCameraOption(o)) ? camera : frameBounds(sceneBounds(scene.objects), 60.0f, aspectOf(o));
+    scene.camera = (builtin || anyCameraOption(o)) ? camera : frameBounds(bounds(scene.objects), 60.0f, aspectOf(o));
     return scene;
 }
 

@@ -36,8 +36,4 @@ void addSceneOptions(CLI::App& app, SceneOptions& options);
 Scene buildScene(const SceneOptions& options);
 RenderOptions buildRenderOptions(const SceneOptions& options);
 
-// The automatic framing of DESIGN.md §3 for a loaded mesh: at = bounding-box centre, eye along
-// (1,1,1) from it at a distance where the bounding sphere fills the view, near/far around it.
-Camera frameBounds(const Bounds& box, float fovyDegrees, float aspect);
-
 } // namespace phong::cli

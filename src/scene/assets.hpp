@@ -18,6 +18,14 @@ std::shared_ptr<const Texture> brickTexture(); // built once, shared
 // relative to the .mtl's folder.
 std::vector<Object> loadObj(const std::string& path);
 
+// The bounding box of every object's mesh (object space: world matrices are identity here).
+Bounds bounds(const std::vector<Object>& objects);
+
+// The automatic framing of DESIGN.md §3 for a loaded mesh: at = the box's centre, eye along
+// (1,1,1) from it where the bounding sphere fills the narrower field of view, near/far
+// around the sphere.
+Camera frameBounds(const Bounds& box, float fovyDegrees, float aspect);
+
 // `builtin:teapot|sphere|cube|plane` or a path to a mesh file → the objects to draw.
 // Built-ins get their default material (the teapot: the brick texture).
 std::vector<Object> loadMesh(const std::string& spec);

@@ -31,7 +31,7 @@ TEST(LoadMesh, BuiltinsAreTheBuiltinMeshesWearingTheBrickMap) {
 
 TEST(LoadMesh, UnknownBuiltinIsAUsageErrorListingTheAcceptedOnes) {
     EXPECT_EQ(errorMessage([] { loadMesh("builtin:torus"); }, ExitCode::Usage),
-              "MESH: unknown built-in 'builtin:torus' (accepted: teapot, sphere, cube, plane)");
+              "MESH: unknown built-in 'builtin:torus' (accepted: teapot[:LEVEL], sphere[:LEVEL], cube, plane)");
 }
 
 TEST(LoadMesh, ObjFilesAreRecognisedWhateverTheCaseOfTheExtension) {
@@ -49,6 +49,31 @@ TEST(LoadMesh, GltfAndUnknownFormatsAreInputErrors) {
     EXPECT_EQ(errorMessage([] { loadMesh("scene.GLB"); }, ExitCode::BadInput), "scene.GLB: glTF is not supported yet");
     EXPECT_EQ(errorMessage([] { loadMesh("bunny.ply"); }, ExitCode::BadInput),
               "bunny.ply: unknown mesh format (accepted: .obj, builtin:...)");
+}
+
+} // namespace
+} // namespace phong
+
+namespace phong {
+namespace {
+
+TEST(MeshLoaderLevels, BuiltinLevelSetsTheTessellation) {
+    EXPECT_EQ(loadMesh("builtin:teapot:4").front().mesh->triangleCount(), 32u * 4 * 4 * 2);
+    EXPECT_GT(loadMesh("builtin:sphere:100").front().mesh->triangleCount(),
+              loadMesh("builtin:sphere").front().mesh->triangleCount());
+}
+
+TEST(MeshLoaderLevels, BadLevelIsAUsageError) {
+    for (const char* spec : {"builtin:teapot:0", "builtin:teapot:x", "builtin:sphere:", "builtin:cube:3",
+                             "builtin:sphere:99999"}) {
+        try {
+            loadMesh(spec);
+            ADD_FAILURE() << spec << " was accepted";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.code(), ExitCode::Usage) << spec;
+            EXPECT_NE(std::string(e.what()).find(spec), std::string::npos) << e.what();
+        }
+    }
 }
 
 } // namespace

@@ -60,8 +60,6 @@ void load(ClipVertex& dst, const VertexPosition& pos, const float* vary, int str
 
 } // namespace
 
-bool finite(glm::vec4 c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w); }
-
 bool clipTriangle(const VertexPosition* const pos[3], const float* const vary[3], int stride, std::uint32_t mask,
                   int width, int height, ClipPolygon& out) {
     ClipPolygon scratch;

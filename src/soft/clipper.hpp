@@ -11,6 +11,7 @@
 #include "soft/pipeline.hpp"
 
 #include <array>
+#include <cmath>
 
 namespace phong::soft {
 
@@ -34,6 +35,8 @@ bool clipTriangle(const VertexPosition* const pos[3], const float* const vary[3]
 
 // True when every coordinate of gl_Position is finite (draw drops nothing itself; a NaN
 // would poison the fixed-point snap, so the soft back end culls such triangles here).
-bool finite(glm::vec4 clip);
+inline bool finite(glm::vec4 c) {
+    return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+}
 
 } // namespace phong::soft

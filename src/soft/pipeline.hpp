@@ -88,6 +88,7 @@ struct SetupTriangle {
     std::uint32_t primitive;       // the triangle's index in its mesh
     std::uint16_t object;          // index into Scene::objects
     std::uint8_t front;            // counter-clockwise in GL window coordinates
+    std::uint8_t small;            // fits a 16×16 pixel box: 32-bit edge evaluation suffices
 };
 
 } // namespace phong::soft

@@ -38,24 +38,32 @@ Cover classify(const SetupTriangle& t, int x, int y, int size, EdgeAtBlock at[3]
     return partial ? Cover::Partial : Cover::Full;
 }
 
-// 16-bit coverage of a 4×4 block (bit 4·row + column) from the crossing edges. As
-// lp_rast_tri_tmp.h (RASTER_64) does, E − 1 and the steps drop their 8 zero low bits so the
-// per-pixel sums fit 32 bits: sign(E − 1 + n·dcdx) = sign(((E − 1) >> 8) + n·(dcdx >> 8)).
-unsigned coverage4x4(const SetupTriangle& t, const EdgeAtBlock at[3], unsigned partial) {
-    __m128i inside[4];
-    for (__m128i& row : inside) row = _mm_set1_epi32(-1);
-    for (int i = 0; i < 3; ++i) {
-        if (!(partial & (1u << i))) continue;
-        std::int32_t base = std::int32_t((at[i].e0 - 1) >> kFixedOrder);
-        std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
-        __m128i e = _mm_add_epi32(_mm_set1_epi32(base), _mm_setr_epi32(0, sx, 2 * sx, 3 * sx));
-        for (__m128i& row : inside) {
-            row = _mm_andnot_si128(_mm_srai_epi32(e, 31), row);
-            e = _mm_add_epi32(e, _mm_set1_epi32(sy));
-        }
+// As lp_rast_tri_tmp.h (RASTER_64) does, E − 1 and the steps drop their 8 zero low bits so
+// the per-pixel sums fit 32 bits: sign(E − 1 + n·dcdx) = sign(((E − 1) >> 8) + n·(dcdx >> 8)).
+std::int32_t reducedEdge(std::int64_t e) { return std::int32_t((e - 1) >> kFixedOrder); }
+
+// Clears in `inside` (4 rows) the pixels where the reduced edge value is negative.
+void edgeMask4x4(std::int32_t base, std::int32_t sx, std::int32_t sy, __m128i inside[4]) {
+    __m128i e = _mm_add_epi32(_mm_set1_epi32(base), _mm_setr_epi32(0, sx, 2 * sx, 3 * sx));
+    for (int r = 0; r < 4; ++r) {
+        inside[r] = _mm_andnot_si128(_mm_srai_epi32(e, 31), inside[r]);
+        e = _mm_add_epi32(e, _mm_set1_epi32(sy));
     }
+}
+
+// 16-bit mask, bit 4·row + column.
+unsigned packMask(const __m128i inside[4]) {
     __m128i packed = _mm_packs_epi16(_mm_packs_epi32(inside[0], inside[1]), _mm_packs_epi32(inside[2], inside[3]));
     return unsigned(_mm_movemask_epi8(packed));
+}
+
+// Coverage of a 4×4 block from the edges that cross it.
+unsigned coverage4x4(const SetupTriangle& t, const EdgeAtBlock at[3], unsigned partial) {
+    __m128i inside[4] = {_mm_set1_epi32(-1), _mm_set1_epi32(-1), _mm_set1_epi32(-1), _mm_set1_epi32(-1)};
+    for (int i = 0; i < 3; ++i)
+        if (partial & (1u << i))
+            edgeMask4x4(reducedEdge(at[i].e0), -(t.edge[i].dcdx >> kFixedOrder), t.edge[i].dcdy >> kFixedOrder, inside);
+    return packMask(inside);
 }
 
 // Depth test of a 4×4 block at tile-local (lx, ly) for the pixels in `mask`.
@@ -107,6 +115,23 @@ void block16(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, 
         }
 }
 
+// Triangles within 16×16 pixels (llvmpipe's TRI_16): every edge value near them fits 32 bits,
+// so each 4×4 block of the bounds is evaluated directly, without 64-bit classification.
+void smallTriangle(const SetupTriangle& t, std::uint32_t id, int x0, int y0, int x1, int y1, int tileX, int tileY,
+                   TileBuffers& b) {
+    std::int32_t base[3], sx[3], sy[3];
+    for (int i = 0; i < 3; ++i) {
+        base[i] = reducedEdge(t.edge[i].c - std::int64_t(t.edge[i].dcdx) * x0 + std::int64_t(t.edge[i].dcdy) * y0);
+        sx[i] = -(t.edge[i].dcdx >> kFixedOrder), sy[i] = t.edge[i].dcdy >> kFixedOrder;
+    }
+    for (int by = y0; by <= y1; by += 4)
+        for (int bx = x0; bx <= x1; bx += 4) {
+            __m128i inside[4] = {_mm_set1_epi32(-1), _mm_set1_epi32(-1), _mm_set1_epi32(-1), _mm_set1_epi32(-1)};
+            for (int i = 0; i < 3; ++i) edgeMask4x4(base[i] + sx[i] * (bx - x0) + sy[i] * (by - y0), sx[i], sy[i], inside);
+            if (unsigned mask = packMask(inside)) depthTest4x4(t, id, bx, by, bx - tileX, by - tileY, mask, b);
+        }
+}
+
 } // namespace
 
 void clearTile(TileBuffers& buffers) {
@@ -119,6 +144,11 @@ std::uint32_t depthUnorm24(float z) {
 }
 
 void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b) {
+    if (t.small) {
+        int x0 = std::max(tileX, t.minX & ~3), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
+        int y0 = std::max(tileY, t.minY & ~3), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
+        return smallTriangle(t, id, x0, y0, x1, y1, tileX, tileY, b);
+    }
     int x0 = std::max(tileX, t.minX & ~15), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
     int y0 = std::max(tileY, t.minY & ~15), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
     for (int y = y0; y <= y1; y += 16)

@@ -2,8 +2,9 @@
 // fill rule (lp_setup_tri.c: calc_fixed_position, triangle_both, do_triangle_ccw).
 #include "soft/setup.hpp"
 
+#include <emmintrin.h>
+
 #include <algorithm>
-#include <cmath>
 
 namespace phong::soft {
 
@@ -24,8 +25,8 @@ bool snap(const glm::vec4 window[3], FixedTriangle& f) {
     for (int i = 0; i < 3; ++i) {
         float x = window[i].x, y = window[i].y;
         if (!(x >= kMinCoord && x <= kMaxCoord && y >= kMinCoord && y <= kMaxCoord)) return false;
-        f.x[i] = std::int32_t(std::nearbyint((x - 0.5f) * float(kFixedOne)));
-        f.y[i] = std::int32_t(std::nearbyint((y - 0.5f) * float(kFixedOne)));
+        f.x[i] = _mm_cvtss_si32(_mm_set_ss((x - 0.5f) * float(kFixedOne)));
+        f.y[i] = _mm_cvtss_si32(_mm_set_ss((y - 0.5f) * float(kFixedOne)));
     }
     return true;
 }
@@ -90,6 +91,9 @@ bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, 
     PlaneSetup s = planeSetup(window[order[0]], window[order[1]], window[order[2]]);
     out.z = makePlane(s, window[order[0]].z, window[order[1]].z, window[order[2]].z);
     out.front = front ? 1 : 0;
+    int spanX = std::max({f.x[0], f.x[1], f.x[2]}) - std::min({f.x[0], f.x[1], f.x[2]});
+    int spanY = std::max({f.y[0], f.y[1], f.y[2]}) - std::min({f.y[0], f.y[1], f.y[2]});
+    out.small = spanX < 16 * kFixedOne && spanY < 16 * kFixedOne;
     return true;
 }
 

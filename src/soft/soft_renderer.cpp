@@ -24,9 +24,6 @@
 #include <memory>
 #include <string>
 #include <thread>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 namespace phong::soft {
 
@@ -82,16 +79,17 @@ public:
 
 private:
     void ensureThreads(int n);
-    std::vector<VertexBuffer> runVertexStages(const Scene& scene, const RenderOptions& options,
-                                              std::span<const Mesh* const> meshes);
-    std::vector<TriangleChunk> runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes,
-                                           std::span<const VertexBuffer> vertices, const TileGrid& grid);
+    void runVertexStages(const Scene& scene, const RenderOptions& options, std::span<const Mesh* const> meshes);
+    void runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid);
     void runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
                   const Framebuffer& fb);
 
     int threads_ = int(std::max(1u, std::thread::hardware_concurrency()));
     std::unique_ptr<ThreadPool> pool_;
     std::vector<TileScratch> scratch_;
+    // Kept from frame to frame so that their memory is reused, not faulted in again.
+    std::vector<VertexBuffer> vertices_;
+    std::vector<TriangleChunk> chunks_;
 };
 
 void SoftRenderer::ensureThreads(int n) {
@@ -103,9 +101,9 @@ void SoftRenderer::ensureThreads(int n) {
     threads_ = n;
 }
 
-std::vector<VertexBuffer> SoftRenderer::runVertexStages(const Scene& scene, const RenderOptions& options,
-                                                        std::span<const Mesh* const> meshes) {
-    std::vector<VertexBuffer> out(scene.objects.size());
+void SoftRenderer::runVertexStages(const Scene& scene, const RenderOptions& options, std::span<const Mesh* const> meshes) {
+    std::vector<VertexBuffer>& out = vertices_;
+    out.resize(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         VertexUniforms u = vertexUniforms(scene.objects[i], scene, options);
         const Mesh& mesh = *meshes[i];
@@ -116,24 +114,25 @@ std::vector<VertexBuffer> SoftRenderer::runVertexStages(const Scene& scene, cons
             runVertexStage(mesh, u, c * kVertexChunk, std::min(mesh.positions.size(), (c + 1) * kVertexChunk), out[i]);
         });
     }
-    return out;
 }
 
-std::vector<TriangleChunk> SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes,
-                                                     std::span<const VertexBuffer> vertices, const TileGrid& grid) {
+void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid) {
+    const std::vector<VertexBuffer>& vertices = vertices_;
     std::vector<ChunkJob> jobs;
     for (std::size_t o = 0; o < meshes.size(); ++o)
         for (std::size_t t = 0; t < meshes[o]->triangleCount(); t += kTriangleChunk)
             jobs.push_back({std::uint16_t(o), t, std::min(meshes[o]->triangleCount(), t + kTriangleChunk)});
-    std::vector<TriangleChunk> chunks(jobs.size());
+    chunks_.resize(jobs.size());
     pool_->parallelFor(jobs.size(), [&](std::size_t j, int) {
         const ChunkJob& job = jobs[j];
         AssemblyInput in{meshes[job.object], &vertices[job.object], job.object, options.width, options.height, options.cull};
-        chunks[j].clipped.stride = vertices[job.object].stride;
-        assembleTriangles(in, job.first, job.last, chunks[j]);
-        binChunk(grid, chunks[j]);
+        TriangleChunk& chunk = chunks_[j];
+        chunk.triangles.clear();
+        chunk.clipped.resize(0);
+        chunk.clipped.stride = vertices[job.object].stride;
+        assembleTriangles(in, job.first, job.last, chunk);
+        binChunk(grid, chunk);
     });
-    return chunks;
 }
 
 void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
@@ -163,19 +162,13 @@ Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) {
     std::vector<const Mesh*> meshes;
     for (const Object& object : scene.objects) meshes.push_back(&prepareMesh(object, owned));
 
-    auto T0 = std::chrono::steady_clock::now();
     TileGrid grid = tileGrid(options.width, options.height);
-    std::vector<VertexBuffer> vertices = runVertexStages(scene, options, meshes);
-    auto T1 = std::chrono::steady_clock::now();
-    std::vector<TriangleChunk> chunks = runGeometry(options, meshes, vertices, grid);
-    auto T2 = std::chrono::steady_clock::now();
-    FrameShading frame = frameShading(scene, options, vertices, meshes);
+    runVertexStages(scene, options, meshes);
+    runGeometry(options, meshes, grid);
+    FrameShading frame = frameShading(scene, options, vertices_, meshes);
 
     Image image(options.width, options.height);
-    auto T3 = std::chrono::steady_clock::now();
-    runTiles(frame, chunks, grid, makeFramebuffer(image, scene.background));
-    auto T4 = std::chrono::steady_clock::now();
-    if (getenv("PROF")) fprintf(stderr, "vs %.2f geom %.2f img %.2f tiles %.2f\n", std::chrono::duration<double,std::milli>(T1-T0).count(), std::chrono::duration<double,std::milli>(T2-T1).count(), std::chrono::duration<double,std::milli>(T3-T2).count(), std::chrono::duration<double,std::milli>(T4-T3).count());
+    runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background));
     return image;
 }
 

@@ -13,14 +13,14 @@ namespace {
 
 // GLSL's mat4 * vec4 as Mesa lowers it (lower_mat_op_to_vec): a left fold
 // ((c0·x + c1·y) + c2·z) + c3·w — glm's operator* adds pairwise, which rounds differently.
-glm::vec4 mul(const glm::mat4& m, glm::vec4 v) {
+inline __attribute__((always_inline)) glm::vec4 mul(const glm::mat4& m, glm::vec4 v) {
     glm::vec4 r = m[0] * v.x;
     r = r + m[1] * v.y;
     r = r + m[2] * v.z;
     return r + m[3] * v.w;
 }
 
-glm::vec3 mul(const glm::mat3& m, glm::vec3 v) {
+inline __attribute__((always_inline)) glm::vec3 mul(const glm::mat3& m, glm::vec3 v) {
     glm::vec3 r = m[0] * v.x;
     r = r + m[1] * v.y;
     return r + m[2] * v.z;

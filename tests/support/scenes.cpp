@@ -1,6 +1,5 @@
 #include "scenes.hpp"
 
-#include "cli/scene_options.hpp"
 #include "scene/assets.hpp"
 
 #include <memory>
@@ -18,13 +17,7 @@ Scene chapterScene() { return builtinScene("teapot"); }
 Scene fileScene(const std::string& path, float aspect) {
     Scene scene;
     scene.objects = loadMesh(path);
-    Bounds box = bounds(*scene.objects.front().mesh);
-    for (const Object& o : scene.objects) {
-        Bounds b = bounds(*o.mesh);
-        box.min = glm::min(box.min, b.min);
-        box.max = glm::max(box.max, b.max);
-    }
-    scene.camera = cli::frameBounds(box, 60.0f, aspect);
+    scene.camera = frameBounds(bounds(scene.objects), 60.0f, aspect);
     return scene;
 }
 
