@@ -18,11 +18,17 @@ enum class Shading {
 
 enum class Cull { None, Back, Front };
 
+enum class SpecularModel {
+    Phong, // the chapter's max(r·v, 0)^sh, r = 2n(n·l) − l
+    Blinn, // Blinn-Phong: max(n·h, 0)^sh, h = normalize(l + v)
+};
+
 struct RenderOptions {
     int width = 800;
     int height = 600;
     Shading shading = Shading::Fragment;
     Cull cull = Cull::None;
+    SpecularModel specular = SpecularModel::Phong;
     bool twoSided = false; // flip the normal toward the viewer on back faces
     int threads = 0;       // soft back end; 0 = all cores
 };

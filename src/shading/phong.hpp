@@ -32,6 +32,7 @@ struct SurfaceColours {
     vec3 ma{0.2f};
     vec3 me{0.0f};
     float sh = 3.0f;
+    bool blinn = false; // RenderOptions::specular == Blinn: (n·h)^sh instead of the chapter's (r·v)^sh
 };
 
 // The four terms, kept apart so that tests and the probe can look at each one.
@@ -74,12 +75,20 @@ inline float specularFactor(vec3 n, vec3 l, vec3 v, float sh) {
     return std::pow(glm::max(glm::dot(r, v), 0.0f), sh);
 }
 
+// Blinn-Phong (`--specular blinn`): max(n·h, 0)^sh with the half vector h = normalize(l + v).
+// At equal sh its highlight is wider than Phong's: n·h = cos(θ/2) where r·v = cos θ.
+inline float blinnFactor(vec3 n, vec3 l, vec3 v, float sh) {
+    vec3 h = glm::normalize(l + v);
+    return std::pow(glm::max(glm::dot(n, h), 0.0f), sh);
+}
+
 // One light's terms (emissive excluded: it belongs to the surface, not the light).
 inline Terms lightTerms(vec3 n, vec3 v, vec3 worldPos, const SurfaceColours& m, const Light& light) {
     Incidence in = incidence(light, worldPos);
     Terms t;
     t.diffuse = in.attenuation * glm::max(glm::dot(n, in.l), 0.0f) * light.diffuse * m.md;
-    t.specular = in.attenuation * specularFactor(n, in.l, v, m.sh) * light.specular * m.ms;
+    float spec = m.blinn ? blinnFactor(n, in.l, v, m.sh) : specularFactor(n, in.l, v, m.sh);
+    t.specular = in.attenuation * spec * light.specular * m.ms;
     t.ambient = light.ambient * m.ma;
     return t;
 }
