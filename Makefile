@@ -5,7 +5,7 @@ PRESET ?= release
 BUILD  := build/$(PRESET)
 JOBS   ?= 2
 
-.PHONY: all deps build demo test bench golden format clean
+.PHONY: all deps build demo test bench golden docs format clean fuzz asan-test viewer-deps web serve
 
 all: build
 
@@ -22,7 +22,7 @@ demo: build
 	$(BUILD)/phong render builtin:teapot -o phong-demo.png
 	@echo "wrote phong-demo.png"
 
-test: build
+test: viewer-deps build
 	ctest --test-dir $(BUILD) -j$(JOBS) --output-on-failure --timeout 600
 
 bench: build
@@ -32,8 +32,46 @@ bench: build
 golden: build
 	PHONG_UPDATE_GOLDEN=1 ctest --test-dir $(BUILD) -R Golden --output-on-failure
 
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset).
+# Mesa's one-time allocations are suppressed by library name in tests/lsan_mesa.supp.
+# ASAN_TEST_EXCLUDE: tests too slow under the sanitizers (docs/robustness.md says which, why).
+ASAN_TEST_EXCLUDE ?= ^Endurance\.
+SAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan_mesa.supp:print_suppressions=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+asan-test: deps
+	cmake --preset asan
+	cmake --build build/asan -j$(JOBS)
+	$(SAN_ENV) ctest --test-dir build/asan -j$(JOBS) --output-on-failure --timeout 900 -E '$(ASAN_TEST_EXCLUDE)'
+
+# libFuzzer targets (clang, fuzz/): each runs FUZZ_SECONDS on its seed corpus fuzz/corpus/NAME.
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	cmake --preset fuzz
+	cmake --build build/fuzz --target phong_fuzzers -j$(JOBS)
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan_mesa.supp fuzz/run.sh $(FUZZ_SECONDS)
+
+# Regenerates the README's images in docs/images/ (look at them before committing).
+docs: build
+	scripts/docs-images.sh $(BUILD)/phong
+
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
 	rm -rf build
+
+# The viewer's optional tools: xvfb, emscripten, chromium (apt) and playwright-core (npm,
+# from package-lock.json; it never downloads a browser). Tests that need one skip without it.
+viewer-deps:
+	-@scripts/install-deps.sh --web
+	-@PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error
+
+# The viewer in the browser: build/web/index.html + index.js + index.wasm (README "Viewer").
+web:
+	@scripts/install-deps.sh --web
+	web/build.sh build/web
+
+serve: web
+	@echo "phong: serving build/web at http://127.0.0.1:8000/ (Ctrl-C stops)"
+	python3 -m http.server 8000 --bind 127.0.0.1 --directory build/web

@@ -10,10 +10,14 @@ packages=(
   libglm-dev libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   libpng-dev libjpeg62-turbo-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
-  libfreetype-dev fonts-dejavu-core
+  libfreetype-dev fonts-dejavu-core libgif-dev libopenexr-dev
+  libglfw3-dev libimgui-dev
 )
+packages+=(clang libclang-rt-14-dev llvm) # make fuzz (libFuzzer), llvm-symbolizer for sanitizer reports
 if [[ "${1:-}" == "--web" ]]; then
-  packages+=(emscripten nodejs npm chromium)
+  packages+=(emscripten nodejs chromium xvfb xauth)
+  # npm comes with NodeSource's nodejs, which conflicts with Debian's npm package.
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
 
 missing=()

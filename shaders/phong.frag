@@ -1,13 +1,17 @@
 #version 300 es
-// The chapter's fragment shader. Consumes the interpolated varyings, the colour map and the
-// LightBlock; produces the clamped colour. One of PHONG_SHADING_FRAGMENT | _VERTEX | _NONE |
-// _FLAT is defined after the #version line (src/gl/shader_variants.cpp), and
-// phong_lighting.glsl is inserted at the #include.
+// The chapter's fragment shader. Consumes the interpolated varyings, the colour, specular and
+// emissive maps and the LightBlock; produces the clamped colour. One of
+// PHONG_SHADING_FRAGMENT | _VERTEX | _NONE | _FLAT is defined after the #version line
+// (src/gl/shader_variants.cpp), and phong_lighting.glsl is inserted at the #include.
 precision highp float;
 precision highp int;
 #include "phong_lighting.glsl"
 
-uniform highp sampler2D colorMap;
+// highp: with lowp llvmpipe filters in half floats, and the soft back end would not match.
+// A material without a map gets a 1x1 white texture, so the factor alone remains.
+uniform highp sampler2D colorMap;    // md = texel.rgb × matDiffuse
+uniform highp sampler2D specularMap; // ms = texel.r × matSpecular (a grey map)
+uniform highp sampler2D emissiveMap; // me = texel.rgb × matEmissive
 
 in vec3 v_normal;
 in vec3 v_view;
@@ -47,7 +51,9 @@ void main() {
 #else
     vec3 n = surfaceNormal();
     vec3 v = normalize(v_view);
-    SurfaceColours m = SurfaceColours(md, matSpecular, matAmbient, matEmissive, matShininess);
+    vec3 ms = texture(specularMap, v_texCoord).r * matSpecular;
+    vec3 me = texture(emissiveMap, v_texCoord).rgb * matEmissive;
+    SurfaceColours m = SurfaceColours(md, ms, matAmbient, me, matShininess, blinn);
     vec3 colour = colourOf(phongTerms(n, v, v_worldPos, m));
 #endif
     fragColor = vec4(clamp(colour, 0.0, 1.0), 1.0);

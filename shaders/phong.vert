@@ -45,7 +45,9 @@ void main() {
 #if defined(PHONG_SHADING_VERTEX)
     // The vertex stage's n and v are unit length, as the fragment stage's are.
     vec3 n = normalize(v_normal);
-    SurfaceColours m = SurfaceColours(vec3(1.0), matSpecular, matAmbient, matEmissive, matShininess);
+    // The specular and emissive maps are not read here: per-vertex lighting uses the
+    // material's factors alone (rule shared with src/soft/vertex_stage.cpp).
+    SurfaceColours m = SurfaceColours(vec3(1.0), matSpecular, matAmbient, matEmissive, matShininess, blinn);
     VertexLighting front = vertexLighting(n, v_view, worldPos.xyz, m);
     v_d = front.d;
     v_s = front.s;

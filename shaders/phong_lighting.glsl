@@ -27,13 +27,15 @@ layout(std140) uniform LightBlock {
     Light lights[kMaxLights];
 };
 
-// The material at one fragment: md already holds texel × diffuse factor.
+// The material at one fragment: md = colour map × matDiffuse; in Fragment and Flat shading
+// ms = specular map's red × matSpecular and me = emissive map × matEmissive (phong.frag).
 struct SurfaceColours {
     vec3 md;
     vec3 ms;
     vec3 ma;
     vec3 me;
     float sh;
+    bool blinn; // RenderOptions::specular == Blinn: (n·h)^sh instead of the chapter's (r·v)^sh
 };
 
 // The four terms, kept apart as phong.hpp keeps them.
@@ -69,12 +71,19 @@ float specularFactor(vec3 n, vec3 l, vec3 v, float sh) {
     return pow(max(dot(r, v), 0.0), sh);
 }
 
+// Blinn-Phong: max(n·h, 0)^sh with the half vector h = normalize(l + v).
+float blinnFactor(vec3 n, vec3 l, vec3 v, float sh) {
+    vec3 h = normalize(l + v);
+    return pow(max(dot(n, h), 0.0), sh);
+}
+
 // One light's terms (emissive excluded: it belongs to the surface, not the light).
 Terms lightTerms(vec3 n, vec3 v, vec3 worldPos, SurfaceColours m, Light light) {
     Incidence inc = incidence(light, worldPos);
     Terms t;
     t.diffuse = inc.attenuation * max(dot(n, inc.l), 0.0) * light.sd * m.md;
-    t.specular = inc.attenuation * specularFactor(n, inc.l, v, m.sh) * light.ss * m.ms;
+    float spec = m.blinn ? blinnFactor(n, inc.l, v, m.sh) : specularFactor(n, inc.l, v, m.sh);
+    t.specular = inc.attenuation * spec * light.ss * m.ms;
     t.ambient = light.sa * m.ma;
     t.emissive = vec3(0.0);
     return t;
@@ -117,6 +126,9 @@ uniform vec3 matSpecular;
 uniform vec3 matAmbient;
 uniform vec3 matEmissive;
 uniform float matShininess;
+
+// RenderOptions::specular == SpecularModel::Blinn, the same for every object of a frame.
+uniform bool blinn;
 
 // Flip the normal toward the viewer on back faces (RenderOptions::twoSided).
 uniform bool twoSided;

@@ -12,18 +12,20 @@ int resolveThreads(int threads) {
     return cores > 0 ? int(cores) : 1;
 }
 
+AutoChoice explainAutoChoice(const gl::Probe& probe) {
+    if (probe.available && probe.hardware) return {"gl", "gl: auto chose the hardware GPU (" + probe.renderer + ")"};
+    if (probe.available)
+        return {"soft", "soft: auto chose the CPU pipeline because gl is a software rasterizer (" + probe.renderer + ")"};
+    std::string attempts;
+    for (const std::string& a : probe.attempts) attempts += (attempts.empty() ? "" : "; ") + a;
+    return {"soft", "soft: auto chose the CPU pipeline because EGL gave no context (" + attempts + ")"};
+}
+
 BackendChoice chooseBackend(const std::string& name) {
     if (name == "gl") return {makeGlRenderer(), "gl: asked for with --backend gl"};
     if (name == "soft") return {makeSoftRenderer(), "soft: asked for with --backend soft"};
-    gl::Probe probe = gl::probe();
-    if (probe.available && probe.hardware)
-        return {makeGlRenderer(), "gl: auto chose the hardware GPU (" + probe.renderer + ")"};
-    if (probe.available)
-        return {makeSoftRenderer(),
-                "soft: auto chose the CPU pipeline because gl is a software rasterizer (" + probe.renderer + ")"};
-    std::string attempts;
-    for (const std::string& a : probe.attempts) attempts += (attempts.empty() ? "" : "; ") + a;
-    return {makeSoftRenderer(), "soft: auto chose the CPU pipeline because EGL gave no context (" + attempts + ")"};
+    AutoChoice choice = explainAutoChoice(gl::probe());
+    return {choice.backend == "gl" ? makeGlRenderer() : makeSoftRenderer(), choice.why};
 }
 
 } // namespace phong::cli

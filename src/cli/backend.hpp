@@ -1,6 +1,8 @@
 // Choosing a back end: `--backend auto|gl|soft`, and why (for --verbose and `doctor`).
 #pragma once
 
+#include "gl/probe.hpp"
+
 #include <phong/renderer.hpp>
 
 #include <memory>
@@ -17,6 +19,14 @@ struct BackendChoice {
 // (our CPU pipeline is faster than theirs) or when EGL is missing. Throws backendError (4)
 // when `gl` is asked for and cannot be had.
 BackendChoice chooseBackend(const std::string& name);
+
+// What `auto` picks for this probe ("gl" or "soft") and the one-line why, without making a
+// renderer: chooseBackend's reasoning, shared with `phong doctor`.
+struct AutoChoice {
+    std::string backend;
+    std::string why;
+};
+AutoChoice explainAutoChoice(const gl::Probe& probe);
 
 // The number of threads `0` stands for: every core.
 int resolveThreads(int threads);

@@ -20,6 +20,8 @@ private:
     CLI::App* command_;
     SceneOptions scene_;
     std::string output_ = "phong.png";
+    std::string aov_;                // --aov: per-term images (cli/aov_output.hpp)
+    std::string aovFormat_ = "png";
 };
 
 class BenchCommand {
@@ -36,5 +38,73 @@ private:
     std::string backends_ = "gl,soft";
     bool json_ = false;
 };
+
+class ViewCommand {
+public:
+    explicit ViewCommand(CLI::App& app);
+    bool chosen() const { return command_->parsed(); }
+    int run();
+
+private:
+    CLI::App* command_;
+    SceneOptions scene_;
+    bool spin_ = false;
+    int frames_ = 0;
+    std::string screenshot_;
+};
+
+class DoctorCommand {
+public:
+    explicit DoctorCommand(CLI::App& app);
+    bool chosen() const { return command_->parsed(); }
+    int run();
+
+private:
+    CLI::App* command_;
+};
+
+// `phong compare`, `probe`, `turntable`: the chapter shown (compare_command.cpp, ...).
+class CompareCommand {
+public:
+    explicit CompareCommand(CLI::App& app);
+    bool chosen() const { return command_->parsed(); }
+    int run();
+
+private:
+    CLI::App* command_;
+    SceneOptions scene_;
+    std::string what_ = "lighting";
+    std::string output_ = "compare.png";
+};
+
+class ProbeCommand {
+public:
+    explicit ProbeCommand(CLI::App& app);
+    bool chosen() const { return command_->parsed(); }
+    int run();
+
+private:
+    CLI::App* command_;
+    SceneOptions scene_;
+    std::string pixel_;
+    bool json_ = false;
+};
+
+class TurntableCommand {
+public:
+    explicit TurntableCommand(CLI::App& app);
+    bool chosen() const { return command_->parsed(); }
+    int run();
+
+private:
+    CLI::App* command_;
+    SceneOptions scene_;
+    int frames_ = 36;
+    double fps_ = 12.0;
+    std::string output_ = "turntable.gif";
+};
+
+// Frame `frame` of the turntable: `camera` turned by 60°·frame/fps about its up axis through `at`.
+Camera turntableCamera(const Camera& camera, int frame, double fps);
 
 } // namespace phong::cli

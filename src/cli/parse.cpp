@@ -1,6 +1,7 @@
 #include "cli/parse.hpp"
 
 #include <phong/error.hpp>
+#include <phong/limits.hpp>
 
 #include <charconv>
 #include <cmath>
@@ -85,7 +86,9 @@ glm::ivec2 parseSize(std::string_view flag, std::string_view text) {
     };
     if (x == std::string_view::npos)
         throw usageError(std::string(flag) + ": expected WxH (e.g. 800x600), got " + quoted(text));
-    return {side(text.substr(0, x)), side(text.substr(x + 1))};
+    glm::ivec2 size{side(text.substr(0, x)), side(text.substr(x + 1))};
+    checkFramebufferSize(std::string(flag), size.x, size.y);
+    return size;
 }
 
 std::size_t parseChoice(std::string_view flag, std::string_view text, const std::vector<std::string>& accepted) {

@@ -17,7 +17,7 @@ std::vector<float> parseNumbers(std::string_view flag, std::string_view text, st
 glm::vec3 parseVector(std::string_view flag, std::string_view text); // X,Y,Z
 glm::vec3 parseColour(std::string_view flag, std::string_view text); // R,G,B, each ≥ 0
 glm::vec4 parseRgba(std::string_view flag, std::string_view text);   // R,G,B[,A] in [0,1]
-glm::ivec2 parseSize(std::string_view flag, std::string_view text);  // WxH, 1..kMaxImageSide
+glm::ivec2 parseSize(std::string_view flag, std::string_view text);  // WxH, 1..kMaxImageSide, ≤ kMaxFramebufferBytes
 
 inline constexpr int kMaxImageSide = 16384;
 

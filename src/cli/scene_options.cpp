@@ -1,18 +1,27 @@
+// The options every subcommand that draws shares: consumes their text from CLI11; produces the
+// Scene (camera, lights, objects and materials) and RenderOptions, or a usageError naming the
+// flag before any file is read.
 #include "cli/scene_options.hpp"
 
+#include "cli/light_spec.hpp"
 #include "cli/parse.hpp"
 #include "image/png.hpp"
 #include "scene/assets.hpp"
+#include "scene/scene_file.hpp"
+
+#include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
-
-
 
 namespace phong::cli {
 
 void addSceneOptions(CLI::App& app, SceneOptions& o) {
-    app.add_option("MESH", o.mesh, "builtin:teapot|sphere|cube|plane or a .obj file")->capture_default_str();
-    app.add_option("--size", o.size, "image size WxH")->capture_default_str();
+    app.add_option("MESH", o.mesh, "builtin:teapot|sphere|cube|plane[:LEVEL], a .obj, .gltf or .glb file")
+        ->capture_default_str();
+    app.add_option("--scene", o.scene, "JSON scene file (docs/scene.schema.json); options given override it");
+    app.add_flag("--allow-any-path", o.allowAnyPath, "let glTF files read buffers and images outside their folder");
+    app.add_option("--size", o.size, "image size WxH [the scene file's, else 800x600]")
+        ->each([&o](const std::string&) { o.sizeGiven = true; });
     app.add_option("--backend", o.backend, "auto|gl|soft (auto: gl on a hardware GPU, else soft)")
         ->capture_default_str();
     auto camera = [&](const char* name, std::optional<std::string>& field, const char* help) {
@@ -25,12 +34,16 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     camera("--near", o.near, "near plane distance [5]");
     camera("--far", o.far, "far plane distance [300]");
     auto light = [&](const char* name, std::optional<std::string>& field, const char* help) {
-        app.add_option(name, field, help)->group("Light (the sun)");
+        app.add_option(name, field, help)->group("Lights (the sun unless --light)");
     };
     light("--light-dir", o.lightDir, "direction to the light X,Y,Z [1,1,1]");
     light("--light-diffuse", o.lightDiffuse, "sd R,G,B [0.9,0.9,0.9]");
     light("--light-specular", o.lightSpecular, "ss R,G,B [1,1,1]");
     light("--light-ambient", o.lightAmbient, "sa R,G,B [0.2,0.2,0.2]");
+    app.add_option("--light", o.lights, "TYPE[:key=value]... a light (repeatable; replaces the sun; see Lights below)")
+        ->group("Lights (the sun unless --light)")
+        ->allow_extra_args(false); // one spec per --light, so MESH is never taken for a spec
+    app.footer(lightSpecHelp());
     auto material = [&](const char* name, std::optional<std::string>& field, const char* help) {
         app.add_option(name, field, help)->group("Material");
     };
@@ -41,9 +54,12 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     material("--mat-emissive", o.matEmissive, "me R,G,B [0,0,0]");
     material("--shininess", o.shininess, "sh, > 0 [3]");
     app.add_option("--shading", o.shading, "fragment|vertex|none|flat")->capture_default_str();
+    app.add_option("--specular", o.specular, "phong|blinn: (r.v)^sh or Blinn-Phong's (n.h)^sh")
+        ->capture_default_str();
     app.add_option("--cull", o.cull, "none|back|front")->capture_default_str();
     app.add_flag("--two-sided", o.twoSided, "flip the normal toward the viewer on back faces");
-    app.add_option("--background", o.background, "clear colour R,G,B[,A]")->capture_default_str();
+    app.add_option("--background", o.background, "clear colour R,G,B[,A] [0.1,0.1,0.1,1]")
+        ->each([&o](const std::string&) { o.backgroundGiven = true; });
     app.add_option("--threads", o.threads, "soft back end threads (0 = all cores)")->capture_default_str();
     app.add_flag("-v,--verbose", o.verbose, "say which back end was chosen and why");
 }
@@ -53,12 +69,12 @@ namespace {
 bool anyCameraOption(const SceneOptions& o) { return o.eye || o.at || o.up || o.fovy || o.near || o.far; }
 
 float aspectOf(const SceneOptions& o) {
-    glm::ivec2 size = parseSize("--size", o.size);
-    return float(size.x) / float(size.y);
+    RenderOptions r = buildRenderOptions(o);
+    return float(r.width) / float(r.height);
 }
 
-Camera cameraFromOptions(const SceneOptions& o) {
-    Camera c; // the chapter's defaults for every option not given
+// The camera options given, applied over `c` (the chapter's camera, or a scene file's).
+Camera cameraFromOptions(const SceneOptions& o, Camera c = Camera{}) {
     if (o.eye) c.eye = parseVector("--eye", *o.eye);
     if (o.at) c.at = parseVector("--at", *o.at);
     if (o.up) c.up = parseVector("--up", *o.up);
@@ -75,7 +91,9 @@ Camera cameraFromOptions(const SceneOptions& o) {
     return c;
 }
 
-Light lightFromOptions(const SceneOptions& o) {
+bool anySunOption(const SceneOptions& o) { return o.lightDir || o.lightDiffuse || o.lightSpecular || o.lightAmbient; }
+
+Light sunFromOptions(const SceneOptions& o) {
     Light sun;
     if (o.lightDir) sun.direction = parseVector("--light-dir", *o.lightDir);
     if (glm::length(sun.direction) == 0.0f) throw usageError("--light-dir: must not be the zero vector");
@@ -99,32 +117,82 @@ void applyMaterialOptions(const SceneOptions& o, Material& m, const std::shared_
 
 } // namespace
 
+std::vector<Light> buildLights(const SceneOptions& o) {
+    if (o.lights.empty()) return {sunFromOptions(o)};
+    std::size_t count = o.lights.size() + (anySunOption(o) ? 1 : 0);
+    if (count > std::size_t(shading::kMaxLights))
+        throw usageError("--light: at most " + std::to_string(shading::kMaxLights) + " lights, got " +
+                         std::to_string(count) + (anySunOption(o) ? " (the sun of --light-dir etc. is one)" : ""));
+    std::vector<Light> lights;
+    if (anySunOption(o)) lights.push_back(sunFromOptions(o));
+    for (std::size_t i = 0; i < o.lights.size(); ++i) lights.push_back(parseLightSpec(o.lights[i], int(i) + 1));
+    return lights;
+}
+
 RenderOptions buildRenderOptions(const SceneOptions& o) {
     RenderOptions r;
-    glm::ivec2 size = parseSize("--size", o.size);
-    r.width = size.x;
-    r.height = size.y;
     r.shading = Shading(parseChoice("--shading", o.shading, {"fragment", "vertex", "none", "flat"}));
+    r.specular = SpecularModel(parseChoice("--specular", o.specular, {"phong", "blinn"}));
     r.cull = Cull(parseChoice("--cull", o.cull, {"none", "back", "front"}));
     r.twoSided = o.twoSided;
     if (o.threads < 0 || o.threads > 1024) throw usageError("--threads: expected 0 (all cores) to 1024");
     r.threads = o.threads;
+    glm::ivec2 size = parseSize("--size", o.size); // checked even when the scene file's size wins
+    if (o.scene && !o.sizeGiven) size = sceneFileSize(*o.scene).value_or(size);
+    r.width = size.x;
+    r.height = size.y;
     return r;
 }
+
+namespace {
+
+std::shared_ptr<const Texture> textureOption(const SceneOptions& o) {
+    if (!o.texture) return nullptr;
+    return std::make_shared<const Texture>(Texture::fromImage(readImage(*o.texture), *o.texture));
+}
+
+// MESH: the chapter's camera for built-ins, automatic framing for a loaded file; the lights
+// a glTF brings replace the sun unless a light option is given.
+Scene sceneFromMesh(const SceneOptions& o, const LoadOptions& load) {
+    Scene scene;
+    scene.background = parseRgba("--background", o.background);
+    scene.lights = buildLights(o);
+    LoadedAsset asset = loadAsset(o.mesh, load);
+    scene.objects = std::move(asset.objects);
+    if (!asset.lights.empty() && o.lights.empty() && !anySunOption(o)) scene.lights = asset.lights;
+    bool builtin = o.mesh.rfind("builtin:", 0) == 0;
+    scene.camera = (builtin || anyCameraOption(o)) ? cameraFromOptions(o)
+                                                   : frameBounds(bounds(scene.objects), 60.0f, aspectOf(o));
+    return scene;
+}
+
+// --scene FILE: the file's scene, with each option that is given laid over it.
+Scene sceneFromFile(const SceneOptions& o, const LoadOptions& load) {
+    SceneFile file = loadSceneFile(*o.scene, load);
+    Scene scene = std::move(file.scene);
+    if (anyCameraOption(o) || file.hasCamera)
+        scene.camera = cameraFromOptions(o, file.hasCamera ? scene.camera : Camera{});
+    else
+        scene.camera = frameBounds(bounds(scene.objects), 60.0f, aspectOf(o));
+    if (!o.lights.empty() || anySunOption(o)) scene.lights = buildLights(o);
+    if (o.backgroundGiven) scene.background = parseRgba("--background", o.background);
+    return scene;
+}
+
+} // namespace
 
 Scene buildScene(const SceneOptions& o) {
     parseChoice("--backend", o.backend, {"auto", "gl", "soft"});
     buildRenderOptions(o); // usage errors before any file is read
-    Scene scene;
-    scene.background = parseRgba("--background", o.background);
-    scene.lights = {lightFromOptions(o)};
-    Camera camera = cameraFromOptions(o);
-    std::shared_ptr<const Texture> texture;
-    if (o.texture) texture = std::make_shared<const Texture>(Texture::fromImage(readImage(*o.texture), *o.texture));
-    scene.objects = loadMesh(o.mesh);
+    LoadOptions load{o.allowAnyPath};
+    Scene scene = o.scene ? sceneFromFile(o, load) : sceneFromMesh(o, load);
+    if (scene.lights.size() > std::size_t(shading::kMaxLights)) {
+        std::string what = "the scene has " + std::to_string(scene.lights.size()) + " lights; at most " +
+                           std::to_string(shading::kMaxLights);
+        throw o.scene ? inputError(*o.scene, 0, what) : inputError(o.mesh, 0, what);
+    }
+    std::shared_ptr<const Texture> texture = textureOption(o);
     for (Object& object : scene.objects) applyMaterialOptions(o, object.material, texture);
-    bool builtin = o.mesh.rfind("builtin:", 0) == 0;
-    scene.camera = (builtin || anyCameraOption(o)) ? camera : frameBounds(bounds(scene.objects), 60.0f, aspectOf(o));
     return scene;
 }
 

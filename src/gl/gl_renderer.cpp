@@ -1,13 +1,20 @@
-// One frame with OpenGL ES 3.0 (see gl_renderer.hpp): target, state, uniforms, one draw per
-// object, readback. Every stage ends in checkGl so that a failure names where it happened.
+// One frame with OpenGL ES 3.0 (see gl_renderer.hpp): target and state, the light block, then
+// the objects batched — sorted by program and texture set so that each program is bound and
+// given the frame's uniforms once, and maps are bound only when the set changes — and the
+// readback. Every stage ends in checkGl so that a failure names where it happened.
 #include "gl/gl_renderer.hpp"
 
 #include "gl/gl_error.hpp"
 #include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
+#include <phong/limits.hpp>
 
 #include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <map>
+#include <utility>
 
 namespace phong::gl {
 
@@ -30,8 +37,12 @@ void setCulling(Cull cull) {
 
 } // namespace
 
-GlRenderer::GlRenderer() {
-    platform_.makeCurrent();
+GlRenderer::GlRenderer() : GlRenderer(std::make_unique<EglPlatform>()) {}
+
+GlRenderer::GlRenderer(InCurrentContext) : GlRenderer(std::unique_ptr<EglPlatform>()) {}
+
+GlRenderer::GlRenderer(std::unique_ptr<EglPlatform> platform) : platform_(std::move(platform)) {
+    makeCurrent();
     description_ = "gl: " + glString(GL_RENDERER);
     glGenBuffers(1, &lightBuffer_);
     glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_);
@@ -42,8 +53,12 @@ GlRenderer::GlRenderer() {
 
 GlRenderer::~GlRenderer() {
     // The members' GL objects die after this body; they belong to this context.
-    platform_.makeCurrent();
+    makeCurrent();
     glDeleteBuffers(1, &lightBuffer_);
+}
+
+void GlRenderer::makeCurrent() {
+    if (platform_) platform_->makeCurrent();
 }
 
 PhongProgram& GlRenderer::program(Shading shading) {
@@ -53,7 +68,6 @@ PhongProgram& GlRenderer::program(Shading shading) {
 }
 
 void GlRenderer::beginFrame(const Scene& scene, const RenderOptions& options) {
-    framebuffer_.bind(options.width, options.height);
     glViewport(0, 0, options.width, options.height);
     glDisable(GL_DITHER); // both back ends round the same way (DESIGN.md §2)
     glDisable(GL_BLEND);
@@ -67,13 +81,16 @@ void GlRenderer::beginFrame(const Scene& scene, const RenderOptions& options) {
     checkGl("clearing the framebuffer");
 }
 
-void GlRenderer::setFrameUniforms(const PhongProgram& p, const Scene& scene, const RenderOptions& options) {
+void GlRenderer::uploadLights(const Scene& scene) {
     shading::LightBlockStd140 block = shading::makeLightBlock(scene.lights);
     glBindBuffer(GL_UNIFORM_BUFFER, lightBuffer_);
     glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof block, &block);
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightBlockBinding, lightBuffer_);
+    checkGl("uploading the light block");
+}
 
+void GlRenderer::useProgram(const PhongProgram& p, const Scene& scene, const RenderOptions& options) {
     float aspect = float(options.width) / float(options.height);
     glm::mat4 projMat = scene.camera.projection(aspect);
     glm::mat4 viewMat = scene.camera.view();
@@ -82,7 +99,46 @@ void GlRenderer::setFrameUniforms(const PhongProgram& p, const Scene& scene, con
     glUniformMatrix4fv(p.viewMat, 1, GL_FALSE, glm::value_ptr(viewMat));
     glUniform3fv(p.eyePos, 1, glm::value_ptr(scene.camera.eye));
     glUniform1i(p.twoSided, options.twoSided ? 1 : 0);
+    glUniform1i(p.blinn, options.specular == SpecularModel::Blinn ? 1 : 0);
     checkGl("setting the frame's uniforms");
+}
+
+std::vector<GlRenderer::Draw> GlRenderer::drawList(const Scene& scene, Shading shading) const {
+    // Vertex shading lights with the material's factors and None reads no light: neither
+    // samples the specular or emissive map, so those stay out of the set and are not bound.
+    bool readsMaps = shading == Shading::Fragment || shading == Shading::Flat;
+    auto orWhite = [](const std::shared_ptr<const Texture>& map) { return map ? map : whiteTexture(); };
+    std::vector<Draw> draws;
+    std::map<std::array<const Texture*, 3>, int> setIndex; // in order of first appearance
+    for (const Object& object : scene.objects) {
+        if (!object.mesh) continue;
+        const Material& m = object.material;
+        Draw draw{std::size_t(shading), 0, &object, {orWhite(m.diffuseMap), nullptr, nullptr}};
+        if (readsMaps) {
+            draw.maps[1] = orWhite(m.specularMap);
+            draw.maps[2] = orWhite(m.emissiveMap);
+        }
+        std::array<const Texture*, 3> key{draw.maps[0].get(), draw.maps[1].get(), draw.maps[2].get()};
+        draw.textureSet = setIndex.emplace(key, int(setIndex.size())).first->second;
+        draws.push_back(std::move(draw));
+    }
+    // Stable: objects that share a program and maps keep their scene order, and the first
+    // object's set comes first, so the frame is the same from run to run.
+    std::stable_sort(draws.begin(), draws.end(), [](const Draw& a, const Draw& b) {
+        return std::pair(a.program, a.textureSet) < std::pair(b.program, b.textureSet);
+    });
+    return draws;
+}
+
+void GlRenderer::bindMaps(const Draw& draw) {
+    // Every upload first: uploadTexture binds (and unbinds) on the active unit, which would
+    // clear a map bound there just before.
+    std::array<const GpuTexture*, 3> gpu{};
+    for (std::size_t i = 0; i < 3; ++i)
+        if (draw.maps[i]) gpu[i] = &textures_.get(draw.maps[i], [](const Texture& t) { return uploadTexture(t); });
+    constexpr GLuint units[3] = {kColorMapUnit, kSpecularMapUnit, kEmissiveMapUnit};
+    for (std::size_t i = 0; i < 3; ++i)
+        if (gpu[i]) gpu[i]->bind(units[i]);
 }
 
 const GpuMesh& GlRenderer::meshFor(const Object& object, Shading shading) {
@@ -93,39 +149,63 @@ const GpuMesh& GlRenderer::meshFor(const Object& object, Shading shading) {
     return flat.mesh;
 }
 
-void GlRenderer::drawObject(const PhongProgram& p, const Object& object, Shading shading) {
-    const GpuMesh& mesh = meshFor(object, shading);
-    const std::shared_ptr<const Texture>& map =
-        object.material.diffuseMap ? object.material.diffuseMap : whiteTexture();
-    textures_.get(map, [](const Texture& t) { return uploadTexture(t); }).bind(0);
+namespace {
 
-    const Material& m = object.material;
+bool sameFactors(const Material& a, const Material& b) {
+    return a.diffuse == b.diffuse && a.specular == b.specular && a.ambient == b.ambient && a.emissive == b.emissive &&
+           a.shininess == b.shininess;
+}
+
+} // namespace
+
+void GlRenderer::drawObject(const PhongProgram& p, const Object& object, const Material* previous, Shading shading) {
+    const GpuMesh& mesh = meshFor(object, shading);
     glm::mat3 normalMat = glm::transpose(glm::inverse(glm::mat3(object.world)));
     glUniformMatrix4fv(p.worldMat, 1, GL_FALSE, glm::value_ptr(object.world));
     glUniformMatrix3fv(p.normalMat, 1, GL_FALSE, glm::value_ptr(normalMat));
-    glUniform3fv(p.matDiffuse, 1, glm::value_ptr(m.diffuse));
-    glUniform3fv(p.matSpecular, 1, glm::value_ptr(m.specular));
-    glUniform3fv(p.matAmbient, 1, glm::value_ptr(m.ambient));
-    glUniform3fv(p.matEmissive, 1, glm::value_ptr(m.emissive));
-    glUniform1f(p.matShininess, m.shininess);
+    const Material& m = object.material;
+    if (!previous || !sameFactors(m, *previous)) {
+        glUniform3fv(p.matDiffuse, 1, glm::value_ptr(m.diffuse));
+        glUniform3fv(p.matSpecular, 1, glm::value_ptr(m.specular));
+        glUniform3fv(p.matAmbient, 1, glm::value_ptr(m.ambient));
+        glUniform3fv(p.matEmissive, 1, glm::value_ptr(m.emissive));
+        glUniform1f(p.matShininess, m.shininess);
+    }
     mesh.draw();
     checkGl("drawing mesh '" + object.mesh->name + "'");
 }
 
 Image GlRenderer::render(const Scene& scene, const RenderOptions& options) {
     // Another renderer may have made its own context current since the last frame.
-    platform_.makeCurrent();
+    makeCurrent();
+    checkFramebufferSize("--size", options.width, options.height); // before GL allocates it
+    checkTriangleCount(scene.objects);
+    framebuffer_.bind(options.width, options.height);
+    drawFrame(scene, options);
+    return framebuffer_.readBack();
+}
+
+void GlRenderer::drawFrame(const Scene& scene, const RenderOptions& options) {
     beginFrame(scene, options);
-    const PhongProgram& p = program(options.shading);
-    setFrameUniforms(p, scene, options);
-    for (const Object& object : scene.objects)
-        if (object.mesh) drawObject(p, object, options.shading);
+    uploadLights(scene);
+    std::vector<Draw> draws = drawList(scene, options.shading);
+    const PhongProgram* bound = nullptr;
+    const Draw* last = nullptr; // the previous draw with the bound program
+    for (const Draw& draw : draws) {
+        const PhongProgram& p = program(Shading(draw.program));
+        if (&p != bound) {
+            useProgram(p, scene, options);
+            last = nullptr; // a program's material uniforms are its own
+        }
+        if (!last || last->textureSet != draw.textureSet) bindMaps(draw);
+        drawObject(p, *draw.object, last ? &last->object->material : nullptr, options.shading);
+        bound = &p;
+        last = &draw;
+    }
     glUseProgram(0);
-    Image image = framebuffer_.readBack();
     meshes_.evictExpired();
     flatMeshes_.evictExpired();
     textures_.evictExpired();
-    return image;
 }
 
 } // namespace phong::gl

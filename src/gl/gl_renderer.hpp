@@ -1,6 +1,7 @@
 // The driver half of the gl back end: consumes a Scene and RenderOptions; produces the frame
-// as a phong::Image, drawn with OpenGL ES 3.0 in an EglPlatform's context. makeGlRenderer()
-// of include/phong/renderer.hpp returns one of these.
+// as a phong::Image, drawn with OpenGL ES 3.0 in an EglPlatform's context, the objects
+// batched by program and texture set. makeGlRenderer() of include/phong/renderer.hpp
+// returns one of these.
 #pragma once
 
 #include "gl/egl_platform.hpp"
@@ -13,18 +14,27 @@
 #include <phong/renderer.hpp>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace phong::gl {
 
 class GlRenderer final : public Renderer {
   public:
     GlRenderer(); // throws backendError if no OpenGL ES 3.0 context can be made
+    // Draws in whatever context is current on the calling thread (a GLFW window's, a WebGL
+    // canvas's) instead of making its own; the viewer calls draw() with it.
+    struct InCurrentContext {};
+    explicit GlRenderer(InCurrentContext);
     ~GlRenderer() override;
 
     Image render(const Scene& scene, const RenderOptions& options) override;
     std::string description() const override { return description_; }
+    // One frame into the framebuffer bound now (a window's default one), viewport
+    // options.width × options.height, without reading it back.
+    void drawFrame(const Scene& scene, const RenderOptions& options);
 
     // How many meshes and textures the caches hold (for tests of the cache).
     std::size_t cachedMeshes() const { return meshes_.size(); }
@@ -37,13 +47,29 @@ class GlRenderer final : public Renderer {
         glm::mat4 world{1.0f};
     };
 
+    // One object's draw: its program (an index into programs_), its texture set (colour,
+    // specular, emissive map; null where the program reads none) numbered in order of first
+    // appearance, which is the sort key with the program.
+    struct Draw {
+        std::size_t program = 0;
+        int textureSet = 0;
+        const Object* object = nullptr;
+        std::array<std::shared_ptr<const Texture>, 3> maps;
+    };
+
+    explicit GlRenderer(std::unique_ptr<EglPlatform> platform);
+    void makeCurrent();
     PhongProgram& program(Shading shading);
     void beginFrame(const Scene& scene, const RenderOptions& options);
-    void setFrameUniforms(const PhongProgram& p, const Scene& scene, const RenderOptions& options);
-    void drawObject(const PhongProgram& p, const Object& object, Shading shading);
+    void uploadLights(const Scene& scene);
+    void useProgram(const PhongProgram& p, const Scene& scene, const RenderOptions& options);
+    std::vector<Draw> drawList(const Scene& scene, Shading shading) const;
+    void bindMaps(const Draw& draw);
+    // `previous`: the material of the last draw with this program, whose factors are still set.
+    void drawObject(const PhongProgram& p, const Object& object, const Material* previous, Shading shading);
     const GpuMesh& meshFor(const Object& object, Shading shading);
 
-    EglPlatform platform_; // first member: destroyed last, after every GL object
+    std::unique_ptr<EglPlatform> platform_; // first member: destroyed last, after every GL object; null when InCurrentContext
     std::string description_;
     Framebuffer framebuffer_;
     GLuint lightBuffer_ = 0;

@@ -100,7 +100,10 @@ PhongProgram compilePhongProgram(Shading shading) {
     // Shading::None reads no light, and a driver may then drop the block.
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(prog.name(), block, kLightBlockBinding);
     glUseProgram(prog.name());
-    glUniform1i(prog.uniform("colorMap"), 0);
+    // A sampler a mode does not read has location -1, which glUniform1i ignores.
+    glUniform1i(prog.uniform("colorMap"), GLint(kColorMapUnit));
+    glUniform1i(prog.uniform("specularMap"), GLint(kSpecularMapUnit));
+    glUniform1i(prog.uniform("emissiveMap"), GLint(kEmissiveMapUnit));
     glUseProgram(0);
     p.worldMat = prog.uniform("worldMat");
     p.viewMat = prog.uniform("viewMat");
@@ -113,6 +116,7 @@ PhongProgram compilePhongProgram(Shading shading) {
     p.matEmissive = prog.uniform("matEmissive");
     p.matShininess = prog.uniform("matShininess");
     p.twoSided = prog.uniform("twoSided");
+    p.blinn = prog.uniform("blinn");
     checkGl("binding the uniforms of " + what);
     return p;
 }

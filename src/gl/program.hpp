@@ -33,15 +33,18 @@ class Program {
 Program compileProgram(const std::string& vertexSource, const std::string& fragmentSource, const std::string& what);
 
 // The phong program of shaders/phong.vert + phong.frag for one shading mode, with its
-// LightBlock bound to uniform buffer binding kLightBlockBinding and colorMap to unit 0, and
-// the locations of its uniforms (-1 where a mode does not use one).
+// LightBlock bound to uniform buffer binding kLightBlockBinding, its maps to the texture units
+// below, and the locations of its uniforms (-1 where a mode does not use one).
 inline constexpr GLuint kLightBlockBinding = 0;
+inline constexpr GLuint kColorMapUnit = 0;    // md
+inline constexpr GLuint kSpecularMapUnit = 1; // ms (Fragment and Flat shading only)
+inline constexpr GLuint kEmissiveMapUnit = 2; // me (Fragment and Flat shading only)
 
 struct PhongProgram {
     Program program;
     GLint worldMat = -1, viewMat = -1, projMat = -1, normalMat = -1, eyePos = -1;
     GLint matDiffuse = -1, matSpecular = -1, matAmbient = -1, matEmissive = -1, matShininess = -1;
-    GLint twoSided = -1;
+    GLint twoSided = -1, blinn = -1;
 };
 
 PhongProgram compilePhongProgram(Shading shading);

@@ -1,1 +1,1 @@
-phong_folder(image PNG::PNG JPEG::JPEG)
+phong_folder(image PNG::PNG JPEG::JPEG Freetype::Freetype GIF::GIF OpenEXR::OpenEXR)

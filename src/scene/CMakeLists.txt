@@ -1,1 +1,1 @@
-phong_folder(scene phong_image)
+phong_folder(scene phong_image nlohmann_json::nlohmann_json)

@@ -18,7 +18,7 @@ std::shared_ptr<const Texture> brickTexture(); // built once, shared
 // relative to the .mtl's folder.
 std::vector<Object> loadObj(const std::string& path);
 
-// The bounding box of every object's mesh (object space: world matrices are identity here).
+// The world-space bounding box of every object (each mesh's box through its world matrix).
 Bounds bounds(const std::vector<Object>& objects);
 
 // The automatic framing of DESIGN.md §3 for a loaded mesh: at = the box's centre, eye along
@@ -26,8 +26,24 @@ Bounds bounds(const std::vector<Object>& objects);
 // around the sphere.
 Camera frameBounds(const Bounds& box, float fovyDegrees, float aspect);
 
+struct LoadOptions {
+    bool allowAnyPath = false; // glTF: read buffers and images outside the asset's folder too
+};
+
+// What a mesh file brings: objects (world = their node matrices) and, for glTF, the
+// KHR_lights_punctual lights its nodes place.
+struct LoadedAsset {
+    std::vector<Object> objects;
+    std::vector<Light> lights;
+};
+
+// glTF 2.0 (.gltf with external or data: buffers and images, or .glb). Strict: every
+// accessor is validated before it is read; errors are `FILE: /json/pointer: what` (exit 3).
+LoadedAsset loadGltf(const std::string& path, const LoadOptions& options = {});
+
 // `builtin:teapot|sphere|cube|plane` or a path to a mesh file → the objects to draw.
 // Built-ins get their default material (the teapot: the brick texture).
-std::vector<Object> loadMesh(const std::string& spec);
+LoadedAsset loadAsset(const std::string& spec, const LoadOptions& options = {});
+std::vector<Object> loadMesh(const std::string& spec, const LoadOptions& options = {}); // loadAsset's objects
 
 } // namespace phong

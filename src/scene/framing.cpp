@@ -14,10 +14,16 @@ Bounds bounds(const std::vector<Object>& objects) {
     bool first = true;
     for (const Object& object : objects) {
         if (!object.mesh || object.mesh->positions.empty()) continue;
+        // The world-space box of the object's box: its 8 corners through the world matrix
+        // (glTF nodes and scene files place objects; OBJ and built-ins have identity).
         Bounds b = bounds(*object.mesh);
-        box.min = first ? b.min : glm::min(box.min, b.min);
-        box.max = first ? b.max : glm::max(box.max, b.max);
-        first = false;
+        for (int corner = 0; corner < 8; ++corner) {
+            glm::vec3 p{corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y, corner & 4 ? b.max.z : b.min.z};
+            p = glm::vec3(object.world * glm::vec4(p, 1.0f));
+            box.min = first ? p : glm::min(box.min, p);
+            box.max = first ? p : glm::max(box.max, p);
+            first = false;
+        }
     }
     return box;
 }

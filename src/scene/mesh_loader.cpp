@@ -2,10 +2,11 @@
 //
 // Consumes: `builtin:teapot|sphere|cube|plane[:LEVEL]`, or a path to a mesh file. LEVEL is
 //           the tessellation: the teapot's segments per patch side (1..256, default 16), the
-//           sphere's rings (2..4096, default 64; segments = 2·rings, so `builtin:sphere:500`
+//           sphere's rings (2..2048, default 64; segments = 2·rings, so `builtin:sphere:500`
 //           has about a million triangles).
 // Produces: Objects with world = identity. The built-ins wear the brick colour map, so that
-//           the chapter's texturing shows on every one of them; files bring their own materials.
+//           the chapter's texturing shows on every one of them; files bring their own materials
+//           (and glTF files their lights).
 
 #include "scene/assets.hpp"
 
@@ -43,7 +44,7 @@ std::vector<Object> builtin(const std::string& spec) {
     if (name == "teapot")
         mesh = makeTeapot(builtinLevel(spec, level, 16, 1, 256));
     else if (name == "sphere") {
-        int rings = builtinLevel(spec, level, 64, 2, 4096);
+        int rings = builtinLevel(spec, level, 64, 2, 2048); // 4·2048² triangles: within kMaxTriangles
         mesh = makeSphere(12.0f, rings, 2 * rings);
     } else if (name == "cube" && level.empty())
         mesh = makeCube();
@@ -66,12 +67,15 @@ bool endsWithNoCase(std::string_view text, std::string_view suffix) {
 
 } // namespace
 
-std::vector<Object> loadMesh(const std::string& spec) {
-    if (spec.starts_with(kBuiltinPrefix)) return builtin(spec);
-    if (endsWithNoCase(spec, ".obj")) return loadObj(spec);
-    if (endsWithNoCase(spec, ".gltf") || endsWithNoCase(spec, ".glb"))
-        throw inputError(spec, 0, "glTF is not supported yet");
-    throw inputError(spec, 0, "unknown mesh format (accepted: .obj, builtin:...)");
+LoadedAsset loadAsset(const std::string& spec, const LoadOptions& options) {
+    if (spec.starts_with(kBuiltinPrefix)) return {builtin(spec), {}};
+    if (endsWithNoCase(spec, ".obj")) return {loadObj(spec), {}};
+    if (endsWithNoCase(spec, ".gltf") || endsWithNoCase(spec, ".glb")) return loadGltf(spec, options);
+    throw inputError(spec, 0, "unknown mesh format (accepted: .obj, .gltf, .glb, builtin:...)");
+}
+
+std::vector<Object> loadMesh(const std::string& spec, const LoadOptions& options) {
+    return loadAsset(spec, options).objects;
 }
 
 } // namespace phong

@@ -43,12 +43,13 @@ TEST(LoadMesh, ObjFilesAreRecognisedWhateverTheCaseOfTheExtension) {
     EXPECT_EQ(objects[0].material.diffuseMap, nullptr); // files bring their own materials
 }
 
-TEST(LoadMesh, GltfAndUnknownFormatsAreInputErrors) {
-    EXPECT_EQ(errorMessage([] { loadMesh("scene.gltf"); }, ExitCode::BadInput),
-              "scene.gltf: glTF is not supported yet");
-    EXPECT_EQ(errorMessage([] { loadMesh("scene.GLB"); }, ExitCode::BadInput), "scene.GLB: glTF is not supported yet");
+TEST(LoadMesh, GltfGoesToTheGltfReaderAndUnknownFormatsAreInputErrors) {
+    EXPECT_EQ(errorMessage([] { loadMesh("no-such-scene.gltf"); }, ExitCode::BadInput),
+              "no-such-scene.gltf: cannot open: No such file or directory");
+    EXPECT_EQ(errorMessage([] { loadMesh("no-such-scene.GLB"); }, ExitCode::BadInput),
+              "no-such-scene.GLB: cannot open: No such file or directory");
     EXPECT_EQ(errorMessage([] { loadMesh("bunny.ply"); }, ExitCode::BadInput),
-              "bunny.ply: unknown mesh format (accepted: .obj, builtin:...)");
+              "bunny.ply: unknown mesh format (accepted: .obj, .gltf, .glb, builtin:...)");
 }
 
 } // namespace

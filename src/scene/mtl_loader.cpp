@@ -1,13 +1,19 @@
 // MTL → Material (see mtl_loader.hpp). The mapping to the chapter's names:
 //
-//   Ka → ma      Kd → md factor      Ks → ms      Ke → me      Ns → sh      map_Kd → md's map
+//   Ka → ma      Kd → md factor      Ks → ms      Ke → me      Ns → sh
+//   map_Kd → md's map      map_Ks → ms's map (grey: its red channel)      map_Ke → me's map
+//   d → opacity, Tr → 1 − opacity (read and kept; nothing draws it yet)
 //
 // A statement missing from a block keeps phong's default (material.hpp), the same the command
 // line uses. Colours take 1 number (grey) or 3 (RGB), each ≥ 0. `Ns 0`, which exporters write
 // for "no highlight to speak of", becomes sh = 1, the broadest highlight: the model needs
 // sh > 0 (GLSL's pow(0, 0) is undefined, and an exponent of 0 would add Ks everywhere).
-// Statements that describe what the chapter's model has no term for (illum, d, Tr, Ni, Tf,
-// the other maps, PBR extensions) are accepted and ignored; any other keyword is an error.
+// Statements that describe what the chapter's model has no term for (illum, Ni, Tf, the other
+// maps, PBR extensions) are accepted and ignored; any other keyword is an error.
+//
+// Map options: -s and -o (scale and offset of u, v; w is read and ignored) and -clamp on|off
+// are applied; the others of the MTL spec (-bm, -mm, -blendu, …) change how a renderer
+// with more terms would use the map, so each is a one-line warning and otherwise ignored.
 
 #include "scene/mtl_loader.hpp"
 
@@ -15,22 +21,40 @@
 #include "scene/obj_parse.hpp"
 
 #include <array>
+#include <charconv>
 #include <filesystem>
+#include <iostream>
 
 namespace phong::obj {
 namespace {
 
 constexpr float kShininessForNs0 = 1.0f;
 
-constexpr std::array<std::string_view, 28> kIgnored{
-    "illum",    "d",        "Tr",    "Ni",     "Tf",     "map_Ka", "map_Ks", "map_Ke", "map_Ns", "map_d",
-    "map_Bump", "map_bump", "bump",  "disp",   "decal",  "refl",   "norm",   "Pr",     "Pm",     "Ps",
-    "Pc",       "Pcr",      "aniso", "anisor", "map_Pr", "map_Pm", "map_Ps", "map_Tr"};
+constexpr std::array<std::string_view, 24> kIgnored{
+    "illum",  "Ni",    "Tf",    "map_Ka", "map_Ns", "map_d", "map_Bump", "map_bump", "bump",   "disp",   "decal",  "refl",
+    "norm",   "Pr",    "Pm",    "Ps",     "Pc",     "Pcr",   "aniso",    "anisor",   "map_Pr", "map_Pm", "map_Ps", "map_Tr"};
+
+// The map options of the MTL spec and how many arguments each takes (−s, −o, −t: 1 to 3).
+struct MapOption {
+    std::string_view name;
+    std::size_t minArgs, maxArgs;
+};
+constexpr std::array<MapOption, 13> kMapOptions{{{"-s", 1, 3},      {"-o", 1, 3},     {"-clamp", 1, 1},
+                                                 {"-blendu", 1, 1}, {"-blendv", 1, 1}, {"-bm", 1, 1},
+                                                 {"-boost", 1, 1},  {"-cc", 1, 1},     {"-imfchan", 1, 1},
+                                                 {"-mm", 2, 2},     {"-t", 1, 3},      {"-texres", 1, 1},
+                                                 {"-type", 1, 1}}};
 
 bool ignored(std::string_view keyword) {
     for (std::string_view k : kIgnored)
         if (k == keyword) return true;
     return false;
+}
+
+bool isNumber(std::string_view token) {
+    float x;
+    auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), x);
+    return ec == std::errc() && end == token.data() + token.size();
 }
 
 glm::vec3 colour(const StatementReader& in, const Statement& s) {
@@ -51,15 +75,67 @@ float shininess(const StatementReader& in, const Statement& s) {
     return ns == 0.0f ? kShininessForNs0 : ns;
 }
 
-void colourMap(const StatementReader& in, const Statement& s, MtlEntry& entry) {
-    if (s.rest.empty()) throw in.error(s, "'map_Kd' needs a file name");
-    // Options (-s, -o, -clamp, -bm …) would change how the map is sampled; silently
-    // dropping them would draw something else than the file asks for.
-    if (s.rest.front() == '-') throw in.error(s, "'map_Kd' option '" + std::string(s.args[0]) + "' is not supported");
-    std::filesystem::path map(s.rest);
-    entry.mapPath = (map.is_absolute() ? map : std::filesystem::path(in.path()).parent_path() / map).string();
+// `d [-halo] F` or `Tr F`, F in [0, 1] → opacity.
+float opacity(const StatementReader& in, const Statement& s) {
+    std::string keyword(s.keyword);
+    std::vector<std::string_view> args = s.args;
+    if (!args.empty() && keyword == "d" && args[0] == "-halo") {
+        std::cerr << in.path() << ":" << s.line << ": warning: 'd' option '-halo' ignored\n";
+        args.erase(args.begin());
+    }
+    if (args.size() != 1) throw in.error(s, "'" + keyword + "' needs 1 number, got " + std::to_string(args.size()));
+    float x = in.number(s, args[0]);
+    if (x < 0.0f || x > 1.0f) throw in.error(s, "'" + keyword + "' must be in [0, 1]");
+    return keyword == "d" ? x : 1.0f - x;
+}
+
+// map_Kd / map_Ks / map_Ke: options, then the file name (which may contain spaces).
+void textureMap(const StatementReader& in, const Statement& s, MtlEntry& entry, MapRef& map) {
+    std::string keyword(s.keyword);
+    std::size_t i = 0;
+    glm::vec2 scale{1.0f}, offset{0.0f};
+    bool transformed = false;
+    while (i < s.args.size() && s.args[i].size() > 1 && s.args[i][0] == '-' && !isNumber(s.args[i])) {
+        std::string_view name = s.args[i];
+        const MapOption* option = nullptr;
+        for (const MapOption& o : kMapOptions)
+            if (o.name == name) option = &o;
+        if (!option) throw in.error(s, "'" + keyword + "' option '" + std::string(name) + "' is unknown");
+        std::size_t first = ++i;
+        while (i < s.args.size() && i - first < option->maxArgs &&
+               (option->maxArgs == 1 || option->minArgs == 2 || isNumber(s.args[i])))
+            ++i;
+        if (i - first < option->minArgs || i >= s.args.size())
+            throw in.error(s, "'" + keyword + "' option '" + std::string(name) + "' needs " +
+                                  std::to_string(option->minArgs) + " value(s) and a file name after it");
+        if (name == "-s" || name == "-o") {
+            glm::vec2& target = name == "-s" ? scale : offset;
+            target.x = in.number(s, s.args[first]);
+            if (i - first >= 2) target.y = in.number(s, s.args[first + 1]);
+            else if (name == "-s") target.y = target.x; // one number: a uniform scale
+            transformed = true;
+        } else if (name == "-clamp") {
+            if (s.args[first] != "on" && s.args[first] != "off")
+                throw in.error(s, "'" + keyword + "' option '-clamp' needs on or off");
+            map.clamp = s.args[first] == "on";
+        } else {
+            std::cerr << in.path() << ":" << s.line << ": warning: '" << keyword << "' option '" << name << "' ignored\n";
+        }
+    }
+    if (i >= s.args.size()) throw in.error(s, "'" + keyword + "' needs a file name");
+    if (transformed && entry.uvTransform && (scale != entry.uvScale || offset != entry.uvOffset))
+        std::cerr << in.path() << ":" << s.line << ": warning: '" << keyword
+                  << "' -s/-o differ from an earlier map's; the first are used (one uv set per material)\n";
+    else if (transformed) {
+        entry.uvScale = scale;
+        entry.uvOffset = offset;
+        entry.uvTransform = true;
+    }
+    std::string_view rest = s.rest.substr(std::size_t(s.args[i].data() - s.rest.data()));
+    std::filesystem::path file(rest);
+    map.path = (file.is_absolute() ? file : std::filesystem::path(in.path()).parent_path() / file).string();
+    map.line = s.line;
     entry.mtlPath = in.path();
-    entry.mapLine = s.line;
 }
 
 } // namespace
@@ -78,7 +154,8 @@ void parseMtl(const std::string& path, std::string text, MaterialLibrary& librar
         }
         if (ignored(s.keyword)) continue;
         bool known = s.keyword == "Ka" || s.keyword == "Kd" || s.keyword == "Ks" || s.keyword == "Ke" ||
-                     s.keyword == "Ns" || s.keyword == "map_Kd";
+                     s.keyword == "Ns" || s.keyword == "d" || s.keyword == "Tr" || s.keyword == "map_Kd" ||
+                     s.keyword == "map_Ks" || s.keyword == "map_Ke";
         if (!known) throw in.error(s, "unsupported statement '" + std::string(s.keyword) + "'");
         if (!current) throw in.error(s, "'" + std::string(s.keyword) + "' before any 'newmtl'");
         Material& m = current->material;
@@ -92,26 +169,45 @@ void parseMtl(const std::string& path, std::string text, MaterialLibrary& librar
             m.emissive = colour(in, s);
         else if (s.keyword == "Ns")
             m.shininess = shininess(in, s);
+        else if (s.keyword == "d" || s.keyword == "Tr")
+            m.opacity = opacity(in, s);
+        else if (s.keyword == "map_Kd")
+            textureMap(in, s, *current, current->diffuseMap);
+        else if (s.keyword == "map_Ks")
+            textureMap(in, s, *current, current->specularMap);
         else
-            colourMap(in, s, *current);
+            textureMap(in, s, *current, current->emissiveMap);
     }
 }
 
-Material resolveMaterial(const MtlEntry& entry, TextureCache& cache) {
-    Material material = entry.material;
-    if (entry.mapPath.empty()) return material;
-    std::string key = std::filesystem::path(entry.mapPath).lexically_normal().string();
-    auto [it, added] = cache.try_emplace(key);
+namespace {
+
+std::shared_ptr<const Texture> readMap(const MtlEntry& entry, const MapRef& map, const char* keyword,
+                                       TextureCache& cache) {
+    if (map.path.empty()) return nullptr;
+    std::string key = std::filesystem::path(map.path).lexically_normal().string();
+    auto [it, added] = cache.try_emplace({key, map.clamp});
     if (added) {
         try {
-            it->second = std::make_shared<const Texture>(Texture::fromImage(readImage(entry.mapPath), entry.mapPath));
+            Texture texture = Texture::fromImage(readImage(map.path), map.path);
+            texture.wrap = map.clamp ? Wrap::ClampToEdge : Wrap::Repeat;
+            it->second = std::make_shared<const Texture>(std::move(texture));
         } catch (const Error& e) {
             cache.erase(it);
             // Both places matter: the line that named the map, and what is wrong with the image.
-            throw inputError(entry.mtlPath, entry.mapLine, std::string("map_Kd: ") + e.what());
+            throw inputError(entry.mtlPath, map.line, std::string(keyword) + ": " + e.what());
         }
     }
-    material.diffuseMap = it->second;
+    return it->second;
+}
+
+} // namespace
+
+Material resolveMaterial(const MtlEntry& entry, TextureCache& cache) {
+    Material material = entry.material;
+    material.diffuseMap = readMap(entry, entry.diffuseMap, "map_Kd", cache);
+    material.specularMap = readMap(entry, entry.specularMap, "map_Ks", cache);
+    material.emissiveMap = readMap(entry, entry.emissiveMap, "map_Ke", cache);
     return material;
 }
 

@@ -1,23 +1,37 @@
-// MTL material libraries. Consumes `.mtl` files (newmtl, Ka Kd Ks Ke Ns map_Kd); produces the
-// chapter's materials (ma md ms me sh + md's colour map), looked up by name for `usemtl`.
+// MTL material libraries. Consumes `.mtl` files (newmtl, Ka Kd Ks Ke Ns d Tr, map_Kd map_Ks
+// map_Ke with -s -o -clamp); produces the chapter's materials (ma md ms me sh, the md, ms and
+// me maps, opacity), looked up by name for `usemtl`.
 #pragma once
 
 #include <phong/material.hpp>
 #include <phong/texture.hpp>
 
+#include <glm/glm.hpp>
+
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace phong::obj {
 
-// One `newmtl` block. Its colour map is only named here: it is read when an OBJ face uses the
+// A texture map statement: the file (resolved against the .mtl's folder; empty = none).
+struct MapRef {
+    std::string path;
+    int line = 0;       // where it was written, for errors
+    bool clamp = false; // -clamp on: ClampToEdge instead of REPEAT
+};
+
+// One `newmtl` block. Its maps are only named here: they are read when an OBJ face uses the
 // material (a library may name many textures that one OBJ never uses).
 struct MtlEntry {
     Material material;
-    std::string mapPath; // map_Kd, resolved against the .mtl's folder; empty = none
-    std::string mtlPath; // where map_Kd was written, for errors
-    int mapLine = 0;
+    MapRef diffuseMap, specularMap, emissiveMap; // map_Kd, map_Ks, map_Ke
+    std::string mtlPath;
+    // The maps' -s and -o (u, v), in OBJ's convention (v up): the OBJ loader bakes them into
+    // the uvs of this material's object, which has one uv set for all its maps.
+    glm::vec2 uvScale{1.0f}, uvOffset{0.0f};
+    bool uvTransform = false;
 };
 
 using MaterialLibrary = std::map<std::string, MtlEntry, std::less<>>;
@@ -26,10 +40,10 @@ using MaterialLibrary = std::map<std::string, MtlEntry, std::less<>>;
 // this file or an earlier one) is an error: which one an OBJ meant would be a guess.
 void parseMtl(const std::string& path, std::string text, MaterialLibrary& library);
 
-// Colour maps by path, so that materials sharing a texture share one mip chain.
-using TextureCache = std::map<std::string, std::shared_ptr<const Texture>>;
+// Maps by path and wrap, so that materials sharing a texture share one mip chain.
+using TextureCache = std::map<std::pair<std::string, bool>, std::shared_ptr<const Texture>>;
 
-// The entry's Material with its colour map read (readImage, then Texture::fromImage).
+// The entry's Material with its maps read (readImage, then Texture::fromImage).
 Material resolveMaterial(const MtlEntry& entry, TextureCache& cache);
 
 } // namespace phong::obj

@@ -46,8 +46,8 @@ TEST(LoadMtl, MissingStatementsKeepPhongsDefaultsAndNs0BecomesOne) {
 }
 
 TEST(LoadMtl, StatementsTheModelHasNoTermForAreIgnored) {
-    Material m = loadMaterial("mtl-ignored", "illum 2\nnewmtl m\nKd 0.5 0.5 0.5\nillum 2\nd 0.5\nTr 0.5\nNi 1.45\n"
-                                             "Tf 1 1 1\nmap_Ks spec.png\nmap_Bump -bm 1 n.png\nbump n.png\n"
+    Material m = loadMaterial("mtl-ignored", "illum 2\nnewmtl m\nKd 0.5 0.5 0.5\nillum 2\nNi 1.45\n"
+                                             "Tf 1 1 1\nmap_Ka a.png\nmap_Bump -bm 1 n.png\nbump n.png\n"
                                              "map_d a.png\nPr 0.5\nPm 1\n");
     EXPECT_EQ(m.diffuse, glm::vec3(0.5f));
 }
@@ -102,8 +102,12 @@ const BadMtl kBadMtls[] = {
     {"Kd 1 1 1\nnewmtl m", 1, "'Kd' before any 'newmtl'"},
     {"newmtl\nnewmtl m", 1, "'newmtl' needs a material name"},
     {"newmtl m\nnewmtl m", 2, "material 'm' is defined twice"},
-    {"newmtl m\nmap_Kd -s 2 2 2 t.png", 2, "'map_Kd' option '-s' is not supported"},
+    {"newmtl m\nmap_Kd -frob 2 t.png", 2, "'map_Kd' option '-frob' is unknown"},
+    {"newmtl m\nmap_Ks -s 2 2 2", 2, "'map_Ks' option '-s' needs 1 value(s) and a file name after it"},
+    {"newmtl m\nmap_Ke -clamp maybe t.png", 2, "'map_Ke' option '-clamp' needs on or off"},
     {"newmtl m\nmap_Kd", 2, "'map_Kd' needs a file name"},
+    {"newmtl m\nd 1.5", 2, "'d' must be in [0, 1]"},
+    {"newmtl m\nTr 0.1 0.2", 2, "'Tr' needs 1 number, got 2"},
     {"newmtl m\nfrobnicate 1", 2, "unsupported statement 'frobnicate'"},
 };
 

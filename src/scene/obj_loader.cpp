@@ -18,11 +18,15 @@
 //   Welding by position index, not by (v, vt), keeps uv seams from showing as normal seams;
 //   vertices that have a vn keep it (normalized).
 // - Missing vt → uv (0, 0). OBJ's v runs up from the image's bottom: stored as (u, 1 − v).
+// - A material's map -s/-o (mtl_loader.hpp) are baked into its object's uvs, in OBJ's
+//   convention (u·su + ou, v·sv + ov) before the flip: one Object per material makes that exact.
 // - A file without faces is an error: there would be nothing to draw.
 
 #include "scene/assets.hpp"
 #include "scene/mtl_loader.hpp"
 #include "scene/obj_parse.hpp"
+
+#include <phong/limits.hpp>
 
 #include <algorithm>
 #include <array>
@@ -83,6 +87,7 @@ class ObjReader {
               const char* what) const;
     std::uint32_t meshVertex(const Statement& s, ObjectBuilder& object, const Corner& c);
     static void smoothMissingNormals(ObjectBuilder& object);
+    static void bakeUvTransform(Mesh& mesh, const obj::MtlEntry& entry);
 
     StatementReader in_;
     std::vector<glm::vec3> positions_;
@@ -94,6 +99,7 @@ class ObjReader {
     std::string material_;            // the current `usemtl`; empty = default
     ObjectBuilder* object_ = nullptr; // material_'s builder; null after usemtl (so before any emplace_back)
     std::vector<float> numbers_;      // the current statement's, reused
+    std::size_t triangles_ = 0;       // in all objects, against kMaxTriangles
 };
 
 std::vector<Object> ObjReader::read() {
@@ -105,9 +111,9 @@ std::vector<Object> ObjReader::read() {
     for (ObjectBuilder& object : objects_) {
         smoothMissingNormals(object);
         Object o;
-        o.material = object.materialName.empty()
-                         ? Material{}
-                         : obj::resolveMaterial(library_.find(object.materialName)->second, textures);
+        const obj::MtlEntry* entry = object.materialName.empty() ? nullptr : &library_.find(object.materialName)->second;
+        o.material = entry ? obj::resolveMaterial(*entry, textures) : Material{};
+        if (entry && entry->uvTransform) bakeUvTransform(object.mesh, *entry);
         object.mesh.name =
             object.materialName.empty() ? std::filesystem::path(in_.path()).stem().string() : object.materialName;
         o.mesh = std::make_shared<const Mesh>(std::move(object.mesh));
@@ -131,6 +137,9 @@ void ObjReader::vertex(const Statement& s) {
     numbers_.clear();
     for (std::string_view token : s.args) numbers_.push_back(in_.number(s, token)); // each checked, used or not
     const std::vector<float>& x = numbers_;
+    if (positions_.size() + uvs_.size() + normals_.size() >= kMaxVertices)
+        throw in_.error(s, "more than the limit of " + std::to_string(kMaxVertices) +
+                               " v, vt and vn statements (kMaxVertices)");
     if (s.keyword == "v") {
         if (n != 3 && n != 4 && n != 6)
             throw in_.error(s, "'v' needs 3 or 4 numbers (6 with a vertex colour), got " + std::to_string(n));
@@ -210,6 +219,8 @@ void ObjReader::face(const Statement& s) {
     std::uint32_t first = meshVertex(s, object, corners[0]);
     std::uint32_t previous = meshVertex(s, object, corners[1]);
     for (std::size_t i = 2; i < corners.size(); ++i) {
+        if (++triangles_ > kMaxTriangles)
+            throw in_.error(s, "more than the limit of " + std::to_string(kMaxTriangles) + " triangles (kMaxTriangles)");
         std::uint32_t current = meshVertex(s, object, corners[i]);
         object.mesh.indices.insert(object.mesh.indices.end(), {first, previous, current});
         previous = current;
@@ -255,6 +266,14 @@ void ObjReader::smoothMissingNormals(ObjectBuilder& object) {
     computeSmoothNormals(welded);
     for (std::size_t i = 0; i < object.mesh.normals.size(); ++i)
         if (object.needsNormal[i]) object.mesh.normals[i] = welded.normals[weldedIndex[object.positionOf[i]]];
+}
+
+void ObjReader::bakeUvTransform(Mesh& mesh, const obj::MtlEntry& entry) {
+    for (glm::vec2& uv : mesh.uvs) {
+        glm::vec2 wavefront{uv.x, 1.0f - uv.y}; // back to OBJ's v-up convention
+        wavefront = wavefront * entry.uvScale + entry.uvOffset;
+        uv = {wavefront.x, 1.0f - wavefront.y};
+    }
 }
 
 } // namespace

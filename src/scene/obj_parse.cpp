@@ -2,6 +2,8 @@
 
 #include "scene/obj_parse.hpp"
 
+#include <phong/limits.hpp>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -46,10 +48,19 @@ bool readWholeFile(const std::string& path, std::string& text, std::string& reas
         reason = std::strerror(EISDIR);
         return false;
     }
+    // kMaxFileBytes: from the size up front, and while reading for pipes and devices (/dev/zero).
+    auto overLimit = [&] {
+        reason = "the file is larger than the limit of " + std::to_string(kMaxFileBytes) + " bytes (kMaxFileBytes)";
+        return false;
+    };
+    if (std::uint64_t(info.st_size) > kMaxFileBytes) return overLimit();
     text.clear();
     char buffer[1 << 16];
     std::size_t got;
-    while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, got);
+    while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+        text.append(buffer, got);
+        if (text.size() > kMaxFileBytes) return overLimit();
+    }
     if (std::ferror(file.get())) {
         reason = std::strerror(errno);
         return false;

@@ -11,7 +11,8 @@
 // Several lights sum their diffuse + specular + ambient; emissive is added once. Point and
 // spot lights attenuate diffuse and specular by 1/(kc + kl·d + kq·d²); spot lights also by
 // smoothstep(cosOuter, cosInner, −l·spotDir). The formulas are literal, as the chapter's
-// shader is: specular is not gated by n·l > 0.
+// shader is: specular is not gated by n·l > 0. `--specular blinn` puts Blinn-Phong's
+// max(n·h, 0)^sh, h = normalize(l + v), in place of max(r·v, 0)^sh.
 #pragma once
 
 #include <phong/light.hpp>
@@ -25,7 +26,10 @@ namespace phong::shading {
 
 using glm::vec3;
 
-// The material at one fragment: md already holds texel × diffuse factor.
+// The material at one fragment. md = colour map texel.rgb × diffuse factor; in Fragment and
+// Flat shading ms = specular map texel.r × specular factor and me = emissive map texel.rgb ×
+// emissive factor (a missing map reads 1), all sampled at the same uv. Vertex shading lights
+// with the factors alone (no map is read per vertex); None shows md alone.
 struct SurfaceColours {
     vec3 md{1.0f};
     vec3 ms{1.0f};

@@ -1,12 +1,16 @@
 // Fragment stage: pass 2 of a tile — walk its 2×2 quads, build each visible triangle's
-// interpolants once, and run phong.frag four pixels at a time.
+// interpolants once, and run phong.frag (fragment_shader.hpp) on one quad at a time with
+// SSE2, or two at a time with AVX2 + FMA (fragment_stage_avx2.cpp) where the CPU has them.
 #include "soft/fragment_stage.hpp"
 
-#include "soft/phong_quad.hpp"
-#include "soft/sampler.hpp"
+#include "soft/fragment_shader.hpp"
 #include "soft/setup.hpp"
 
 #include "shading/phong.hpp"
+
+#include <phong/error.hpp>
+
+#include <atomic>
 
 namespace phong::soft {
 
@@ -14,19 +18,29 @@ using namespace simd;
 
 namespace {
 
+// A null map samples as white (whiteTexture), whose constant texel is exactly 1.
+MapShading mapShading(const std::shared_ptr<const Texture>& map) {
+    MapShading m;
+    if (!map) return m;
+    if (map->levels.empty() || map->levels[0].empty()) throw backendError("soft: texture '" + map->name + "' is empty");
+    const Image& base = map->levels[0];
+    if (base.width == 1 && base.height == 1) { // every filter of a 1×1 map returns its texel
+        for (int i = 0; i < 3; ++i) m.constant[i] = float(base.pixels[std::size_t(i)]) / 255.0f;
+        return m;
+    }
+    m.texture = map.get();
+    return m;
+}
+
 ObjectShading objectShading(const Object& object, const VertexBuffer& vertices, const Mesh& mesh) {
     ObjectShading o;
     o.mesh = &mesh;
     o.vertices = &vertices;
     o.world = object.world;
     o.material = object.material;
-    std::shared_ptr<const Texture> map = object.material.diffuseMap ? object.material.diffuseMap : whiteTexture();
-    o.colourMap = map.get();
-    const Image& base = map->levels.at(0);
-    if (base.width == 1 && base.height == 1) { // every filter of a 1×1 map returns its texel
-        o.colourMap = nullptr;
-        for (int i = 0; i < 3; ++i) o.constantTexel[i] = float(base.pixels[std::size_t(i)]) / 255.0f;
-    }
+    o.colourMap = mapShading(object.material.diffuseMap);
+    o.specularMap = mapShading(object.material.specularMap);
+    o.emissiveMap = mapShading(object.material.emissiveMap);
     return o;
 }
 
@@ -51,26 +65,6 @@ glm::vec3 flatNormalOf(const ObjectShading& o, std::uint32_t primitive) {
     return shading::flatNormal(w[0], w[1], w[2]);
 }
 
-// A varying at the quad's 4 pixel centres, perspective-correct: (a/w)(x, y) · w.
-F4 varyingAt(const Plane& p, F4 xs, F4 ys, F4 w) {
-    return (splat(p.a0) + splat(p.dadx) * xs + splat(p.dady) * ys) * w;
-}
-
-V3 vec3At(const FragmentStage::Interpolants& in, int at, F4 xs, F4 ys, F4 w) {
-    return {varyingAt(in.attribute[at], xs, ys, w), varyingAt(in.attribute[at + 1], xs, ys, w),
-            varyingAt(in.attribute[at + 2], xs, ys, w)};
-}
-
-// texture(colorMap, v_texCoord).rgb for the quad.
-V3 texel(const ObjectShading& o, F4 s, F4 t) {
-    if (!o.colourMap) return splat(o.constantTexel);
-    QuadCoords coords;
-    _mm_storeu_ps(coords.s, s);
-    _mm_storeu_ps(coords.t, t);
-    QuadColours c = sampleQuad(*o.colourMap, coords);
-    return {_mm_loadu_ps(c.r), _mm_loadu_ps(c.g), _mm_loadu_ps(c.b)};
-}
-
 } // namespace
 
 FrameShading frameShading(const Scene& scene, const RenderOptions& options, std::span<const VertexBuffer> vertices,
@@ -78,6 +72,7 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
     FrameShading f;
     f.shading = options.shading;
     f.twoSided = options.twoSided;
+    f.blinn = options.specular == SpecularModel::Blinn;
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
         f.objects.push_back(objectShading(scene.objects[i], vertices[i], *meshes[i]));
     for (const Light& light : scene.lights)
@@ -85,31 +80,23 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
     return f;
 }
 
-// phong.frag's main() for the 4 pixels of the quad at (x, y).
+// phong.frag's main() for the 4 pixels of the quad at (x, y): the SSE2 build of fragment_shader.hpp.
 QuadColour shadeQuad(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y) {
-    const ObjectShading& o = frame.objects[in.object];
-    const F4 xs = _mm_setr_ps(float(x), float(x + 1), float(x), float(x + 1));
-    const F4 ys = _mm_setr_ps(float(y), float(y), float(y + 1), float(y + 1));
-    const F4 w = splat(1.0f) / (splat(in.oneOverW.a0) + splat(in.oneOverW.dadx) * xs + splat(in.oneOverW.dady) * ys);
-    const Material& mat = o.material;
-
-    V3 md = texel(o, varyingAt(in.attribute[varying::uv], xs, ys, w), varyingAt(in.attribute[varying::uv + 1], xs, ys, w)) *
-            splat(mat.diffuse);
-    V3 colour = md;
-    const bool back = frame.twoSided && !in.front;
-    if (frame.shading == Shading::Vertex) {
-        V3 d = vec3At(in, back ? varying::dBack : varying::d, xs, ys, w);
-        V3 s = vec3At(in, back ? varying::sBack : varying::s, xs, ys, w);
-        colour = d * md + s; // vertexLitColour
-    } else if (frame.shading != Shading::None) {
-        V3 n = frame.shading == Shading::Flat ? splat(in.flatNormal) : normalize(vec3At(in, varying::normal, xs, ys, w));
-        if (back) n = -n;
-        V3 v = normalize(vec3At(in, varying::view, xs, ys, w));
-        quad::SurfaceColours m{md, mat.specular, mat.ambient, mat.emissive, mat.shininess};
-        colour = quad::phongTerms(n, v, vec3At(in, varying::worldPos, xs, ys, w), m, frame.lights).colour();
-    }
-    return {colour.x, colour.y, colour.z};
+    QuadColour out[1];
+    fragment::shadeQuads(frame, fragment::QuadBatch<F4>{{&in}, {x}, {y}}, out);
+    return out[0];
 }
+
+namespace {
+std::atomic<bool> forcedSse2{false};
+}
+
+bool avx2Available() {
+    static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return has && !forcedSse2.load(std::memory_order_relaxed);
+}
+
+void forceSse2ForTesting(bool force) { forcedSse2 = force; }
 
 const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShading& frame, const TileTriangle& t,
                                                                std::uint32_t index) {
@@ -131,28 +118,71 @@ const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShadin
     return in;
 }
 
+// With AVX2, quads wait in `pending_` for a partner of the same object and are shaded two at
+// a time; a quad left alone is paired with itself, so that every quad of the frame is shaded
+// by the same code and rounds the same way.
+void FragmentStage::shade(const FrameShading& frame, const Framebuffer& fb, const QuadJob& job) {
+    if (!avx2_) {
+        storeQuad(fb, job.x, job.y, job.lanes, shadeQuad(frame, *job.in, job.x, job.y));
+        return;
+    }
+    if (!pending_.in) {
+        pending_ = job;
+        return;
+    }
+    if (pending_.in->object != job.in->object) flushPending(frame, fb);
+    if (!pending_.in) {
+        pending_ = job;
+        return;
+    }
+    const Interpolants* in[2] = {pending_.in, job.in};
+    const int x[2] = {pending_.x, job.x}, y[2] = {pending_.y, job.y};
+    QuadColour c[2];
+    shadeQuadPairAvx2(frame, in, x, y, c);
+    storeQuad(fb, pending_.x, pending_.y, pending_.lanes, c[0]);
+    storeQuad(fb, job.x, job.y, job.lanes, c[1]);
+    pending_ = {};
+}
+
+void FragmentStage::flushPending(const FrameShading& frame, const Framebuffer& fb) {
+    if (!pending_.in) return;
+    const Interpolants* in[2] = {pending_.in, pending_.in};
+    const int x[2] = {pending_.x, pending_.x}, y[2] = {pending_.y, pending_.y};
+    QuadColour c[2];
+    shadeQuadPairAvx2(frame, in, x, y, c);
+    storeQuad(fb, pending_.x, pending_.y, pending_.lanes, c[0]);
+    pending_ = {};
+}
+
+// The quads of one tile row pair [ly, ly + 2): one job per triangle present in each quad.
+void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                                 const TileBuffers& buffers, int ly, int w, int tileX, int tileY, const Framebuffer& fb) {
+    const std::uint32_t* row0 = &buffers.id[ly * kTileSize];
+    const std::uint32_t* row1 = row0 + kTileSize;
+    for (int lx = 0; lx < w; lx += 2) {
+        const std::uint32_t ids[4] = {row0[lx], row0[lx + 1], row1[lx], row1[lx + 1]};
+        unsigned todo = (ids[0] ? 1u : 0u) | (ids[1] ? 2u : 0u) | (ids[2] ? 4u : 0u) | (ids[3] ? 8u : 0u);
+        while (todo) {
+            std::uint32_t id = ids[__builtin_ctz(todo)];
+            unsigned lanes = 0;
+            for (unsigned i = 0; i < 4; ++i) lanes |= (ids[i] == id ? 1u : 0u) << i;
+            shade(frame, fb, {&interpolants(frame, triangles[id - 1], id - 1), tileX + lx, tileY + ly, lanes});
+            todo &= ~lanes;
+        }
+    }
+}
+
 void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles,
                               const TileBuffers& buffers, int tileX, int tileY, const Framebuffer& fb) {
+    if (triangles.empty()) return;
     cache_.resize(std::max(cache_.size(), triangles.size()));
     ready_.assign(triangles.size(), 0);
     const Image& img = *fb.image;
     int w = std::min(kTileSize, img.width - tileX), h = std::min(kTileSize, img.height - tileY);
-    for (int ly = 0; ly < h; ly += 2) {
-        for (int lx = 0; lx < w; lx += 2) {
-            const std::uint32_t* row0 = &buffers.id[ly * kTileSize + lx];
-            const std::uint32_t* row1 = row0 + kTileSize;
-            const std::uint32_t ids[4] = {row0[0], row0[1], row1[0], row1[1]};
-            unsigned todo = (ids[0] ? 1u : 0u) | (ids[1] ? 2u : 0u) | (ids[2] ? 4u : 0u) | (ids[3] ? 8u : 0u);
-            while (todo) {
-                std::uint32_t id = ids[__builtin_ctz(todo)];
-                unsigned lanes = 0;
-                for (unsigned i = 0; i < 4; ++i) lanes |= (ids[i] == id ? 1u : 0u) << i;
-                const Interpolants& in = interpolants(frame, triangles[id - 1], id - 1);
-                storeQuad(fb, tileX + lx, tileY + ly, lanes, shadeQuad(frame, in, tileX + lx, tileY + ly));
-                todo &= ~lanes;
-            }
-        }
-    }
+    avx2_ = avx2Available();
+    for (int ly = 0; ly < h; ly += 2)
+        if (buffers.rowCovered[ly >> 1]) shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
+    flushPending(frame, fb);
 }
 
 } // namespace phong::soft

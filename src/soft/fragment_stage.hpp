@@ -31,13 +31,21 @@ struct ShadingLight {
     glm::vec3 spotDir{0.0f};    // spot: normalize(spotDirection)
 };
 
-// One object's uniforms (phong.frag's material and colour map) and where its vertices are.
+// A material map as phong.frag samples it: a texture, or one constant texel when the map is
+// 1×1 (every filter returns its texel) or absent (white, so that the factor stands alone).
+struct MapShading {
+    const Texture* texture = nullptr; // null: `constant`
+    glm::vec3 constant{1.0f};
+};
+
+// One object's uniforms (phong.frag's material and its maps) and where its vertices are.
 struct ObjectShading {
     const Mesh* mesh = nullptr;
     const VertexBuffer* vertices = nullptr;
     glm::mat4 world{1.0f};
-    const Texture* colourMap = nullptr; // null: a constant texel (a 1×1 map, e.g. whiteTexture)
-    glm::vec3 constantTexel{1.0f};
+    MapShading colourMap;   // md = texel.rgb × diffuse
+    MapShading specularMap; // ms = texel.r × specular   (Fragment and Flat shading only)
+    MapShading emissiveMap; // me = texel.rgb × emissive (Fragment and Flat shading only)
     Material material;
 };
 
@@ -46,6 +54,7 @@ struct FrameShading {
     std::vector<ShadingLight> lights;
     Shading shading = Shading::Fragment;
     bool twoSided = false;
+    bool blinn = false; // SpecularModel::Blinn
 };
 
 FrameShading frameShading(const Scene& scene, const RenderOptions& options, std::span<const VertexBuffer> vertices,
@@ -73,13 +82,31 @@ public:
     };
 
 private:
+    // One triangle's pixels in one quad.
+    struct QuadJob {
+        const Interpolants* in = nullptr;
+        int x = 0, y = 0;
+        unsigned lanes = 0;
+    };
+    void shade(const FrameShading& frame, const Framebuffer& fb, const QuadJob& job);
+    void flushPending(const FrameShading& frame, const Framebuffer& fb);
+    void shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
+                      int ly, int w, int tileX, int tileY, const Framebuffer& fb);
     const Interpolants& interpolants(const FrameShading& frame, const TileTriangle& t, std::uint32_t index);
 
     std::vector<Interpolants> cache_;
     std::vector<std::uint8_t> ready_;
+    QuadJob pending_;
+    bool avx2_ = false;
 };
 
-// The fragment shader for one quad of one triangle (exposed for tests).
+// The fragment shader for one quad of one triangle, SSE2 build (exposed for tests).
 QuadColour shadeQuad(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y);
+
+// Whether the fragment stage uses the AVX2 + FMA shader: the CPU has both and no test has
+// asked for SSE2 (then description() says "avx2").
+bool avx2Available();
+// For tests that compare the two builds of the fragment shader: true forces SSE2.
+void forceSse2ForTesting(bool force);
 
 } // namespace phong::soft

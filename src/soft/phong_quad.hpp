@@ -1,6 +1,7 @@
-// The Phong model of src/shading/phong.hpp, four pixels wide: the same functions, names and
-// order of float operations, so that each lane rounds as the scalar code does (pow aside,
-// simd.hpp: powPositive). Keep it side by side with phong.hpp when changing either.
+// The Phong model of src/shading/phong.hpp, one lane per pixel of one quad (F4) or two (F8):
+// the same functions, names and order of float operations, so that each lane rounds as the
+// scalar code does (pow aside, simd.hpp: powPositive). Keep it side by side with phong.hpp
+// when changing either.
 #pragma once
 
 #include "soft/fragment_stage.hpp"
@@ -10,62 +11,79 @@
 
 namespace phong::soft::quad {
 
+inline namespace PHONG_SIMD_ISA {
+
 using namespace simd;
 
-struct SurfaceColours {
-    V3 md;
-    glm::vec3 ms, ma, me;
+// md, ms and me vary per pixel (their maps); ma is the material's constant.
+template <class F> struct SurfaceColours {
+    Vec3<F> md, ms;
+    glm::vec3 ma;
+    Vec3<F> me;
     float sh;
+    bool blinn = false;
 };
 
-struct Terms {
-    V3 diffuse{}, specular{};
+template <class F> struct Terms {
+    Vec3<F> diffuse{}, specular{};
     glm::vec3 ambient{0.0f};
-    glm::vec3 emissive{0.0f};
-    V3 colour() const { return diffuse + specular + splat(ambient) + splat(emissive); }
+    Vec3<F> emissive{};
+    Vec3<F> colour() const { return diffuse + specular + lanes3<F>(ambient) + emissive; }
 };
 
 // r = 2n(n·l) − l
-inline V3 reflectToLight(V3 n, V3 l) { return (splat(2.0f) * n) * dot(n, l) - l; }
+template <class F> inline Vec3<F> reflectToLight(Vec3<F> n, Vec3<F> l) { return (lanes<F>(2.0f) * n) * dot(n, l) - l; }
 
-inline F4 smoothstep(float edge0, float edge1, F4 x) {
-    F4 t = clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
+template <class F> inline F smoothstep(float edge0, float edge1, F x) {
+    F t = clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
     return t * t * (3.0f - 2.0f * t);
 }
 
-struct Incidence {
-    V3 l;
-    F4 attenuation;
+template <class F> struct Incidence {
+    Vec3<F> l;
+    F attenuation;
 };
 
-inline Incidence incidence(const ShadingLight& s, V3 worldPos) {
+template <class F> inline Incidence<F> incidence(const ShadingLight& s, Vec3<F> worldPos) {
     const Light& light = s.light;
-    if (light.type == LightType::Directional) return {splat(s.l), splat(1.0f)};
-    V3 toLight = splat(light.position) - worldPos;
-    F4 d = length(toLight);
-    Incidence in{toLight / d, 1.0f / (light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d)};
+    if (light.type == LightType::Directional) return {lanes3<F>(s.l), lanes<F>(1.0f)};
+    Vec3<F> toLight = lanes3<F>(light.position) - worldPos;
+    F d = length(toLight);
+    Incidence<F> in{toLight / d, 1.0f / (light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d)};
     if (light.type == LightType::Spot)
-        in.attenuation = in.attenuation * smoothstep(light.cosOuter, light.cosInner, dot(-in.l, splat(s.spotDir)));
+        in.attenuation = in.attenuation * smoothstep(light.cosOuter, light.cosInner, dot(-in.l, lanes3<F>(s.spotDir)));
     return in;
 }
 
-inline F4 specularFactor(V3 n, V3 l, V3 v, float sh) {
-    V3 r = reflectToLight(n, l);
-    return powPositive(max(dot(r, v), splat(0.0f)), sh);
+// max(r·v, 0)^sh
+template <class F> inline F specularFactor(Vec3<F> n, Vec3<F> l, Vec3<F> v, float sh) {
+    Vec3<F> r = reflectToLight(n, l);
+    return powPositive(max(dot(r, v), lanes<F>(0.0f)), sh);
 }
 
-inline Terms phongTerms(V3 n, V3 v, V3 worldPos, const SurfaceColours& m, std::span<const ShadingLight> lights) {
-    Terms sum;
-    sum.diffuse = splat(glm::vec3(0.0f));
-    sum.specular = splat(glm::vec3(0.0f));
+// max(n·h, 0)^sh, h = normalize(l + v)
+template <class F> inline F blinnFactor(Vec3<F> n, Vec3<F> l, Vec3<F> v, float sh) {
+    Vec3<F> h = normalize(l + v);
+    return powPositive(max(dot(n, h), lanes<F>(0.0f)), sh);
+}
+
+template <class F>
+inline Terms<F> phongTerms(Vec3<F> n, Vec3<F> v, Vec3<F> worldPos, const SurfaceColours<F>& m,
+                           std::span<const ShadingLight> lights) {
+    Terms<F> sum;
+    sum.diffuse = lanes3<F>(glm::vec3(0.0f));
+    sum.specular = lanes3<F>(glm::vec3(0.0f));
     for (const ShadingLight& s : lights) {
-        Incidence in = incidence(s, worldPos);
-        sum.diffuse += in.attenuation * max(dot(n, in.l), splat(0.0f)) * splat(s.light.diffuse) * m.md;
-        sum.specular += in.attenuation * specularFactor(n, in.l, v, m.sh) * splat(s.light.specular) * splat(m.ms);
+        Incidence<F> in = incidence(s, worldPos);
+        sum.diffuse += in.attenuation * max(dot(n, in.l), lanes<F>(0.0f)) * lanes3<F>(s.light.diffuse) * m.md;
+        F spec = m.blinn ? blinnFactor(n, in.l, v, m.sh) : specularFactor(n, in.l, v, m.sh);
+        sum.specular += in.attenuation * spec * lanes3<F>(s.light.specular) * m.ms;
         sum.ambient += s.light.ambient * m.ma;
     }
     sum.emissive = m.me;
     return sum;
 }
+
+} // namespace PHONG_SIMD_ISA
 
 } // namespace phong::soft::quad

@@ -50,7 +50,7 @@ TEST(PhongQuad, TermsEqualThePhongModelForEveryLightType) {
         glm::vec3 nn = randomUnit(), v = randomUnit(), p = 5.0f * glm::vec3(u(rng), u(rng), u(rng));
         shading::SurfaceColours m{glm::vec3(0.7f, 0.5f, 0.3f), glm::vec3(0.9f), glm::vec3(0.2f), glm::vec3(0.05f), 7.0f};
         glm::vec3 want = shading::phongTerms(nn, v, p, m, lights).colour();
-        quad::SurfaceColours mq{simd::splat(m.md), m.ms, m.ma, m.me, m.sh};
+        quad::SurfaceColours<simd::F4> mq{simd::splat(m.md), simd::splat(m.ms), m.ma, simd::splat(m.me), m.sh};
         simd::V3 got = quad::phongTerms(simd::splat(nn), simd::splat(v), simd::splat(p), mq, shadingLights).colour();
         for (int i = 0; i < 4; ++i) {
             ASSERT_NEAR(lane(got.x, i), want.x, 1e-5f * (1.0f + want.x));

@@ -76,6 +76,7 @@ void depthTest4x4(const SetupTriangle& t, std::uint32_t id, int x, int y, int lx
     const __m128i idv = _mm_set1_epi32(std::int32_t(id));
     for (int r = 0; r < 4; ++r, mask >>= 4) {
         if (!(mask & 0xF)) continue;
+        b.rowCovered[(ly + r) >> 1] = 1;
         __m128 z = _mm_add_ps(zx, _mm_mul_ps(_mm_set1_ps(t.z.dady), _mm_set1_ps(float(y + r))));
         z = _mm_min_ps(_mm_max_ps(z, _mm_setzero_ps()), _mm_set1_ps(1.0f));
         __m128i zq = _mm_cvtps_epi32(_mm_mul_ps(z, _mm_set1_ps(16777215.0f)));
@@ -137,6 +138,19 @@ void smallTriangle(const SetupTriangle& t, std::uint32_t id, int x0, int y0, int
 void clearTile(TileBuffers& buffers) {
     std::fill(std::begin(buffers.depth), std::end(buffers.depth), kDepthClear);
     std::fill(std::begin(buffers.id), std::end(buffers.id), 0u);
+    std::fill(std::begin(buffers.rowCovered), std::end(buffers.rowCovered), std::uint8_t(0));
+}
+
+// Only depthTest4x4 writes depth and ids, and it marks their row pairs first: clearing those
+// rows restores clearTile's state at a cost proportional to what the tile covered.
+void clearCoveredRows(TileBuffers& buffers) {
+    for (int pair = 0; pair < kTileSize / 2; ++pair) {
+        if (!buffers.rowCovered[pair]) continue;
+        std::size_t at = std::size_t(pair) * 2 * kTileSize;
+        std::fill_n(&buffers.depth[at], 2 * kTileSize, kDepthClear);
+        std::fill_n(&buffers.id[at], 2 * kTileSize, 0u);
+        buffers.rowCovered[pair] = 0;
+    }
 }
 
 std::uint32_t depthUnorm24(float z) {

@@ -7,7 +7,8 @@
 // shades every pixel once, with the triangle that won.
 //
 // Consumes: the tile's triangles in draw order (SetupTriangle: edges, z plane, bounds).
-// Produces: the tile's depth buffer and triangle-id buffer (0 = nothing drawn).
+// Produces: the tile's depth buffer and triangle-id buffer (0 = nothing drawn), and which
+//           row pairs any triangle covers.
 #pragma once
 
 #include "soft/pipeline.hpp"
@@ -17,10 +18,13 @@ namespace phong::soft {
 struct TileBuffers {
     alignas(64) std::uint32_t depth[kTileSize * kTileSize]; // z_w as 24-bit unorm
     alignas(64) std::uint32_t id[kTileSize * kTileSize];    // 1 + the triangle's index in the tile's list
+    std::uint8_t rowCovered[kTileSize / 2]; // row pair [2i, 2i + 2) has a covered pixel: pass 2 skips the rest
 };
 
-// depth = 2^24 − 1 (the clear value 1.0), id = 0.
+// depth = 2^24 − 1 (the clear value 1.0), id = 0, no row covered.
 void clearTile(TileBuffers& buffers);
+// The same for buffers that clearTile cleared and the rasterizer then wrote.
+void clearCoveredRows(TileBuffers& buffers);
 
 // z_w → the 24-bit unorm llvmpipe stores: round(clamp(z, 0, 1) · (2^24 − 1)), to nearest even
 // (lp_bld_conv.c: lp_build_clamped_float_to_unsigned_norm for 24 bits).

@@ -93,6 +93,16 @@ std::int32_t truncToInt(float x) {
     return static_cast<std::int32_t>(x);
 }
 
+// std::floor without its libm call (x86-64's baseline has no roundss): every float of
+// magnitude ≥ 2^23, Inf and NaN is already integral and passes through; the rest truncate and
+// step down when truncation rounded up. Equal to std::floor except that −0 gives +0, which
+// no caller can tell apart (mipBlend only subtracts and truncates it).
+float floorFast(float x) {
+    if (!(std::fabs(x) < 8388608.0f)) return x;
+    const float t = static_cast<float>(static_cast<std::int32_t>(x));
+    return t > x ? t - 1.0f : t;
+}
+
 // Two's-complement add, as the SIMD lanes do it (INT_MIN − 128 wraps instead of being UB).
 std::int32_t wrapAdd(std::int32_t a, std::int32_t b) {
     return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b));
@@ -192,7 +202,7 @@ float quadLod(const Texture& texture, const QuadCoords& q) {
 
 MipBlend mipBlend(float lod, int levelCount) {
     const int last = std::max(levelCount - 1, 0);
-    const float floorLod = std::floor(lod);
+    const float floorLod = floorFast(lod); // once per quad: the libm call showed in profiles
     float frac = lod - floorLod;
     int level0 = truncToInt(floorLod);
     int level1 = wrapAdd(level0, 1);

@@ -1,60 +1,141 @@
-// Four-wide float math for the fragment stage: one lane per pixel of a 2×2 quad, the way a
-// GPU (and llvmpipe) runs the fragment shader. F4 is SSE's __m128, which GCC and Clang let
-// us write with + − × ÷ as GLSL does; V3 is a vec3 of quads. Every operation rounds as the
-// scalar float code in phong.hpp does, in the same order, except pow (see powPositive).
+// Float math for the fragment stage, one lane per pixel of a 2×2 quad, the way a GPU (and
+// llvmpipe) runs the fragment shader. F4 is SSE's __m128 (one quad); where this header is
+// compiled with AVX2 and FMA (fragment_stage_avx2.cpp), F8 is __m256 (two quads). GCC and
+// Clang let us write both with + − × ÷ as GLSL does; Vec3<F> is a vec3 of lanes.
+//
+// [SECTION] per-width primitives (one line each, F4 then F8)
+// [SECTION] the math written once, as templates over F: dot, normalize, log2, exp2, pow
+//
+// Every operation rounds as the scalar float code in phong.hpp does, in the same order, except
+// pow (see powPositive) — and, in the AVX2 build, a·b + c, which the compiler fuses (FMA):
+// identical across thread counts, not across ISAs; both stay within the gl tolerance.
+//
+// The inline namespace is named after the ISA this header is compiled for, so the SSE2 and
+// the AVX2 translation units never share (and the linker never mixes) one of these functions.
 #pragma once
 
 #include <immintrin.h>
 
 #include <glm/glm.hpp>
 
+#if defined(__AVX2__) && defined(__FMA__)
+#define PHONG_SIMD_AVX2 1
+#define PHONG_SIMD_ISA avx2
+#else
+#define PHONG_SIMD_ISA sse2
+#endif
+
 namespace phong::soft::simd {
 
-using F4 = __m128;
-using I4 = __m128i;
+// The GCC vector types behind __m128 and __m256 without their may_alias attribute, which
+// templates would drop with a warning; the intrinsics take and return them unchanged.
+typedef float F4 __attribute__((vector_size(16)));
+typedef long long I4 __attribute__((vector_size(16)));
+#if defined(PHONG_SIMD_AVX2)
+typedef float F8 __attribute__((vector_size(32)));
+typedef long long I8 __attribute__((vector_size(32)));
+#endif
 
+inline namespace PHONG_SIMD_ISA {
+
+// [SECTION] per-width primitives
+
+inline F4 broadcast(float x, F4) { return _mm_set1_ps(x); }
 inline F4 splat(float x) { return _mm_set1_ps(x); }
 inline F4 max(F4 a, F4 b) { return _mm_max_ps(a, b); }
 inline F4 min(F4 a, F4 b) { return _mm_min_ps(a, b); }
 inline F4 sqrt(F4 a) { return _mm_sqrt_ps(a); }
-inline F4 clamp(F4 x, float lo, float hi) { return min(max(x, splat(lo)), splat(hi)); }
+inline F4 greater(F4 a, F4 b) { return _mm_cmpgt_ps(a, b); }
+inline F4 maskAnd(F4 mask, F4 a) { return _mm_and_ps(mask, a); }
 // mask ? a : b, mask lanes all ones or all zeros.
 inline F4 select(F4 mask, F4 a, F4 b) { return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b)); }
+inline F4 load(const float* p, F4) { return _mm_loadu_ps(p); }
+inline void store(float* p, F4 v) { _mm_storeu_ps(p, v); }
+inline I4 bitsOf(F4 x) { return _mm_castps_si128(x); }
+inline F4 floatOf(I4 x) { return _mm_castsi128_ps(x); }
+inline I4 splatInt(int x, F4) { return _mm_set1_epi32(x); }
+inline I4 add(I4 a, I4 b) { return _mm_add_epi32(a, b); }
+inline I4 sub(I4 a, I4 b) { return _mm_sub_epi32(a, b); }
+inline I4 bitAnd(I4 a, I4 b) { return _mm_and_si128(a, b); }
+inline I4 bitOr(I4 a, I4 b) { return _mm_or_si128(a, b); }
+inline I4 shiftRight(I4 a, int n) { return _mm_srli_epi32(a, n); }
+inline I4 shiftLeft(I4 a, int n) { return _mm_slli_epi32(a, n); }
+inline F4 toFloat(I4 a) { return _mm_cvtepi32_ps(a); }
+inline I4 roundToInt(F4 a) { return _mm_cvtps_epi32(a); } // to nearest even
+// One value per quad → its 4 lanes.
+inline F4 perQuad(const float* v, F4) { return _mm_set1_ps(v[0]); }
 
-struct V3 {
-    F4 x, y, z;
+#if defined(PHONG_SIMD_AVX2)
+inline F8 broadcast(float x, F8) { return _mm256_set1_ps(x); }
+inline F8 max(F8 a, F8 b) { return _mm256_max_ps(a, b); }
+inline F8 min(F8 a, F8 b) { return _mm256_min_ps(a, b); }
+inline F8 sqrt(F8 a) { return _mm256_sqrt_ps(a); }
+inline F8 greater(F8 a, F8 b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+inline F8 maskAnd(F8 mask, F8 a) { return _mm256_and_ps(mask, a); }
+inline F8 select(F8 mask, F8 a, F8 b) { return _mm256_blendv_ps(b, a, mask); }
+inline F8 load(const float* p, F8) { return _mm256_loadu_ps(p); }
+inline void store(float* p, F8 v) { _mm256_storeu_ps(p, v); }
+inline I8 bitsOf(F8 x) { return _mm256_castps_si256(x); }
+inline F8 floatOf(I8 x) { return _mm256_castsi256_ps(x); }
+inline I8 splatInt(int x, F8) { return _mm256_set1_epi32(x); }
+inline I8 add(I8 a, I8 b) { return _mm256_add_epi32(a, b); }
+inline I8 sub(I8 a, I8 b) { return _mm256_sub_epi32(a, b); }
+inline I8 bitAnd(I8 a, I8 b) { return _mm256_and_si256(a, b); }
+inline I8 bitOr(I8 a, I8 b) { return _mm256_or_si256(a, b); }
+inline I8 shiftRight(I8 a, int n) { return _mm256_srli_epi32(a, n); }
+inline I8 shiftLeft(I8 a, int n) { return _mm256_slli_epi32(a, n); }
+inline F8 toFloat(I8 a) { return _mm256_cvtepi32_ps(a); }
+inline I8 roundToInt(F8 a) { return _mm256_cvtps_epi32(a); }
+inline F8 perQuad(const float* v, F8) { return _mm256_setr_m128(_mm_set1_ps(v[0]), _mm_set1_ps(v[1])); }
+#endif
+
+// [SECTION] the math written once
+
+// Quads per vector: 1 for F4, 2 for F8.
+template <class F> inline constexpr int kQuads = int(sizeof(F) / sizeof(F4));
+
+template <class F> inline F lanes(float x) { return broadcast(x, F{}); }
+template <class F> inline F lanesOf(const float* perQuadValues) { return perQuad(perQuadValues, F{}); }
+template <class F> inline F clamp(F x, float lo, float hi) { return min(max(x, lanes<F>(lo)), lanes<F>(hi)); }
+
+template <class F> struct Vec3 {
+    F x, y, z;
 };
+using V3 = Vec3<F4>;
 
-inline V3 splat(glm::vec3 v) { return {splat(v.x), splat(v.y), splat(v.z)}; }
-inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline V3 operator-(V3 a) { return {-a.x, -a.y, -a.z}; }
-inline V3 operator*(V3 a, V3 b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-inline V3 operator*(F4 s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-inline V3 operator*(V3 a, F4 s) { return {a.x * s, a.y * s, a.z * s}; }
-inline V3 operator/(V3 a, F4 s) { return {a.x / s, a.y / s, a.z / s}; }
-inline V3& operator+=(V3& a, V3 b) { return a = a + b; }
-inline V3 select(F4 mask, V3 a, V3 b) { return {select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)}; }
+template <class F> inline Vec3<F> lanes3(glm::vec3 v) { return {lanes<F>(v.x), lanes<F>(v.y), lanes<F>(v.z)}; }
+inline V3 splat(glm::vec3 v) { return lanes3<F4>(v); }
+template <class F> inline Vec3<F> operator+(Vec3<F> a, Vec3<F> b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class F> inline Vec3<F> operator-(Vec3<F> a, Vec3<F> b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class F> inline Vec3<F> operator-(Vec3<F> a) { return {-a.x, -a.y, -a.z}; }
+template <class F> inline Vec3<F> operator*(Vec3<F> a, Vec3<F> b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+template <class F> inline Vec3<F> operator*(F s, Vec3<F> a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class F> inline Vec3<F> operator*(Vec3<F> a, F s) { return {a.x * s, a.y * s, a.z * s}; }
+template <class F> inline Vec3<F> operator/(Vec3<F> a, F s) { return {a.x / s, a.y / s, a.z / s}; }
+template <class F> inline Vec3<F>& operator+=(Vec3<F>& a, Vec3<F> b) { return a = a + b; }
+template <class F> inline Vec3<F> select(F mask, Vec3<F> a, Vec3<F> b) {
+    return {select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)};
+}
 
 // glm::dot: (x·x + y·y) + z·z.
-inline F4 dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline F4 length(V3 v) { return sqrt(dot(v, v)); }
+template <class F> inline F dot(Vec3<F> a, Vec3<F> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class F> inline F length(Vec3<F> v) { return sqrt(dot(v, v)); }
 // glm::normalize: v · inversesqrt(dot(v, v)), inversesqrt(x) = 1 / sqrt(x).
-inline V3 normalize(V3 v) { return v * (splat(1.0f) / sqrt(dot(v, v))); }
+template <class F> inline Vec3<F> normalize(Vec3<F> v) { return v * (lanes<F>(1.0f) / sqrt(dot(v, v))); }
 
 // log2 of positive normal floats: exponent + atanh series on the mantissa folded into
 // [√½, √2), absolute error < 2e-8.
-inline F4 log2Positive(F4 x) {
-    I4 bits = _mm_castps_si128(x);
-    I4 exponent = _mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127));
-    F4 m = _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x007FFFFF)), _mm_set1_epi32(0x3F800000)));
-    F4 big = _mm_cmpgt_ps(m, splat(1.41421356f));
+template <class F> inline F log2Positive(F x) {
+    auto bits = bitsOf(x);
+    auto exponent = sub(shiftRight(bits, 23), splatInt(127, F{}));
+    F m = floatOf(bitOr(bitAnd(bits, splatInt(0x007FFFFF, F{})), splatInt(0x3F800000, F{})));
+    F big = greater(m, lanes<F>(1.41421356f));
     m = select(big, m * 0.5f, m);
-    F4 e = _mm_cvtepi32_ps(exponent) + _mm_and_ps(big, splat(1.0f));
-    F4 t = (m - 1.0f) / (m + 1.0f);
-    F4 t2 = t * t;
+    F e = toFloat(exponent) + maskAnd(big, lanes<F>(1.0f));
+    F t = (m - 1.0f) / (m + 1.0f);
+    F t2 = t * t;
     // 2/(k·ln 2) for k = 1, 3, 5, 7, 9: log2(m) = (2/ln 2)·atanh(t).
-    F4 p = splat(0.32059850f);
+    F p = lanes<F>(0.32059850f);
     p = p * t2 + 0.41219807f;
     p = p * t2 + 0.57707801f;
     p = p * t2 + 0.96179669f;
@@ -63,28 +144,31 @@ inline F4 log2Positive(F4 x) {
 }
 
 // 2^y for y ≥ −126: 2^round(y) times a degree-7 Taylor polynomial on [−½, ½], relative error < 1e-7.
-inline F4 exp2(F4 y) {
-    y = max(y, splat(-126.0f));
-    I4 i = _mm_cvtps_epi32(y);
-    F4 f = y - _mm_cvtepi32_ps(i);
-    F4 p = splat(1.5252734e-5f); // ln2^7 / 7!
-    p = p * f + 1.5403530e-4f;   // ln2^6 / 6!
+template <class F> inline F exp2(F y) {
+    y = max(y, lanes<F>(-126.0f));
+    auto i = roundToInt(y);
+    F f = y - toFloat(i);
+    F p = lanes<F>(1.5252734e-5f); // ln2^7 / 7!
+    p = p * f + 1.5403530e-4f;     // ln2^6 / 6!
     p = p * f + 1.3333558e-3f;
     p = p * f + 9.6181291e-3f;
     p = p * f + 5.5504109e-2f;
     p = p * f + 0.24022651f;
     p = p * f + 0.69314718f;
     p = p * f + 1.0f;
-    F4 scale = _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(i, _mm_set1_epi32(127)), 23));
+    F scale = floatOf(shiftLeft(add(i, splatInt(127, F{})), 23));
     return p * scale;
 }
 
 // x^sh for x ≥ 0 and sh > 0, as GLSL's pow: exp2(sh·log2 x), 0 where x = 0. Relative error
 // about 1e-7·(1 + sh·|log2 x|): below what an 8-bit channel can show.
-inline F4 powPositive(F4 x, float sh) {
-    F4 positive = _mm_cmpgt_ps(x, splat(1.17549435e-38f));
-    F4 r = exp2(log2Positive(max(x, splat(1.17549435e-38f))) * sh);
-    return _mm_and_ps(positive, r);
+template <class F> inline F powPositive(F x, float sh) {
+    const F tiny = lanes<F>(1.17549435e-38f);
+    F positive = greater(x, tiny);
+    F r = exp2(log2Positive(max(x, tiny)) * sh);
+    return maskAnd(positive, r);
 }
+
+} // namespace PHONG_SIMD_ISA
 
 } // namespace phong::soft::simd

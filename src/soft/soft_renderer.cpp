@@ -17,11 +17,17 @@
 #include "soft/thread_pool.hpp"
 #include "soft/vertex_stage.hpp"
 
+#include "shading/light_block.hpp"
+
 #include <phong/error.hpp>
+#include <phong/limits.hpp>
 #include <phong/renderer.hpp>
+
+#include <malloc.h>
 
 #include <algorithm>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -38,6 +44,17 @@ void validate(const RenderOptions& o) {
         throw usageError("--size: width and height must be between 1 and " + std::to_string(kMaxSize) + " (got " +
                          std::to_string(o.width) + "x" + std::to_string(o.height) + ")");
     if (o.threads < 0) throw usageError("--threads: must be 0 (all cores) or more");
+    checkFramebufferSize("--size", o.width, o.height);
+}
+
+// The gl back end's uniform block holds kMaxLights; soft keeps the same limit so that a scene
+// either renders on both back ends or fails on both.
+void validate(const Scene& scene) {
+    if (scene.objects.size() > 0xFFFF) throw backendError("soft: more than 65535 objects in one scene");
+    checkTriangleCount(scene.objects);
+    if (scene.lights.size() > std::size_t(shading::kMaxLights))
+        throw backendError("soft: the scene has " + std::to_string(scene.lights.size()) +
+                           " lights; one draw sums at most " + std::to_string(shading::kMaxLights));
 }
 
 int threadCount(const RenderOptions& o) {
@@ -68,19 +85,37 @@ struct TileScratch {
     std::unique_ptr<TileBuffers> buffers = std::make_unique<TileBuffers>();
     std::vector<TileTriangle> triangles;
     FragmentStage fragments;
+    bool fresh = true; // buffers never cleared yet; afterwards only covered rows need it
 };
+
+// Each frame returns a new Image (8 MB at 1920×1080). glibc serves an allocation that size
+// with a fresh mmap every time (its dynamic threshold rises only to the size last freed, and
+// an equal request is mmapped again), so every frame page-faulted its whole image in — on a
+// virtual machine that cost more than rendering it. A higher mmap threshold (and a trim
+// threshold above it, since setting one turns the dynamic adjustment off) keeps such buffers
+// in the heap, where the previous frame's freed image is reused. Process-wide, once; 32 MiB
+// is the largest threshold glibc accepts (images up to 2896² stay in the heap).
+void keepFrameBuffersInTheHeap() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        mallopt(M_MMAP_THRESHOLD, 32 << 20);
+        mallopt(M_TRIM_THRESHOLD, 64 << 20);
+    });
+}
 
 class SoftRenderer final : public Renderer {
 public:
+    SoftRenderer() { keepFrameBuffersInTheHeap(); }
     Image render(const Scene& scene, const RenderOptions& options) override;
     std::string description() const override {
-        return "soft: sse2, " + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
+        return std::string("soft: ") + (avx2Available() ? "avx2, " : "sse2, ") + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
     }
 
 private:
     void ensureThreads(int n);
     void runVertexStages(const Scene& scene, const RenderOptions& options, std::span<const Mesh* const> meshes);
-    void runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid);
+    void runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid,
+                     Image& image);
     void runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
                   const Framebuffer& fb);
 
@@ -116,17 +151,24 @@ void SoftRenderer::runVertexStages(const Scene& scene, const RenderOptions& opti
     }
 }
 
-void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid) {
+// Job 0 allocates the frame's Image (std::vector zero-fills its 8 MB at 1080p on one thread)
+// while the other threads start on the triangle chunks.
+void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid,
+                               Image& image) {
     const std::vector<VertexBuffer>& vertices = vertices_;
     std::vector<ChunkJob> jobs;
     for (std::size_t o = 0; o < meshes.size(); ++o)
         for (std::size_t t = 0; t < meshes[o]->triangleCount(); t += kTriangleChunk)
             jobs.push_back({std::uint16_t(o), t, std::min(meshes[o]->triangleCount(), t + kTriangleChunk)});
     chunks_.resize(jobs.size());
-    pool_->parallelFor(jobs.size(), [&](std::size_t j, int) {
-        const ChunkJob& job = jobs[j];
+    pool_->parallelFor(jobs.size() + 1, [&](std::size_t j, int) {
+        if (j == 0) {
+            image = Image(options.width, options.height);
+            return;
+        }
+        const ChunkJob& job = jobs[j - 1];
         AssemblyInput in{meshes[job.object], &vertices[job.object], job.object, options.width, options.height, options.cull};
-        TriangleChunk& chunk = chunks_[j];
+        TriangleChunk& chunk = chunks_[j - 1];
         chunk.triangles.clear();
         chunk.clipped.resize(0);
         chunk.clipped.stride = vertices[job.object].stride;
@@ -140,22 +182,24 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
     pool_->parallelFor(std::size_t(grid.count()), [&](std::size_t tile, int thread) {
         TileScratch& s = scratch_[std::size_t(thread)];
         int tileX = int(tile % std::size_t(grid.tilesX)) * kTileSize, tileY = int(tile / std::size_t(grid.tilesX)) * kTileSize;
-        clearTile(*s.buffers);
+        clearTileColour(fb, tileX, tileY, kTileSize);
         s.triangles.clear();
         for (const TriangleChunk& chunk : chunks) // chunks in submission order: draw order
-            for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k) {
-                const SetupTriangle& t = chunk.triangles[chunk.binTriangles[k]];
-                s.triangles.push_back({&t, &chunk});
-                rasterizeTriangle(t, std::uint32_t(s.triangles.size()), tileX, tileY, *s.buffers);
-            }
-        clearTileColour(fb, tileX, tileY, kTileSize);
+            for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k)
+                s.triangles.push_back({&chunk.triangles[chunk.binTriangles[k]], &chunk});
+        if (s.triangles.empty()) return; // background only: the tile buffers stay clean
+        if (s.fresh) clearTile(*s.buffers);
+        else clearCoveredRows(*s.buffers);
+        s.fresh = false;
+        for (std::size_t i = 0; i < s.triangles.size(); ++i)
+            rasterizeTriangle(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, *s.buffers);
         s.fragments.shadeTile(frame, s.triangles, *s.buffers, tileX, tileY, fb);
     });
 }
 
 Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) {
     validate(options);
-    if (scene.objects.size() > 0xFFFF) throw backendError("soft: more than 65535 objects in one scene");
+    validate(scene);
     ensureThreads(threadCount(options));
 
     std::vector<std::unique_ptr<Mesh>> owned;
@@ -164,10 +208,10 @@ Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) {
 
     TileGrid grid = tileGrid(options.width, options.height);
     runVertexStages(scene, options, meshes);
-    runGeometry(options, meshes, grid);
+    Image image;
+    runGeometry(options, meshes, grid, image);
     FrameShading frame = frameShading(scene, options, vertices_, meshes);
 
-    Image image(options.width, options.height);
     runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background));
     return image;
 }

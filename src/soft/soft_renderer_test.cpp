@@ -1,6 +1,8 @@
 // The soft back end end to end: depth order, determinism across thread counts, the exact
-// Phong value at a known pixel, odd image sizes, and impossible requests.
+// Phong value at a known pixel, odd image sizes, impossible requests, and the SSE2 and AVX2
+// fragment shaders side by side.
 #include "shading/phong.hpp"
+#include "soft/fragment_stage.hpp"
 
 #include <phong/error.hpp>
 #include <phong/renderer.hpp>
@@ -115,6 +117,30 @@ TEST(SoftRenderer, DescriptionNamesSimdAndThreads) {
     r->render(scene, o);
     EXPECT_NE(r->description().find("soft: "), std::string::npos);
     EXPECT_NE(r->description().find("2 threads"), std::string::npos);
+    EXPECT_NE(r->description().find(soft::avx2Available() ? "avx2" : "sse2"), std::string::npos) << r->description();
+}
+
+// The AVX2 build fuses a·b + c; the SSE2 build rounds each step. Both must stay well inside
+// the 2-LSB tolerance against gl, so between themselves they differ by at most 1 LSB, rarely.
+TEST(SoftRenderer, Sse2AndAvx2FragmentShadersAgree) {
+    if (!soft::avx2Available()) GTEST_SKIP() << "no AVX2 + FMA on this CPU";
+    Scene scene;
+    Object teapot;
+    teapot.mesh = std::make_shared<Mesh>(makeTeapot(8));
+    scene.objects = {teapot};
+    for (Shading shading : {Shading::Fragment, Shading::Vertex, Shading::Flat}) {
+        Image avx2 = render(scene, 320, 240, 2, shading);
+        soft::forceSse2ForTesting(true);
+        Image sse2 = render(scene, 320, 240, 2, shading);
+        soft::forceSse2ForTesting(false);
+        int off = 0, far = 0;
+        for (std::size_t i = 0; i < avx2.pixels.size(); ++i) {
+            int d = std::abs(int(avx2.pixels[i]) - int(sse2.pixels[i]));
+            off += d > 0, far += d > 1;
+        }
+        EXPECT_EQ(far, 0) << int(shading);
+        EXPECT_LT(off, int(avx2.pixels.size() / 1000)) << int(shading);
+    }
 }
 
 } // namespace

@@ -47,7 +47,8 @@ glm::vec4 viewport(glm::vec4 clip, int width, int height, bool fused) {
 
 void writeVertexLighting(const VertexUniforms& u, glm::vec3 normal, glm::vec3 view, glm::vec3 worldPos, float* out) {
     const Material& mat = *u.material;
-    shading::SurfaceColours m{glm::vec3(1.0f), mat.specular, mat.ambient, mat.emissive, mat.shininess};
+    // Vertex lighting ignores the specular and emissive maps (they are per fragment).
+    shading::SurfaceColours m{glm::vec3(1.0f), mat.specular, mat.ambient, mat.emissive, mat.shininess, u.blinn};
     glm::vec3 n = glm::normalize(normal);
     shading::VertexLighting front = shading::vertexLighting(n, view, worldPos, m, u.lights);
     for (int i = 0; i < 3; ++i) {
@@ -75,6 +76,7 @@ VertexUniforms vertexUniforms(const Object& object, const Scene& scene, const Re
     u.height = options.height;
     u.shading = options.shading;
     u.twoSided = options.twoSided;
+    u.blinn = options.specular == SpecularModel::Blinn;
     u.material = &object.material;
     u.lights = scene.lights;
     return u;

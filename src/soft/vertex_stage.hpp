@@ -26,6 +26,7 @@ struct VertexUniforms {
     int width = 1, height = 1;
     Shading shading = Shading::Fragment;
     bool twoSided = false;
+    bool blinn = false;                  // Shading::Vertex: SpecularModel::Blinn
     const Material* material = nullptr;  // Shading::Vertex
     std::span<const Light> lights;       // Shading::Vertex
 };

@@ -1,0 +1,25 @@
+# libFuzzer targets (clang): the `fuzz` preset builds the whole tree with
+# -fsanitize=fuzzer-no-link,address,undefined and links these with -fsanitize=fuzzer.
+# `make fuzz FUZZ_SECONDS=60` runs each on its seed corpus in fuzz/corpus/<name>/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "fuzz/: libFuzzer needs clang (use the `fuzz` preset)")
+endif()
+
+add_custom_target(phong_fuzzers)
+# phong_fuzzer(NAME LIBS...): fuzz_NAME from fuzz_NAME.cpp, linked with LIBS.
+function(phong_fuzzer name)
+  add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  add_dependencies(phong_fuzzers fuzz_${name})
+endfunction()
+
+phong_fuzzer(obj phong_scene)
+phong_fuzzer(image phong_scene phong_image)
+phong_fuzzer(gltf phong_scene)
+phong_fuzzer(scene phong_scene)
+phong_fuzzer(soft phong_soft)
+# The --light grammar without the rest of the CLI (its library pulls in the viewer and GL).
+phong_fuzzer(light phong_api)
+target_sources(fuzz_light PRIVATE ${CMAKE_SOURCE_DIR}/src/cli/light_spec.cpp ${CMAKE_SOURCE_DIR}/src/cli/parse.cpp)

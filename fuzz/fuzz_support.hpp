@@ -1,0 +1,47 @@
+// What the fuzz targets share: a private folder per process for the files a loader must read
+// from disk, and the rule that a phong::Error is an answer while anything else is a bug.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <unistd.h>
+
+namespace phong::fuzz {
+
+// /tmp/phong-fuzz-<name>-<pid>/, made once; libFuzzer runs one input at a time per process.
+inline const std::filesystem::path& scratchDir(const char* name) {
+    static const std::filesystem::path dir = [&] {
+        std::filesystem::path d = std::filesystem::temp_directory_path() /
+                                  ("phong-fuzz-" + std::string(name) + "-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+inline void writeFile(const std::filesystem::path& path, std::string_view bytes) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) std::abort();
+    if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) std::abort();
+    std::fclose(f);
+}
+
+inline std::string_view asText(const std::uint8_t* data, std::size_t size) {
+    return {reinterpret_cast<const char*>(data), size};
+}
+
+// Inputs that name files outside the scratch folder (absolute paths, `..`, devices) make a
+// loader read the fuzzing machine's files: /dev/zero would stream a whole kMaxFileBytes.
+// Those paths are the user's own choice on a command line and are tested on their own.
+inline bool namesOutsideFiles(std::string_view text) {
+    return text.find("..") != std::string_view::npos || text.find("/dev") != std::string_view::npos ||
+           text.find("/proc") != std::string_view::npos || text.find("/sys") != std::string_view::npos ||
+           text.find(" /") != std::string_view::npos || text.find("\t/") != std::string_view::npos ||
+           text.find("\"/") != std::string_view::npos || text.find("file:") != std::string_view::npos;
+}
+
+} // namespace phong::fuzz

@@ -1,0 +1,40 @@
+// Per-term images: parse the list, render them by the soft back end's rules, write each one.
+#include "cli/aov_output.hpp"
+
+#include "cli/parse.hpp"
+#include "image/exr.hpp"
+#include "image/png.hpp"
+
+#include <phong/error.hpp>
+
+#include <filesystem>
+#include <sstream>
+
+namespace phong::cli {
+
+AovRequest parseAovRequest(const std::string& list, const std::string& format) {
+    AovRequest r;
+    r.exr = parseChoice("--aov-format", format, {"png", "exr"}) == 1;
+    std::vector<std::string> names(soft::aovNames().begin(), soft::aovNames().end());
+    std::stringstream in(list);
+    for (std::string name; std::getline(in, name, ',');) r.aovs.push_back(soft::Aov(parseChoice("--aov", name, names)));
+    if (r.aovs.empty()) throw usageError("--aov: expected a list of diffuse,specular,ambient,emissive,normal,view,reflect,ndotl,rdotv,depth,uv");
+    return r;
+}
+
+std::string aovPath(const std::string& output, std::string_view name, bool exr) {
+    std::filesystem::path p(output);
+    std::string stem = p.has_extension() ? (p.parent_path() / p.stem()).string() : output;
+    return stem + "." + std::string(name) + (exr ? ".exr" : ".png");
+}
+
+void writeAovs(const Scene& scene, const RenderOptions& options, const AovRequest& request, const std::string& output) {
+    std::vector<soft::FloatImage> images = soft::renderAovs(scene, options, request.aovs);
+    for (std::size_t i = 0; i < images.size(); ++i) {
+        std::string path = aovPath(output, soft::aovNames()[std::size_t(request.aovs[i])], request.exr);
+        if (request.exr) writeExr(path, images[i].width, images[i].height, images[i].rgba);
+        else writePng(soft::aovToImage(images[i], request.aovs[i]), path);
+    }
+}
+
+} // namespace phong::cli

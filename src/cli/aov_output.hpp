@@ -1,0 +1,25 @@
+// `render --aov LIST [--aov-format png|exr]`: the per-term images (soft/aov.hpp) written beside
+// the output, OUT.png → OUT.diffuse.png, OUT.normal.png, ... (or .exr).
+#pragma once
+
+#include "soft/aov.hpp"
+
+#include <string>
+#include <vector>
+
+namespace phong::cli {
+
+struct AovRequest {
+    std::vector<soft::Aov> aovs;
+    bool exr = false;
+};
+
+// usageError (exit 2) naming --aov or --aov-format and the accepted values.
+AovRequest parseAovRequest(const std::string& list, const std::string& format);
+
+// OUT.png → OUT.NAME.png (or .exr): the output's extension, if any, is replaced.
+std::string aovPath(const std::string& output, std::string_view name, bool exr);
+
+void writeAovs(const Scene& scene, const RenderOptions& options, const AovRequest& request, const std::string& output);
+
+} // namespace phong::cli

@@ -1,0 +1,142 @@
+// `phong probe --pixel X,Y [render options] [--json]`: "explain this pixel". Prints the soft
+// back end's pipeline at one pixel (soft/probe.hpp) — triangle, barycentrics, interpolants
+// before and after normalization, l, r, the dot products, each term per light and summed, the
+// colour before and after quantization — as text, or as one JSON object.
+#include "cli/commands.hpp"
+#include "cli/parse.hpp"
+#include "soft/probe.hpp"
+
+#include <phong/error.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+namespace phong::cli {
+
+namespace {
+
+using nlohmann::json;
+
+json vec(glm::vec3 v) { return json::array({v.x, v.y, v.z}); }
+
+std::string text(glm::vec3 v) {
+    char s[96];
+    std::snprintf(s, sizeof s, "(%.4f, %.4f, %.4f)", double(v.x), double(v.y), double(v.z));
+    return s;
+}
+
+std::string text(float x) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%.4f", double(x));
+    return s;
+}
+
+const char* shadingName(Shading s) {
+    switch (s) {
+    case Shading::Fragment: return "fragment";
+    case Shading::Vertex: return "vertex";
+    case Shading::None: return "none";
+    default: return "flat";
+    }
+}
+
+bool lit(const soft::PixelProbe& p) { return p.shading == Shading::Fragment || p.shading == Shading::Flat; }
+
+json terms(const shading::Terms& t) {
+    return {{"diffuse", vec(t.diffuse)}, {"specular", vec(t.specular)}, {"ambient", vec(t.ambient)}, {"emissive", vec(t.emissive)}};
+}
+
+json toJson(const soft::PixelProbe& p) {
+    json j = {{"x", p.x}, {"y", p.y}, {"covered", p.covered}, {"shading", shadingName(p.shading)},
+              {"specular_model", p.blinn ? "blinn" : "phong"},
+              {"rgba8", json::array({p.rgba8[0], p.rgba8[1], p.rgba8[2], p.rgba8[3]})}};
+    if (!p.covered) return j;
+    j.update({{"object", p.object}, {"triangle", p.triangle}, {"front", p.front},
+              {"vertices", json::array({p.vertices[0], p.vertices[1], p.vertices[2]})},
+              {"barycentric", vec(p.barycentric)}, {"depth", p.depth}, {"w", p.w}, {"world_pos", vec(p.worldPos)},
+              {"uv", json::array({p.uv.x, p.uv.y})}, {"colour", vec(p.colour)},
+              {"material", {{"md", vec(p.material.md)}, {"ms", vec(p.material.ms)}, {"ma", vec(p.material.ma)},
+                            {"me", vec(p.material.me)}, {"sh", p.material.sh}}}});
+    if (p.shading == Shading::Vertex) j.update({{"vertex_d", vec(p.vertexD)}, {"vertex_s", vec(p.vertexS)}});
+    if (!lit(p)) return j;
+    j.update({{"v_normal", vec(p.vNormal)}, {"v_normal_length", glm::length(p.vNormal)}, {"n", vec(p.n)},
+              {"v_view", vec(p.vView)}, {"v_view_length", glm::length(p.vView)}, {"v", vec(p.v)}, {"terms", terms(p.terms)}});
+    json lights = json::array();
+    for (const soft::LightProbe& l : p.lights) {
+        json t = terms(l.terms);
+        t.erase("emissive");
+        lights.push_back({{"l", vec(l.l)}, {"r", vec(l.r)}, {"h", vec(l.h)}, {"n_dot_l", l.nDotL}, {"r_dot_v", l.rDotV},
+                          {"n_dot_h", l.nDotH}, {"attenuation", l.attenuation}, {"terms", t}});
+    }
+    j["lights"] = lights;
+    return j;
+}
+
+void printLighting(std::ostream& out, const soft::PixelProbe& p) {
+    out << "  v_normal " << text(p.vNormal) << "  |v_normal| " << text(glm::length(p.vNormal)) << "  ->  n "
+        << text(p.n) << (p.shading == Shading::Flat ? "  (flat: the triangle's normal)" : "") << "\n";
+    out << "  v_view   " << text(p.vView) << "  |v_view|   " << text(glm::length(p.vView)) << "  ->  v " << text(p.v) << "\n";
+    for (std::size_t i = 0; i < p.lights.size(); ++i) {
+        const soft::LightProbe& l = p.lights[i];
+        out << "  light " << i << ": l " << text(l.l) << "  r " << text(l.r) << "  n.l " << text(l.nDotL) << "  r.v "
+            << text(l.rDotV);
+        if (p.blinn) out << "  h " << text(l.h) << "  n.h " << text(l.nDotH);
+        if (l.attenuation != 1.0f) out << "  attenuation " << text(l.attenuation);
+        out << "\n    diffuse " << text(l.terms.diffuse) << "  specular " << text(l.terms.specular) << "  ambient "
+            << text(l.terms.ambient) << "\n";
+    }
+    out << "  diffuse  " << text(p.terms.diffuse) << "   = sum of max(n.l,0) sd md\n"
+        << "  specular " << text(p.terms.specular) << (p.blinn ? "   = sum of max(n.h,0)^sh ss ms\n" : "   = sum of max(r.v,0)^sh ss ms\n")
+        << "  ambient  " << text(p.terms.ambient) << "   = sum of sa ma\n"
+        << "  emissive " << text(p.terms.emissive) << "   = me\n";
+}
+
+void printText(std::ostream& out, const soft::PixelProbe& p) {
+    out << "pixel " << p.x << "," << p.y << " (GL window " << p.x << "," << p.glY << "), shading " << shadingName(p.shading)
+        << "\n";
+    auto rgba = [&] {
+        return std::to_string(p.rgba8[0]) + ", " + std::to_string(p.rgba8[1]) + ", " + std::to_string(p.rgba8[2]) + ", " +
+               std::to_string(p.rgba8[3]);
+    };
+    if (!p.covered) {
+        out << "  background: no triangle covers this pixel centre; rgba8 (" << rgba() << ")\n";
+        return;
+    }
+    out << "  object " << p.object << ", triangle " << p.triangle << " (" << (p.front ? "front" : "back") << " face), vertices "
+        << p.vertices[0] << ", " << p.vertices[1] << ", " << p.vertices[2] << "\n";
+    out << "  barycentrics " << text(p.barycentric) << " (perspective-correct)  depth z_w " << text(p.depth) << "  w "
+        << text(p.w) << "\n";
+    out << "  world position " << text(p.worldPos) << "  uv (" << text(p.uv.x) << ", " << text(p.uv.y) << ")\n";
+    out << "  md " << text(p.material.md) << "  ms " << text(p.material.ms) << "  ma " << text(p.material.ma) << "  me "
+        << text(p.material.me) << "  sh " << text(p.material.sh) << "\n";
+    if (lit(p)) printLighting(out, p);
+    if (p.shading == Shading::Vertex)
+        out << "  per-vertex d " << text(p.vertexD) << "  s " << text(p.vertexS) << "   colour = d md + s\n";
+    out << "  colour " << text(p.colour) << "  ->  clamp, x255, round  ->  rgba8 (" << rgba() << ")\n";
+}
+
+} // namespace
+
+ProbeCommand::ProbeCommand(CLI::App& app) {
+    command_ = app.add_subcommand("probe", "Explain one pixel: the soft pipeline's numbers for the fragment there");
+    addSceneOptions(*command_, scene_);
+    command_->add_option("--pixel", pixel_, "X,Y with the image's top-left origin")->required();
+    command_->add_flag("--json", json_, "print one JSON object instead of text");
+}
+
+int ProbeCommand::run() {
+    std::vector<float> xy = parseNumbers("--pixel", pixel_, 2);
+    for (float c : xy) // whole, and small enough for int before probePixel checks the image's bounds
+        if (!(c >= 0.0f && c < float(kMaxImageSide) && c == float(int(c))))
+            throw usageError("--pixel: expected whole pixel numbers X,Y from 0, got '" + pixel_ + "'");
+    Scene scene = buildScene(scene_);
+    soft::PixelProbe p = soft::probePixel(scene, buildRenderOptions(scene_), int(xy[0]), int(xy[1]));
+    if (json_) std::cout << toJson(p).dump(2) << "\n";
+    else printText(std::cout, p);
+    return 0;
+}
+
+} // namespace phong::cli

@@ -1,0 +1,168 @@
+// GIF: palette mapping, giflib encoding into memory (then one atomic write), and decoding.
+#include "image/gif.hpp"
+
+#include "image/atomic_file.hpp"
+
+#include <phong/error.hpp>
+
+#include <gif_lib.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace phong {
+
+namespace {
+
+constexpr int kCube = 6;   // levels per channel: 0, 51, …, 255
+constexpr int kGreys = 40; // after the cube: 256 − 216 entries
+
+std::uint8_t greyLevel(int i) { return std::uint8_t((i + 1) * 255 / (kGreys + 1)); }
+
+ColorMapObject* makePalette() {
+    ColorMapObject* map = GifMakeMapObject(256, nullptr);
+    if (!map) throw std::bad_alloc();
+    for (int i = 0; i < kCube * kCube * kCube; ++i)
+        map->Colors[i] = {GifByteType(i / 36 * 51), GifByteType(i / 6 % 6 * 51), GifByteType(i % 6 * 51)};
+    for (int i = 0; i < kGreys; ++i) map->Colors[216 + i] = {greyLevel(i), greyLevel(i), greyLevel(i)};
+    return map;
+}
+
+int appendBytes(GifFileType* gif, const GifByteType* data, int length) {
+    auto* out = static_cast<std::vector<std::uint8_t>*>(gif->UserData);
+    out->insert(out->end(), data, data + length);
+    return length;
+}
+
+struct MemoryInput {
+    const std::vector<std::uint8_t>* bytes;
+    std::size_t at = 0;
+};
+
+int readBytes(GifFileType* gif, GifByteType* data, int length) {
+    auto* in = static_cast<MemoryInput*>(gif->UserData);
+    std::size_t n = std::min(std::size_t(length), in->bytes->size() - in->at);
+    std::memcpy(data, in->bytes->data() + in->at, n);
+    in->at += n;
+    return int(n);
+}
+
+// The NETSCAPE2.0 application extension: loop forever (count 0).
+bool putLoopExtension(GifFileType* gif) {
+    static const GifByteType app[] = {'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '.', '0'};
+    static const GifByteType loop[] = {1, 0, 0};
+    return EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE) == GIF_OK &&
+           EGifPutExtensionBlock(gif, sizeof app, app) == GIF_OK && EGifPutExtensionBlock(gif, sizeof loop, loop) == GIF_OK &&
+           EGifPutExtensionTrailer(gif) == GIF_OK;
+}
+
+bool putFrame(GifFileType* gif, std::vector<std::uint8_t>& pixels, int width, int height, int delay) {
+    GraphicsControlBlock gcb{};
+    gcb.DisposalMode = DISPOSE_DO_NOT;
+    gcb.DelayTime = delay;
+    gcb.TransparentColor = NO_TRANSPARENT_COLOR;
+    GifByteType ext[4];
+    std::size_t n = EGifGCBToExtension(&gcb, ext);
+    if (EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, int(n), ext) != GIF_OK) return false;
+    if (EGifPutImageDesc(gif, 0, 0, width, height, false, nullptr) != GIF_OK) return false;
+    for (int y = 0; y < height; ++y)
+        if (EGifPutLine(gif, pixels.data() + std::size_t(y) * std::size_t(width), width) != GIF_OK) return false;
+    return true;
+}
+
+} // namespace
+
+std::uint8_t gifPaletteIndex(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    int cr = (r + 25) / 51, cg = (g + 25) / 51, cb = (b + 25) / 51;
+    auto sq = [](int x) { return x * x; };
+    int cubeError = sq(r - cr * 51) + sq(g - cg * 51) + sq(b - cb * 51);
+    int grey = (r * 299 + g * 587 + b * 114) / 1000;
+    int gi = std::clamp((grey * (kGreys + 1) + 127) / 255 - 1, 0, kGreys - 1);
+    int greyError = sq(r - greyLevel(gi)) + sq(g - greyLevel(gi)) + sq(b - greyLevel(gi));
+    return greyError < cubeError ? std::uint8_t(216 + gi) : std::uint8_t(cr * 36 + cg * 6 + cb);
+}
+
+GifWriter::GifWriter(int width, int height, int delayCentiseconds)
+    : width_(width), height_(height), delay_(std::max(2, delayCentiseconds)) {}
+
+GifWriter::~GifWriter() = default;
+
+void GifWriter::addFrame(const Image& frame) {
+    if (frame.width != width_ || frame.height != height_) throw std::invalid_argument("GifWriter: frame size differs");
+    std::vector<std::uint8_t> indices(std::size_t(width_) * std::size_t(height_));
+    for (std::size_t i = 0; i < indices.size(); ++i)
+        indices[i] = gifPaletteIndex(frame.pixels[4 * i], frame.pixels[4 * i + 1], frame.pixels[4 * i + 2]);
+    frames_.push_back(std::move(indices));
+}
+
+void GifWriter::finish(const std::string& path) {
+    std::vector<std::uint8_t> bytes;
+    int error = 0;
+    GifFileType* gif = EGifOpen(&bytes, appendBytes, &error);
+    if (!gif) throw backendError("cannot write GIF '" + path + "': " + GifErrorString(error));
+    EGifSetGifVersion(gif, true); // GIF89a: delays and looping
+    ColorMapObject* palette = makePalette();
+    bool ok = EGifPutScreenDesc(gif, width_, height_, 8, 0, palette) == GIF_OK && putLoopExtension(gif);
+    for (std::size_t i = 0; ok && i < frames_.size(); ++i) ok = putFrame(gif, frames_[i], width_, height_, delay_);
+    std::string reason = ok ? "" : GifErrorString(gif->Error);
+    GifFreeMapObject(palette);
+    if (EGifCloseFile(gif, &error) != GIF_OK && reason.empty()) reason = GifErrorString(error);
+    if (!reason.empty()) throw backendError("cannot write GIF '" + path + "': " + reason);
+    writeFileAtomically(path, bytes, "GIF");
+}
+
+namespace {
+
+Image decodeFrame(const GifFileType* gif, const SavedImage& saved) {
+    const ColorMapObject* map = saved.ImageDesc.ColorMap ? saved.ImageDesc.ColorMap : gif->SColorMap;
+    Image image(gif->SWidth, gif->SHeight);
+    const GifImageDesc& d = saved.ImageDesc;
+    for (int y = 0; y < d.Height; ++y)
+        for (int x = 0; x < d.Width; ++x) {
+            int px = d.Left + x, py = d.Top + y;
+            if (px >= image.width || py >= image.height || !map) continue;
+            GifByteType index = saved.RasterBits[std::size_t(y) * std::size_t(d.Width) + std::size_t(x)];
+            const GifColorType& c = map->Colors[std::min<int>(index, map->ColorCount - 1)];
+            std::uint8_t* p = image.at(px, py);
+            p[0] = c.Red, p[1] = c.Green, p[2] = c.Blue, p[3] = 255;
+        }
+    return image;
+}
+
+} // namespace
+
+GifAnimation readGif(const std::string& path) {
+    std::vector<std::uint8_t> bytes;
+    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+        std::uint8_t buffer[65536];
+        for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) bytes.insert(bytes.end(), buffer, buffer + n);
+        std::fclose(f);
+    } else {
+        throw inputError(path, 0, "cannot open");
+    }
+    MemoryInput input{&bytes};
+    int error = 0;
+    GifFileType* gif = DGifOpen(&input, readBytes, &error);
+    if (!gif) throw inputError(path, 0, std::string("not a GIF: ") + GifErrorString(error));
+    if (DGifSlurp(gif) != GIF_OK) {
+        std::string reason = GifErrorString(gif->Error);
+        DGifCloseFile(gif, &error);
+        throw inputError(path, 0, "invalid GIF: " + reason);
+    }
+    GifAnimation out{gif->SWidth, gif->SHeight, {}, {}, false};
+    for (int i = 0; i < gif->ImageCount; ++i) {
+        const SavedImage& saved = gif->SavedImages[i];
+        out.frames.push_back(decodeFrame(gif, saved));
+        GraphicsControlBlock gcb{};
+        out.delays.push_back(DGifSavedExtensionToGCB(gif, i, &gcb) == GIF_OK ? gcb.DelayTime : 0);
+        for (int e = 0; e < saved.ExtensionBlockCount; ++e)
+            if (saved.ExtensionBlocks[e].Function == APPLICATION_EXT_FUNC_CODE && saved.ExtensionBlocks[e].ByteCount == 11 &&
+                std::memcmp(saved.ExtensionBlocks[e].Bytes, "NETSCAPE2.0", 11) == 0)
+                out.loops = true;
+    }
+    DGifCloseFile(gif, &error);
+    return out;
+}
+
+} // namespace phong

@@ -1,0 +1,35 @@
+// JSON scene files (`phong render --scene FILE`). Consumes a scene file (docs/scene.schema.json
+// describes exactly what is accepted) and the meshes and textures it names; produces the
+// Scene, plus what the command line needs to know to let its options override the file.
+#pragma once
+
+#include "scene/assets.hpp"
+
+#include <phong/scene.hpp>
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+
+namespace phong {
+
+struct SceneFile {
+    Scene scene;
+    std::optional<glm::ivec2> size; // "size": "WxH"
+    // Which top-level parts the file gave. A part not given holds phong's default (the
+    // chapter's camera, the sun, the default background): the CLI may override or frame it.
+    bool hasCamera = false;
+    bool hasLights = false; // "lights" given (glTF lights of the objects are added either way)
+    bool hasBackground = false;
+};
+
+// Reads and validates a scene file: unknown keys and wrong types are errors naming the JSON
+// pointer (`FILE: /objects/2/material/shininess: expected a number > 0`, exit 3). Mesh and
+// texture paths are relative to the scene file's folder.
+SceneFile loadSceneFile(const std::string& path, const LoadOptions& options = {});
+
+// Only the file's "size", for the image size when --size is not given (no meshes are read).
+std::optional<glm::ivec2> sceneFileSize(const std::string& path);
+
+} // namespace phong

@@ -1,0 +1,142 @@
+// The fragment shader (shaders/phong.frag's main()), written once for a vector of quads:
+// F4 holds one 2×2 quad (the SSE2 build, fragment_stage.cpp), F8 two (the AVX2 + FMA build,
+// fragment_stage_avx2.cpp). Each quad brings its own triangle's interpolants; all quads of
+// one call belong to one object, so they share its material, maps and lights.
+//
+// Consumes: per quad its Interpolants and pixel position (x, y even, GL window coordinates).
+// Produces: per quad the colours of its 4 pixels (QuadColour), unclamped.
+#pragma once
+
+#include "soft/fragment_stage.hpp"
+#include "soft/phong_quad.hpp"
+#include "soft/sampler.hpp"
+
+#include <cstring>
+
+namespace phong::soft {
+
+namespace fragment {
+inline namespace PHONG_SIMD_ISA {
+
+using namespace simd;
+using Interpolants = FragmentStage::Interpolants;
+
+template <class F> struct QuadBatch {
+    const Interpolants* in[kQuads<F>];
+    int x[kQuads<F>], y[kQuads<F>];
+};
+
+// The pixel centres of the batch's quads, and 1/(1/w) there.
+template <class F> struct Pixels {
+    F xs, ys, w;
+};
+
+// A plane per quad (get(interpolants) picks it), evaluated at that quad's 4 pixel centres.
+template <class F, class Get> inline F planeAt(const QuadBatch<F>& b, const Pixels<F>& p, Get get) {
+    float a0[kQuads<F>], dadx[kQuads<F>], dady[kQuads<F>];
+    for (int q = 0; q < kQuads<F>; ++q) {
+        const Plane& plane = get(*b.in[q]);
+        a0[q] = plane.a0, dadx[q] = plane.dadx, dady[q] = plane.dady;
+    }
+    return lanesOf<F>(a0) + lanesOf<F>(dadx) * p.xs + lanesOf<F>(dady) * p.ys;
+}
+
+// A varying, perspective-correct: (a/w)(x, y) · w.
+template <class F> inline F varyingAt(const QuadBatch<F>& b, const Pixels<F>& p, int at) {
+    return planeAt(b, p, [at](const Interpolants& in) -> const Plane& { return in.attribute[at]; }) * p.w;
+}
+
+template <class F> inline Vec3<F> vec3At(const QuadBatch<F>& b, const Pixels<F>& p, int at) {
+    return {varyingAt(b, p, at), varyingAt(b, p, at + 1), varyingAt(b, p, at + 2)};
+}
+
+// Vertex lighting's v_d or v_s — or, on a back face with twoSided, v_dBack or v_sBack.
+template <class F> inline Vec3<F> sideVec3At(const QuadBatch<F>& b, const Pixels<F>& p, bool twoSided, int front, int back) {
+    Vec3<F> r;
+    F* out[3] = {&r.x, &r.y, &r.z};
+    for (int k = 0; k < 3; ++k)
+        *out[k] = planeAt(b, p, [&](const Interpolants& in) -> const Plane& {
+                      return in.attribute[(twoSided && !in.front ? back : front) + k];
+                  }) * p.w;
+    return r;
+}
+
+template <class F> inline Pixels<F> pixelsOf(const QuadBatch<F>& b) {
+    float xs[4 * kQuads<F>], ys[4 * kQuads<F>];
+    for (int q = 0; q < kQuads<F>; ++q)
+        for (int i = 0; i < 4; ++i) xs[4 * q + i] = float(b.x[q] + (i & 1)), ys[4 * q + i] = float(b.y[q] + (i >> 1));
+    Pixels<F> p{load(xs, F{}), load(ys, F{}), F{}};
+    p.w = lanes<F>(1.0f) / planeAt(b, p, [](const Interpolants& in) -> const Plane& { return in.oneOverW; });
+    return p;
+}
+
+// texture(map, v_texCoord).rgb: each quad sampled on its own (its own LOD, from the map's size).
+template <class F> inline Vec3<F> texel(const MapShading& map, F s, F t) {
+    if (!map.texture) return lanes3<F>(map.constant);
+    float ss[4 * kQuads<F>], ts[4 * kQuads<F>], r[4 * kQuads<F>], g[4 * kQuads<F>], bl[4 * kQuads<F>];
+    store(ss, s);
+    store(ts, t);
+    for (int q = 0; q < kQuads<F>; ++q) {
+        QuadCoords coords;
+        std::memcpy(coords.s, ss + 4 * q, sizeof coords.s);
+        std::memcpy(coords.t, ts + 4 * q, sizeof coords.t);
+        QuadColours c = sampleQuad(*map.texture, coords);
+        std::memcpy(r + 4 * q, c.r, sizeof c.r);
+        std::memcpy(g + 4 * q, c.g, sizeof c.g);
+        std::memcpy(bl + 4 * q, c.b, sizeof c.b);
+    }
+    return {load(r, F{}), load(g, F{}), load(bl, F{})};
+}
+
+// ±1 per quad: −1 where twoSided flips a back face's normal toward the viewer.
+template <class F> inline F normalSign(const QuadBatch<F>& b, bool twoSided) {
+    float sign[kQuads<F>];
+    for (int q = 0; q < kQuads<F>; ++q) sign[q] = twoSided && !b.in[q]->front ? -1.0f : 1.0f;
+    return lanesOf<F>(sign);
+}
+
+template <class F> inline Vec3<F> flatNormalOf(const QuadBatch<F>& b) {
+    float n[3][kQuads<F>];
+    for (int q = 0; q < kQuads<F>; ++q)
+        for (int k = 0; k < 3; ++k) n[k][q] = b.in[q]->flatNormal[k];
+    return {lanesOf<F>(n[0]), lanesOf<F>(n[1]), lanesOf<F>(n[2])};
+}
+
+// phong.frag's main() for the batch's quads.
+template <class F> inline void shadeQuads(const FrameShading& frame, const QuadBatch<F>& b, QuadColour out[kQuads<F>]) {
+    const ObjectShading& o = frame.objects[b.in[0]->object];
+    const Material& mat = o.material;
+    const Pixels<F> p = pixelsOf(b);
+    const F uvS = varyingAt(b, p, varying::uv), uvT = varyingAt(b, p, varying::uv + 1);
+    Vec3<F> md = texel(o.colourMap, uvS, uvT) * lanes3<F>(mat.diffuse);
+    Vec3<F> colour = md;
+    if (frame.shading == Shading::Vertex) {
+        Vec3<F> d = sideVec3At(b, p, frame.twoSided, varying::d, varying::dBack);
+        Vec3<F> s = sideVec3At(b, p, frame.twoSided, varying::s, varying::sBack);
+        colour = d * md + s; // vertexLitColour
+    } else if (frame.shading != Shading::None) {
+        Vec3<F> n = frame.shading == Shading::Flat ? flatNormalOf(b) : normalize(vec3At(b, p, varying::normal));
+        n = normalSign(b, frame.twoSided) * n;
+        Vec3<F> v = normalize(vec3At(b, p, varying::view));
+        // The specular and emissive maps are read here only: vertex lighting ignores them.
+        Vec3<F> ms = texel(o.specularMap, uvS, uvT).x * lanes3<F>(mat.specular);
+        Vec3<F> me = texel(o.emissiveMap, uvS, uvT) * lanes3<F>(mat.emissive);
+        quad::SurfaceColours<F> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
+        colour = quad::phongTerms(n, v, vec3At(b, p, varying::worldPos), m, frame.lights).colour();
+    }
+    float r[4 * kQuads<F>], g[4 * kQuads<F>], bl[4 * kQuads<F>];
+    store(r, colour.x);
+    store(g, colour.y);
+    store(bl, colour.z);
+    for (int q = 0; q < kQuads<F>; ++q) out[q] = {_mm_loadu_ps(r + 4 * q), _mm_loadu_ps(g + 4 * q), _mm_loadu_ps(bl + 4 * q)};
+}
+
+} // namespace PHONG_SIMD_ISA
+} // namespace fragment
+
+// fragment_stage_avx2.cpp: shadeQuads for two quads of one object with AVX2 and FMA. Call only
+// where avx2Available().
+void shadeQuadPairAvx2(const FrameShading& frame, const FragmentStage::Interpolants* const in[2], const int x[2],
+                       const int y[2], QuadColour out[2]);
+
+} // namespace phong::soft

@@ -1,0 +1,66 @@
+// The ImGui panel (see panel.hpp).
+#include "viewer/panel.hpp"
+
+#include "viewer/controls.hpp"
+
+#include <imgui.h>
+
+namespace phong::viewer {
+namespace {
+
+// One widget; the value is edited in a copy and applied through setControl, which keeps
+// the model's preconditions.
+void widget(ViewerState& state, const Control& c) {
+    const char* label = c.label.c_str();
+    ImGui::PushID(c.id.c_str());
+    if (c.kind == ControlKind::Choice) {
+        int index = c.choice;
+        std::string items;
+        for (const std::string& s : c.choices) items += s + '\0';
+        if (ImGui::Combo(label, &index, items.c_str())) {
+            float v = float(index);
+            setControl(state, c.id, &v, 1);
+        }
+    } else if (c.kind == ControlKind::Colour) {
+        float v[3] = {c.value[0], c.value[1], c.value[2]};
+        if (ImGui::ColorEdit3(label, v, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) setControl(state, c.id, v, 3);
+    } else if (c.kind == ControlKind::Vector) {
+        float v[3] = {c.value[0], c.value[1], c.value[2]};
+        if (ImGui::SliderFloat3(label, v, c.min, c.max)) setControl(state, c.id, v, 3);
+    } else {
+        float v = c.value[0];
+        ImGuiSliderFlags flags = c.id == "sh" ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None;
+        if (ImGui::SliderFloat(label, &v, c.min, c.max, "%.3f", flags)) setControl(state, c.id, &v, 1);
+    }
+    ImGui::PopID();
+}
+
+} // namespace
+
+void drawPanel(ViewerState& state, const std::string& backendLine) {
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(state.options.width < 640, ImGuiCond_FirstUseEver);
+    ImGui::Begin("phong: Phong lighting (chapter IX)");
+    ImGui::Text("%s", backendLine.c_str());
+    ImGui::Text("frame %.2f ms  (%.0f fps)", double(state.frameMs), state.frameMs > 0 ? 1000.0 / double(state.frameMs) : 0.0);
+    ImGui::Checkbox("spin 60 deg/s (space)", &state.spin);
+    if (ImGui::Button("screenshot (P)")) state.screenshotRequested = true;
+    if (!state.status.empty()) ImGui::TextWrapped("%s", state.status.c_str());
+    // The list is rebuilt every frame: a choice (a light's type) may change what follows it.
+    std::string open;
+    bool shown = true;
+    for (const Control& c : controls(state)) {
+        if (c.group != open) {
+            open = c.group;
+            shown = ImGui::CollapsingHeader(c.group.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
+        }
+        if (shown) widget(state, c);
+    }
+    if (ImGui::Button("add point light")) addLight(state);
+    ImGui::SameLine();
+    if (ImGui::Button("remove last light")) removeLight(state);
+    ImGui::End();
+}
+
+} // namespace phong::viewer

@@ -1,0 +1,99 @@
+// The browser viewer (build/web) in headless chromium, driven by viewer_page.mjs: its canvas
+// must show the teapot as the headless gl back end renders it (PSNR ≥ 35 dB; SwiftShader is
+// not llvmpipe), a higher shininess must shrink the highlight as (r·v)^sh predicts, and an
+// OBJ (+ MTL + PNG) given to the file input must be drawn with its texture. Skips, saying
+// why, where emscripten, chromium or playwright-core could not be installed.
+#include "image/compare.hpp"
+#include "image/png.hpp"
+#include "support/image_expect.hpp"
+#include "support/run_phong.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace phong::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// NAME.rgba as viewer_page.mjs writes it.
+Image readRgba(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::uint32_t size[2] = {0, 0};
+    in.read(reinterpret_cast<char*>(size), sizeof size);
+    if (!in || size[0] == 0 || size[1] == 0 || size[0] > 4096 || size[1] > 4096) return {};
+    Image image(static_cast<int>(size[0]), static_cast<int>(size[1]));
+    in.read(reinterpret_cast<char*>(image.pixels.data()), std::streamsize(image.pixels.size()));
+    return in ? image : Image{};
+}
+
+// Pixels the specular term saturates: every channel ≥ 230 (the brick's red never is, alone).
+int brightPixels(const Image& image) {
+    int n = 0;
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4)
+        n += image.pixels[i] >= 230 && image.pixels[i + 1] >= 230 && image.pixels[i + 2] >= 230;
+    return n;
+}
+
+class WebPage : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        fs::path page = fs::path(PHONG_WEB_DIR) / "index.html";
+        if (!fs::exists(page)) skip_ = "no " + page.string() + " (emscripten missing: scripts/install-deps.sh --web)";
+        else if (!fs::exists("/usr/bin/chromium")) skip_ = "no /usr/bin/chromium (scripts/install-deps.sh --web)";
+        else if (!fs::exists(fs::path(PHONG_SOURCE_DIR) / "node_modules/playwright-core"))
+            skip_ = "no node_modules/playwright-core (npm ci in the source folder)";
+        if (!skip_.empty()) return;
+        // ctest runs each test in its own process, maybe at once: one folder per process.
+        out_ = freshTempDir("web_page_" + std::to_string(getpid()));
+        std::string command = "node '" PHONG_SOURCE_DIR "/tests/web/viewer_page.mjs' '" PHONG_WEB_DIR "' '" +
+                              out_.string() + "' 2>&1";
+        status_ = std::system(command.c_str());
+    }
+    void SetUp() override {
+        if (!skip_.empty()) GTEST_SKIP() << skip_;
+        ASSERT_EQ(status_, 0) << readFile((out_ / "result.json").string());
+    }
+    static Image capture(const std::string& name) { return readRgba(out_ / (name + ".rgba")); }
+
+    static inline std::string skip_;
+    static inline fs::path out_;
+    static inline int status_ = -1;
+};
+
+TEST_F(WebPage, CanvasShowsTheTeapotAsTheHeadlessRenderDoes) {
+    Image canvas = capture("teapot");
+    ASSERT_EQ(canvas.width, 256);
+    ASSERT_EQ(canvas.height, 256);
+    fs::path ref = out_ / "render.png";
+    RunResult r = runPhong("render --backend gl --size 256x256 -o '" + ref.string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(imagesMatch(canvas, readPng(ref.string()), Tolerance{35.0, 255, 0.0}, "web_teapot"));
+}
+
+TEST_F(WebPage, HigherShininessGivesASmallerHighlight) {
+    int at3 = brightPixels(capture("teapot")), at60 = brightPixels(capture("shininess60"));
+    EXPECT_GT(at3, 20) << "the chapter's sh = 3 shows a broad highlight";
+    EXPECT_LT(at60, at3 / 2) << "sh = 60 narrows (r·v)^sh's lobe";
+}
+
+TEST_F(WebPage, ObjFromTheFileInputIsDrawnWithItsTexture) {
+    std::string status = readFile((out_ / "result.json").string());
+    EXPECT_NE(status.find("loaded box.obj"), std::string::npos) << status;
+    Image obj = capture("obj"), teapot = capture("teapot");
+    ASSERT_FALSE(obj.empty());
+    EXPECT_LT(compare(obj, teapot).psnr, 20.0) << "the canvas changed";
+    int green = 0; // the square's map_Kd is pure green, lit by the sun
+    for (std::size_t i = 0; i + 3 < obj.pixels.size(); i += 4)
+        green += obj.pixels[i + 1] > 60 && obj.pixels[i + 1] > 3 * obj.pixels[i] && obj.pixels[i + 1] > 3 * obj.pixels[i + 2];
+    EXPECT_GT(green, 256 * 256 / 10) << "the textured square fills a good part of the auto-framed view";
+}
+
+} // namespace
+} // namespace phong::testing
