@@ -153,6 +153,21 @@ void syncParentFolder(const std::string& path) {
     ::close(fd);
 }
 
+// The IHDR chunk's width and height, checked before libpng reads on: png_read_info reads past
+// IHDR (to the first IDAT), so a truncated file claiming 100000×100000 would otherwise fail
+// as "truncated" instead of naming the limit. Leaves the file just after the signature.
+void checkHeaderSize(const std::string& path, std::FILE* file) {
+    unsigned char ihdr[16] = {}; // length (4), "IHDR" (4), width (4), height (4), big-endian
+    long start = std::ftell(file);
+    if (std::fread(ihdr, 1, sizeof ihdr, file) == sizeof ihdr && std::memcmp(ihdr + 4, "IHDR", 4) == 0) {
+        auto be32 = [](const unsigned char* b) {
+            return (long long)b[0] << 24 | (long long)b[1] << 16 | (long long)b[2] << 8 | (long long)b[3];
+        };
+        image_detail::checkImageSize(path, be32(ihdr + 8), be32(ihdr + 12));
+    }
+    std::fseek(file, start, SEEK_SET); // libpng reads IHDR again and reports what is wrong with it
+}
+
 } // namespace
 
 Image readPng(const std::string& path) {
@@ -161,6 +176,8 @@ Image readPng(const std::string& path) {
     if (std::fread(signature, 1, kSignatureBytes, file.get()) != kSignatureBytes ||
         png_sig_cmp(signature, 0, kSignatureBytes) != 0)
         throw inputError(path, 0, "not a PNG file");
+
+    checkHeaderSize(path, file.get());
 
     PngFailure failure;
     PngReadStruct reader;
