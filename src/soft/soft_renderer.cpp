@@ -26,6 +26,9 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -206,13 +209,24 @@ Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) {
     std::vector<const Mesh*> meshes;
     for (const Object& object : scene.objects) meshes.push_back(&prepareMesh(object, owned));
 
+    static const bool TIMES = getenv("PHONG_SOFT_TIMES") != nullptr; // TEMP
+    auto T0 = std::chrono::steady_clock::now();
     TileGrid grid = tileGrid(options.width, options.height);
     runVertexStages(scene, options, meshes);
+    auto T1 = std::chrono::steady_clock::now();
     Image image;
     runGeometry(options, meshes, grid, image);
+    auto T2 = std::chrono::steady_clock::now();
     FrameShading frame = frameShading(scene, options, vertices_, meshes);
+    auto T3 = std::chrono::steady_clock::now();
 
     runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background));
+    auto T4 = std::chrono::steady_clock::now();
+    if (TIMES) {
+        auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+        std::size_t tris = 0; for (auto& c : chunks_) tris += c.triangles.size();
+        fprintf(stderr, "TIMES vtx %.2f geom %.2f fs %.2f tiles %.2f total %.2f chunks %zu tris %zu\n", ms(T0,T1), ms(T1,T2), ms(T2,T3), ms(T3,T4), ms(T0,T4), chunks_.size(), tris);
+    }
     return image;
 }
 
