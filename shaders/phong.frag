@@ -1,6 +1,7 @@
 #version 300 es
 // The chapter's fragment shader. Consumes the interpolated varyings, the colour, specular and
-// emissive maps and the LightBlock; produces the clamped colour. One of
+// emissive maps and the LightBlock; produces the clamped colour — or, with PHONG_AOV and one
+// PHONG_AOV_<TERM> defined, that term unclamped as src/soft/aov.hpp defines it. One of
 // PHONG_SHADING_FRAGMENT | _VERTEX | _NONE | _FLAT is defined after the #version line
 // (src/gl/shader_variants.cpp), and phong_lighting.glsl is inserted at the #include.
 precision highp float;
@@ -40,6 +41,72 @@ vec3 surfaceNormal() {
     return (twoSided && !gl_FrontFacing) ? -n : n;
 }
 
+#if defined(PHONG_AOV)
+uniform float cameraNear; // Camera::near, Camera::far: the depth term's range
+uniform float cameraFar;
+
+// Vertex lighting's d ⊗ md + s split into the four terms, as src/soft/probe.cpp splits it:
+// ambient and emissive are constant over the triangle, the rest of s is the specular.
+Terms vertexTerms(VertexLighting lit, vec3 md) {
+    vec3 ambient = vec3(0.0);
+    for (int i = 0; i < lightCount; ++i) ambient += lights[i].sa * matAmbient;
+    return Terms(lit.d * md, lit.s - ambient - matEmissive, ambient, matEmissive);
+}
+
+// The term PHONG_AOV_<TERM> names; `lit` is false in Shading::None, which has no n, v or light
+// (the soft probe leaves them zero).
+vec3 aovValue(Terms t, vec3 n, vec3 v, bool lit) {
+#if defined(PHONG_AOV_DIFFUSE)
+    return t.diffuse;
+#elif defined(PHONG_AOV_SPECULAR)
+    return t.specular;
+#elif defined(PHONG_AOV_AMBIENT)
+    return t.ambient;
+#elif defined(PHONG_AOV_EMISSIVE)
+    return t.emissive;
+#elif defined(PHONG_AOV_NORMAL)
+    return n;
+#elif defined(PHONG_AOV_VIEW)
+    return v;
+#elif defined(PHONG_AOV_DEPTH)
+    // gl_FragCoord.w = 1 / clip w, and clip w is the eye depth.
+    return vec3((1.0 / gl_FragCoord.w - cameraNear) / (cameraFar - cameraNear));
+#elif defined(PHONG_AOV_UV)
+    return vec3(v_texCoord, 0.0);
+#else // reflect, ndotl, rdotv: of the first light
+    if (!lit || lightCount == 0) return vec3(0.0);
+    vec3 l = incidence(lights[0], v_worldPos).l;
+    vec3 r = reflectToLight(n, l);
+#if defined(PHONG_AOV_REFLECT)
+    return r;
+#elif defined(PHONG_AOV_NDOTL)
+    return vec3(dot(n, l));
+#else
+    return vec3(dot(r, v));
+#endif
+#endif
+}
+
+void main() {
+    vec3 md = texture(colorMap, v_texCoord).rgb * matDiffuse;
+#if defined(PHONG_SHADING_NONE)
+    vec3 term = aovValue(Terms(md, vec3(0.0), vec3(0.0), vec3(0.0)), vec3(0.0), vec3(0.0), false);
+#else
+    vec3 n = surfaceNormal();
+    vec3 v = normalize(v_view);
+#if defined(PHONG_SHADING_VERTEX)
+    bool back = twoSided && !gl_FrontFacing;
+    Terms t = vertexTerms(back ? VertexLighting(v_dBack, v_sBack) : VertexLighting(v_d, v_s), md);
+#else
+    vec3 ms = texture(specularMap, v_texCoord).r * matSpecular;
+    vec3 me = texture(emissiveMap, v_texCoord).rgb * matEmissive;
+    Terms t = phongTerms(n, v, v_worldPos, SurfaceColours(md, ms, matAmbient, me, matShininess, blinn));
+#endif
+    vec3 term = aovValue(t, n, v, true);
+#endif
+    fragColor = vec4(term, 1.0);
+}
+#else
 void main() {
     vec3 md = texture(colorMap, v_texCoord).rgb * matDiffuse;
 #if defined(PHONG_SHADING_NONE)
@@ -58,3 +125,4 @@ void main() {
 #endif
     fragColor = vec4(clamp(colour, 0.0, 1.0), 1.0);
 }
+#endif

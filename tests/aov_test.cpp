@@ -1,6 +1,7 @@
 // Per-term images (`render --aov`): diffuse + specular + ambient + emissive recombine into
-// the rendered colour (within 8-bit rounding as PNGs, exactly as EXR floats), vectors are unit
-// length, the background is transparent, and unknown terms are usage errors.
+// the rendered colour of either back end (within 8-bit rounding as PNGs, exactly as EXR
+// floats), the gl and soft back ends' terms agree, vectors are unit length, the background is
+// transparent, and unknown terms are usage errors.
 #include "image/exr.hpp"
 #include "image/png.hpp"
 #include "shading/phong.hpp"
@@ -14,13 +15,18 @@
 namespace phong::testing {
 namespace {
 
-const std::string kScene = "builtin:teapot:6 --backend soft --size 96x72 --eye 20,18,20 --mat-emissive 0.05,0.02,0";
+const std::string kSceneGeometry = "builtin:teapot:6 --size 96x72 --eye 20,18,20 --mat-emissive 0.05,0.02,0";
+const std::string kScene = kSceneGeometry + " --backend soft";
 const char* kTerms[4] = {"diffuse", "specular", "ambient", "emissive"};
+const char* kAll[11] = {"diffuse", "specular", "ambient", "emissive", "normal", "view",
+                        "reflect", "ndotl",    "rdotv",   "depth",    "uv"};
+const std::string kAllList = "diffuse,specular,ambient,emissive,normal,view,reflect,ndotl,rdotv,depth,uv";
 
-TEST(Aov, PngTermsSumToTheColourWithinRounding) {
-    std::filesystem::path dir = freshTempDir("aov-png");
+void expectPngTermsSumToTheColour(const std::string& backend) {
+    std::filesystem::path dir = freshTempDir("aov-png-" + backend);
     std::string out = (dir / "out.png").string();
-    RunResult r = runPhong("render " + kScene + " --aov diffuse,specular,ambient,emissive,normal -o " + out);
+    RunResult r = runPhong("render " + kSceneGeometry + " --backend " + backend +
+                           " --aov diffuse,specular,ambient,emissive,normal -o " + out);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     Image colour = readPng(out);
     std::vector<Image> terms;
@@ -39,6 +45,40 @@ TEST(Aov, PngTermsSumToTheColourWithinRounding) {
         }
     EXPECT_GT(checked, 1000);
 }
+
+TEST(Aov, PngTermsSumToTheColourWithinRounding) { expectPngTermsSumToTheColour("soft"); }
+
+TEST(Aov, GlPngTermsSumToTheGlColourWithinRounding) { expectPngTermsSumToTheColour("gl"); }
+
+// Every term from both back ends, as PNGs: the same 2 LSB and PSNR bar as the colour images of
+// backends_test.cpp, with the 0.1 % of outliers counted over the covered pixels rather than
+// the whole image (the background is 0 in both and would dilute it).
+void expectGlAndSoftTermsAgree(const std::string& shading) {
+    std::filesystem::path dir = freshTempDir("aov-agree-" + shading);
+    for (const char* backend : {"gl", "soft"}) {
+        std::string out = (dir / (std::string(backend) + ".png")).string();
+        RunResult r = runPhong("render " + kSceneGeometry + " --shading " + shading + " --backend " + backend +
+                               " --aov " + kAllList + " -o " + out);
+        ASSERT_EQ(r.exitCode, 0) << backend << ": " << r.err;
+    }
+    for (const char* term : kAll) {
+        Image gl = readPng((dir / (std::string("gl.") + term + ".png")).string());
+        Image soft = readPng((dir / (std::string("soft.") + term + ".png")).string());
+        ASSERT_EQ(gl.width, soft.width);
+        int covered = 0;
+        for (int y = 0; y < soft.height; ++y)
+            for (int x = 0; x < soft.width; ++x) covered += soft.at(x, y)[3] != 0;
+        ASSERT_GT(covered, 1000) << term;
+        Tolerance tol;
+        tol.minFractionWithin = 1.0 - 0.001 * double(covered) / double(soft.width * soft.height);
+        EXPECT_TRUE(imagesMatch(gl, soft, tol, "aov-gl-vs-soft-" + shading + "-" + term)) << shading << " " << term;
+    }
+}
+
+TEST(Aov, GlAndSoftTermsAgreeInFragmentShading) { expectGlAndSoftTermsAgree("fragment"); }
+TEST(Aov, GlAndSoftTermsAgreeInVertexShading) { expectGlAndSoftTermsAgree("vertex"); }
+TEST(Aov, GlAndSoftTermsAgreeInFlatShading) { expectGlAndSoftTermsAgree("flat"); }
+TEST(Aov, GlAndSoftTermsAgreeWithTexturingOnly) { expectGlAndSoftTermsAgree("none"); }
 
 TEST(Aov, ExrTermsAreTheColourExactlyAndVectorsAreUnit) {
     std::filesystem::path dir = freshTempDir("aov-exr");

@@ -21,4 +21,12 @@ struct Image {
     bool empty() const { return width == 0 || height == 0; }
 };
 
+// FloatImage: an RGBA float picture, top row first — the per-term images (`render --aov`) of
+// either back end, before any quantization.
+struct FloatImage {
+    int width = 0, height = 0;
+    std::vector<float> rgba; // width · height · 4, top row first
+    const float* at(int x, int y) const { return &rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4]; }
+};
+
 } // namespace phong

@@ -1,7 +1,9 @@
-// Per-term images: parse the list, render them by the soft back end's rules, write each one.
+// Per-term images: parse the list, render them by the rules of the back end that drew the
+// colour, write each one.
 #include "cli/aov_output.hpp"
 
 #include "cli/parse.hpp"
+#include "gl/gl_renderer.hpp"
 #include "image/exr.hpp"
 #include "image/png.hpp"
 
@@ -28,8 +30,16 @@ std::string aovPath(const std::string& output, std::string_view name, bool exr) 
     return stem + "." + std::string(name) + (exr ? ".exr" : ".png");
 }
 
-void writeAovs(const Scene& scene, const RenderOptions& options, const AovRequest& request, const std::string& output) {
-    std::vector<soft::FloatImage> images = soft::renderAovs(scene, options, request.aovs);
+void writeAovs(const Scene& scene, const RenderOptions& options, const AovRequest& request, const std::string& output,
+               gl::GlRenderer* gl) {
+    std::vector<FloatImage> images;
+    if (gl) {
+        std::vector<std::string_view> names;
+        for (soft::Aov aov : request.aovs) names.push_back(soft::aovNames()[std::size_t(aov)]);
+        images = gl->renderAovs(scene, options, names);
+    } else {
+        images = soft::renderAovs(scene, options, request.aovs);
+    }
     for (std::size_t i = 0; i < images.size(); ++i) {
         std::string path = aovPath(output, soft::aovNames()[std::size_t(request.aovs[i])], request.exr);
         if (request.exr) writeExr(path, images[i].width, images[i].height, images[i].rgba);

@@ -1,11 +1,17 @@
 // `render --aov LIST [--aov-format png|exr]`: the per-term images (soft/aov.hpp) written beside
-// the output, OUT.png → OUT.diffuse.png, OUT.normal.png, ... (or .exr).
+// the output, OUT.png → OUT.diffuse.png, OUT.normal.png, ... (or .exr), from the back end that
+// rendered the colour: the gl one's shader variants (gl::GlRenderer::renderAovs) or the soft
+// one's pixel probe.
 #pragma once
 
 #include "soft/aov.hpp"
 
 #include <string>
 #include <vector>
+
+namespace phong::gl {
+class GlRenderer;
+}
 
 namespace phong::cli {
 
@@ -20,6 +26,8 @@ AovRequest parseAovRequest(const std::string& list, const std::string& format);
 // OUT.png → OUT.NAME.png (or .exr): the output's extension, if any, is replaced.
 std::string aovPath(const std::string& output, std::string_view name, bool exr);
 
-void writeAovs(const Scene& scene, const RenderOptions& options, const AovRequest& request, const std::string& output);
+// `gl`: the renderer that drew the colour when it was the gl back end, null for soft.
+void writeAovs(const Scene& scene, const RenderOptions& options, const AovRequest& request, const std::string& output,
+               gl::GlRenderer* gl = nullptr);
 
 } // namespace phong::cli

@@ -2,6 +2,7 @@
 #include "cli/aov_output.hpp"
 #include "cli/backend.hpp"
 #include "cli/commands.hpp"
+#include "gl/gl_renderer.hpp"
 #include "image/png.hpp"
 
 #include <iostream>
@@ -28,7 +29,8 @@ int RenderCommand::run() {
     if (scene_.verbose) std::cerr << "phong: " << backend.why << "\n";
     Image image = backend.renderer->render(scene, options);
     writePng(image, output_);
-    if (aovs) writeAovs(scene, options, *aovs, output_);
+    // The terms come from the back end that drew the colour, so that they recombine into it.
+    if (aovs) writeAovs(scene, options, *aovs, output_, dynamic_cast<gl::GlRenderer*>(backend.renderer.get()));
     if (scene_.verbose) std::cerr << "phong: wrote " << output_ << " (" << image.width << "x" << image.height << ")\n";
     return 0;
 }

@@ -57,14 +57,15 @@ void Framebuffer::release() {
     width_ = height_ = 0;
 }
 
-void Framebuffer::bind(int width, int height) {
+void Framebuffer::bind(int width, int height, GLenum colourFormat) {
     checkSize(width, height);
-    if (fbo_ && width == width_ && height == height_) {
+    if (fbo_ && width == width_ && height == height_ && colourFormat == format_) {
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         return;
     }
     release();
-    colour_ = renderbuffer(GL_RGBA8, width, height);
+    colour_ = renderbuffer(colourFormat, width, height);
+    format_ = colourFormat;
     depth_ = renderbuffer(GL_DEPTH_COMPONENT24, width, height);
     glGenFramebuffers(1, &fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
@@ -76,7 +77,8 @@ void Framebuffer::bind(int width, int height) {
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         release();
-        throw backendError("gl: framebuffer (RGBA8 + DEPTH_COMPONENT24) is incomplete: " +
+        std::string colour = colourFormat == GL_RGBA32F ? "RGBA32F" : "RGBA8";
+        throw backendError("gl: framebuffer (" + colour + " + DEPTH_COMPONENT24) is incomplete: " +
                            framebufferStatusName(status));
     }
 }
@@ -90,6 +92,19 @@ Image Framebuffer::readBack() const {
     std::size_t rowBytes = std::size_t(width_) * 4;
     for (int y = 0; y < height_ / 2; ++y)
         std::swap_ranges(image.at(0, y), image.at(0, y) + rowBytes, image.at(0, height_ - 1 - y));
+    return image;
+}
+
+FloatImage Framebuffer::readBackFloat() const {
+    FloatImage image{width_, height_, std::vector<float>(std::size_t(width_) * std::size_t(height_) * 4)};
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, image.rgba.data());
+    checkGl("glReadPixels (float)");
+    std::size_t rowFloats = std::size_t(width_) * 4;
+    for (int y = 0; y < height_ / 2; ++y)
+        std::swap_ranges(image.rgba.begin() + std::ptrdiff_t(std::size_t(y) * rowFloats),
+                         image.rgba.begin() + std::ptrdiff_t(std::size_t(y + 1) * rowFloats),
+                         image.rgba.begin() + std::ptrdiff_t(std::size_t(height_ - 1 - y) * rowFloats));
     return image;
 }
 

@@ -1,6 +1,7 @@
-// The frame's render target: consumes a size; produces a framebuffer object with an RGBA8
-// colour renderbuffer and a DEPTH_COMPONENT24 depth renderbuffer, and reads it back into a
-// phong::Image, top row first.
+// The frame's render target: consumes a size and a colour format; produces a framebuffer
+// object with an RGBA8 (or, for the per-term images, RGBA32F) colour renderbuffer and a
+// DEPTH_COMPONENT24 depth renderbuffer, and reads it back into a phong::Image (FloatImage),
+// top row first.
 #pragma once
 
 #include <phong/image.hpp>
@@ -19,11 +20,14 @@ class Framebuffer {
 
     // Binds a width×height target, (re)creating it if the size changed. Throws backendError
     // if the size is below 1 or above GL_MAX_RENDERBUFFER_SIZE, or the FBO is incomplete.
-    void bind(int width, int height);
+    // GL_RGBA32F needs EXT_color_buffer_float (the caller checks).
+    void bind(int width, int height, GLenum colourFormat = GL_RGBA8);
 
     // glReadPixels(RGBA, UNSIGNED_BYTE) with pack alignment 1, rows flipped so that row 0 is
     // the top (GL's row 0 is the bottom).
     Image readBack() const;
+    // The same with glReadPixels(RGBA, FLOAT), for a GL_RGBA32F target.
+    FloatImage readBackFloat() const;
 
   private:
     void release();
@@ -31,6 +35,7 @@ class Framebuffer {
     GLuint fbo_ = 0;
     GLuint colour_ = 0;
     GLuint depth_ = 0;
+    GLenum format_ = GL_RGBA8;
     int width_ = 0;
     int height_ = 0;
 };

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <map>
+#include <string_view>
 #include <utility>
 
 namespace phong::gl {
@@ -61,13 +62,19 @@ void GlRenderer::makeCurrent() {
     if (platform_) platform_->makeCurrent();
 }
 
-PhongProgram& GlRenderer::program(Shading shading) {
+PhongProgram& GlRenderer::program(Shading shading, std::string_view aov) {
+    if (!aov.empty()) {
+        auto key = std::pair(shading, std::string(aov));
+        auto found = aovPrograms_.find(key);
+        if (found == aovPrograms_.end()) found = aovPrograms_.emplace(key, compilePhongProgram(shading, aov)).first;
+        return found->second;
+    }
     std::optional<PhongProgram>& slot = programs_[std::size_t(shading)];
     if (!slot) slot = compilePhongProgram(shading);
     return *slot;
 }
 
-void GlRenderer::beginFrame(const Scene& scene, const RenderOptions& options) {
+void GlRenderer::beginFrame(const RenderOptions& options, const glm::vec4& clearColour) {
     glViewport(0, 0, options.width, options.height);
     glDisable(GL_DITHER); // both back ends round the same way (DESIGN.md §2)
     glDisable(GL_BLEND);
@@ -75,7 +82,7 @@ void GlRenderer::beginFrame(const Scene& scene, const RenderOptions& options) {
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     setCulling(options.cull);
-    glClearColor(scene.background.r, scene.background.g, scene.background.b, scene.background.a);
+    glClearColor(clearColour.r, clearColour.g, clearColour.b, clearColour.a);
     glClearDepthf(1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     checkGl("clearing the framebuffer");
@@ -100,6 +107,8 @@ void GlRenderer::useProgram(const PhongProgram& p, const Scene& scene, const Ren
     glUniform3fv(p.eyePos, 1, glm::value_ptr(scene.camera.eye));
     glUniform1i(p.twoSided, options.twoSided ? 1 : 0);
     glUniform1i(p.blinn, options.specular == SpecularModel::Blinn ? 1 : 0);
+    glUniform1f(p.cameraNear, scene.camera.near); // location -1 (ignored) but in per-term programs
+    glUniform1f(p.cameraFar, scene.camera.far);
     checkGl("setting the frame's uniforms");
 }
 
@@ -186,13 +195,50 @@ Image GlRenderer::render(const Scene& scene, const RenderOptions& options) {
 }
 
 void GlRenderer::drawFrame(const Scene& scene, const RenderOptions& options) {
-    beginFrame(scene, options);
+    beginFrame(options, scene.background);
+    drawScene(scene, options, {});
+}
+
+namespace {
+
+bool hasExtension(std::string_view name) {
+    GLint count = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+    for (GLint i = 0; i < count; ++i) {
+        const GLubyte* e = glGetStringi(GL_EXTENSIONS, GLuint(i));
+        if (e && name == reinterpret_cast<const char*>(e)) return true;
+    }
+    return false;
+}
+
+} // namespace
+
+std::vector<FloatImage> GlRenderer::renderAovs(const Scene& scene, const RenderOptions& options,
+                                               std::span<const std::string_view> aovs) {
+    makeCurrent();
+    // ES 3.0 can sample float textures but not render to them without this extension.
+    if (!hasExtension("GL_EXT_color_buffer_float"))
+        throw backendError("gl: per-term images need GL_EXT_color_buffer_float, which " + description_ +
+                           " lacks; use --backend soft");
+    checkFramebufferSize("--size", options.width, options.height);
+    checkTriangleCount(scene.objects);
+    std::vector<FloatImage> images;
+    for (std::string_view aov : aovs) {
+        aovFramebuffer_.bind(options.width, options.height, GL_RGBA32F);
+        beginFrame(options, glm::vec4(0.0f)); // alpha 0: the background
+        drawScene(scene, options, aov);
+        images.push_back(aovFramebuffer_.readBackFloat());
+    }
+    return images;
+}
+
+void GlRenderer::drawScene(const Scene& scene, const RenderOptions& options, std::string_view aov) {
     uploadLights(scene);
     std::vector<Draw> draws = drawList(scene, options.shading);
     const PhongProgram* bound = nullptr;
     const Draw* last = nullptr; // the previous draw with the bound program
     for (const Draw& draw : draws) {
-        const PhongProgram& p = program(Shading(draw.program));
+        const PhongProgram& p = program(Shading(draw.program), aov);
         if (&p != bound) {
             useProgram(p, scene, options);
             last = nullptr; // a program's material uniforms are its own

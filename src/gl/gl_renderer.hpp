@@ -1,7 +1,7 @@
 // The driver half of the gl back end: consumes a Scene and RenderOptions; produces the frame
-// as a phong::Image, drawn with OpenGL ES 3.0 in an EglPlatform's context, the objects
-// batched by program and texture set. makeGlRenderer() of include/phong/renderer.hpp
-// returns one of these.
+// as a phong::Image (or per-term FloatImages, `render --aov`), drawn with OpenGL ES 3.0 in an
+// EglPlatform's context, the objects batched by program and texture set. makeGlRenderer() of
+// include/phong/renderer.hpp returns one of these.
 #pragma once
 
 #include "gl/egl_platform.hpp"
@@ -14,9 +14,13 @@
 #include <phong/renderer.hpp>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace phong::gl {
@@ -35,6 +39,13 @@ class GlRenderer final : public Renderer {
     // One frame into the framebuffer bound now (a window's default one), viewport
     // options.width × options.height, without reading it back.
     void drawFrame(const Scene& scene, const RenderOptions& options);
+
+    // Per-term images by the gl back end, one frame each into an RGBA32F target: `aovs` are
+    // src/soft/aov.hpp's names ("diffuse", ..., "uv") and the values are the ones it defines,
+    // unclamped, alpha 1 where a triangle covers the pixel and 0 on the background. Throws
+    // backendError when the context lacks EXT_color_buffer_float.
+    std::vector<FloatImage> renderAovs(const Scene& scene, const RenderOptions& options,
+                                       std::span<const std::string_view> aovs);
 
     // How many meshes and textures the caches hold (for tests of the cache).
     std::size_t cachedMeshes() const { return meshes_.size(); }
@@ -59,8 +70,10 @@ class GlRenderer final : public Renderer {
 
     explicit GlRenderer(std::unique_ptr<EglPlatform> platform);
     void makeCurrent();
-    PhongProgram& program(Shading shading);
-    void beginFrame(const Scene& scene, const RenderOptions& options);
+    PhongProgram& program(Shading shading, std::string_view aov = {});
+    void beginFrame(const RenderOptions& options, const glm::vec4& clearColour);
+    // The frame's draws with the colour program, or the one writing the term `aov`.
+    void drawScene(const Scene& scene, const RenderOptions& options, std::string_view aov);
     void uploadLights(const Scene& scene);
     void useProgram(const PhongProgram& p, const Scene& scene, const RenderOptions& options);
     std::vector<Draw> drawList(const Scene& scene, Shading shading) const;
@@ -72,8 +85,10 @@ class GlRenderer final : public Renderer {
     std::unique_ptr<EglPlatform> platform_; // first member: destroyed last, after every GL object; null when InCurrentContext
     std::string description_;
     Framebuffer framebuffer_;
+    Framebuffer aovFramebuffer_; // RGBA32F, for renderAovs
     GLuint lightBuffer_ = 0;
     std::array<std::optional<PhongProgram>, 4> programs_; // one per Shading, compiled on first use
+    std::map<std::pair<Shading, std::string>, PhongProgram, std::less<>> aovPrograms_; // likewise, per term
     GpuCache<Mesh, GpuMesh> meshes_;
     GpuCache<Mesh, FlatMesh> flatMeshes_;
     GpuCache<Texture, GpuTexture> textures_;

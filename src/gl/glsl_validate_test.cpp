@@ -42,6 +42,24 @@ TEST_P(GlslVariant, BothStagesPassGlslangValidator) {
     }
 }
 
+// The per-term variants of `render --aov`: src/soft/aov.hpp's terms, in every mode.
+TEST_P(GlslVariant, EveryPerTermFragmentShaderPassesGlslangValidator) {
+    if (std::system("command -v glslangValidator > /dev/null 2>&1") != 0)
+        GTEST_SKIP() << "glslangValidator (Debian package glslang-tools) is not installed";
+    std::string mode(shadingDefine(GetParam()));
+    std::filesystem::path dir = phong::testing::freshTempDir("glsl-aov-" + mode);
+    for (const char* aov : {"diffuse", "specular", "ambient", "emissive", "normal", "view", "reflect", "ndotl", "rdotv",
+                            "depth", "uv"}) {
+        std::filesystem::path source = dir / (std::string(aov) + ".frag");
+        std::filesystem::path log = dir / (std::string(aov) + ".log");
+        std::string text = shaderVariant("phong.frag", GetParam(), aov);
+        EXPECT_NE(text.find("#define " + aovDefine(aov) + " 1\n"), std::string::npos) << aov;
+        std::ofstream(source) << text;
+        std::string command = "glslangValidator -S frag '" + source.string() + "' > '" + log.string() + "' 2>&1";
+        EXPECT_EQ(std::system(command.c_str()), 0) << aov << " with " << mode << ":\n" << readAll(log);
+    }
+}
+
 TEST_P(GlslVariant, DefinesTheModeRightAfterVersionAndExpandsIncludes) {
     for (const char* file : {"phong.vert", "phong.frag"}) {
         std::string text = shaderVariant(file, GetParam());

@@ -91,10 +91,12 @@ Program compileProgram(const std::string& vertexSource, const std::string& fragm
     return program;
 }
 
-PhongProgram compilePhongProgram(Shading shading) {
-    std::string what = "phong program (" + std::string(shadingDefine(shading)) + ")";
+PhongProgram compilePhongProgram(Shading shading, std::string_view aov) {
+    std::string what = "phong program (" + std::string(shadingDefine(shading)) +
+                       (aov.empty() ? std::string() : ", " + aovDefine(aov)) + ")";
     PhongProgram p;
-    p.program = compileProgram(shaderVariant("phong.vert", shading), shaderVariant("phong.frag", shading), what);
+    p.program =
+        compileProgram(shaderVariant("phong.vert", shading, aov), shaderVariant("phong.frag", shading, aov), what);
     const Program& prog = p.program;
     GLuint block = glGetUniformBlockIndex(prog.name(), "LightBlock");
     // Shading::None reads no light, and a driver may then drop the block.
@@ -117,6 +119,8 @@ PhongProgram compilePhongProgram(Shading shading) {
     p.matShininess = prog.uniform("matShininess");
     p.twoSided = prog.uniform("twoSided");
     p.blinn = prog.uniform("blinn");
+    p.cameraNear = prog.uniform("cameraNear");
+    p.cameraFar = prog.uniform("cameraFar");
     checkGl("binding the uniforms of " + what);
     return p;
 }

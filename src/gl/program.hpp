@@ -7,6 +7,7 @@
 #include <GLES3/gl3.h>
 
 #include <string>
+#include <string_view>
 
 namespace phong::gl {
 
@@ -45,8 +46,10 @@ struct PhongProgram {
     GLint worldMat = -1, viewMat = -1, projMat = -1, normalMat = -1, eyePos = -1;
     GLint matDiffuse = -1, matSpecular = -1, matAmbient = -1, matEmissive = -1, matShininess = -1;
     GLint twoSided = -1, blinn = -1;
+    GLint cameraNear = -1, cameraFar = -1; // per-term images only
 };
 
-PhongProgram compilePhongProgram(Shading shading);
+// `aov` not empty: the variant that writes that term (shaderVariant) instead of the colour.
+PhongProgram compilePhongProgram(Shading shading, std::string_view aov = {});
 
 } // namespace phong::gl

@@ -5,6 +5,8 @@
 
 #include <phong/error.hpp>
 
+#include <cctype>
+
 namespace phong::gl {
 
 namespace {
@@ -55,13 +57,21 @@ std::string_view shadingDefine(Shading shading) {
     return "PHONG_SHADING_FRAGMENT";
 }
 
-std::string shaderVariant(std::string_view file, Shading shading) {
+std::string aovDefine(std::string_view aov) {
+    std::string define = "PHONG_AOV_";
+    for (char c : aov) define += char(std::toupper(static_cast<unsigned char>(c)));
+    return define;
+}
+
+std::string shaderVariant(std::string_view file, Shading shading, std::string_view aov) {
     std::string text = expandIncludes(embedded(file), file);
     // GLSL ES requires #version to be the first line; the mode's #define goes right after.
     if (!text.starts_with("#version"))
         throw backendError("gl: shader " + std::string(file) + " does not start with #version");
     std::size_t eol = text.find('\n');
-    text.insert(eol + 1, "#define " + std::string(shadingDefine(shading)) + " 1\n");
+    std::string defines = "#define " + std::string(shadingDefine(shading)) + " 1\n";
+    if (!aov.empty()) defines += "#define PHONG_AOV 1\n#define " + aovDefine(aov) + " 1\n";
+    text.insert(eol + 1, defines);
     return text;
 }
 

@@ -33,11 +33,7 @@ enum class Aov { Diffuse, Specular, Ambient, Emissive, Normal, View, Reflect, ND
 // "diffuse", ..., "uv", in the order of Aov.
 std::span<const std::string_view> aovNames();
 
-struct FloatImage {
-    int width = 0, height = 0;
-    std::vector<float> rgba; // width · height · 4, top row first
-    const float* at(int x, int y) const { return &rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4]; }
-};
+using phong::FloatImage; // include/phong/image.hpp: the gl back end writes them too
 
 std::vector<FloatImage> renderAovs(const Scene& scene, const RenderOptions& options, std::span<const Aov> aovs);
 
