@@ -18,9 +18,17 @@ Framebuffer makeFramebuffer(Image& image, glm::vec4 background) {
 void clearTileColour(const Framebuffer& fb, int tileX, int tileY, int tileSize) {
     Image& img = *fb.image;
     int x1 = std::min(tileX + tileSize, img.width), y1 = std::min(tileY + tileSize, img.height);
+    if (x1 <= tileX) return;
+    // One row of the background, then a memcpy per row (tiles are at most 64 px wide here;
+    // wider ones go in pieces).
+    std::uint8_t pattern[64 * 4];
+    for (int i = 0; i < 64; ++i) std::memcpy(pattern + 4 * i, fb.background, 4);
     for (int y = tileY; y < y1; ++y) {
         std::uint8_t* row = img.at(tileX, img.height - 1 - y);
-        for (int x = tileX; x < x1; ++x, row += 4) std::memcpy(row, fb.background, 4);
+        for (int x = tileX; x < x1; x += 64) {
+            int n = std::min(64, x1 - x);
+            std::memcpy(row + 4 * (x - tileX), pattern, std::size_t(n) * 4);
+        }
     }
 }
 

@@ -5,6 +5,8 @@
 #include "soft/clipper.hpp"
 #include "soft/setup.hpp"
 
+#include <phong/error.hpp>
+
 namespace phong::soft {
 
 namespace {
@@ -62,6 +64,8 @@ void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t l
     const std::vector<std::uint32_t>& indices = in.mesh->indices;
     for (std::size_t t = first; t < last; ++t) {
         const std::uint32_t idx[3] = {indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]};
+        if (idx[0] >= vb.size() || idx[1] >= vb.size() || idx[2] >= vb.size()) [[unlikely]]
+            throw backendError("soft: mesh '" + in.mesh->name + "' has an index out of range");
         const VertexPosition& a = vb.positions[idx[0]];
         const VertexPosition& b = vb.positions[idx[1]];
         const VertexPosition& c = vb.positions[idx[2]];

@@ -45,10 +45,17 @@ bool culled(Cull cull, bool front) {
 
 // do_triangle_ccw's bounding box: x0 = min >> 8 inclusive, x1 = (max − 1) >> 8 inclusive,
 // the same in y (bottom_edge_rule = 0), then trimmed to the framebuffer.
+//
+// Pixel centres are the multiples of kFixedOne, and a pixel whose centre lies left of (below)
+// every vertex can never be covered: x0 rounds the minimum *up* to the first centre at or
+// right of it. That drops only pixels the edge functions reject anyway, so the image is the
+// same — but the many tiny triangles of a dense mesh that enclose no pixel centre at all end
+// here, before their edge functions and depth plane are built, binned and rasterized.
 bool boundingBox(const FixedTriangle& f, int width, int height, SetupTriangle& t) {
-    int x0 = std::min({f.x[0], f.x[1], f.x[2]}) >> kFixedOrder;
+    constexpr int kRoundUp = kFixedOne - 1;
+    int x0 = (std::min({f.x[0], f.x[1], f.x[2]}) + kRoundUp) >> kFixedOrder;
     int x1 = (std::max({f.x[0], f.x[1], f.x[2]}) - 1) >> kFixedOrder;
-    int y0 = std::min({f.y[0], f.y[1], f.y[2]}) >> kFixedOrder;
+    int y0 = (std::min({f.y[0], f.y[1], f.y[2]}) + kRoundUp) >> kFixedOrder;
     int y1 = (std::max({f.y[0], f.y[1], f.y[2]}) - 1) >> kFixedOrder;
     x0 = std::max(x0, 0), y0 = std::max(y0, 0);
     x1 = std::min(x1, width - 1), y1 = std::min(y1, height - 1);
@@ -71,6 +78,27 @@ EdgeFunction edgeFunction(const FixedTriangle& f, int i) {
     return e;
 }
 
+// A triangle whose bounds hold a handful of pixels (most of a dense mesh's) is tested at
+// those centres right here, by the rasterizer's own rule (inside when every E > 0): one that
+// covers none ends before its depth plane is built, binned and rasterized. Larger ones, which
+// almost always cover something, go on untested.
+bool coversAPixelCentre(const SetupTriangle& t) {
+    const int w = t.maxX - t.minX + 1, h = t.maxY - t.minY + 1;
+    if (w * h > 16) return true;
+    std::int64_t row[3];
+    for (int i = 0; i < 3; ++i)
+        row[i] = t.edge[i].c - std::int64_t(t.edge[i].dcdx) * t.minX + std::int64_t(t.edge[i].dcdy) * t.minY;
+    for (int y = 0; y < h; ++y) {
+        std::int64_t e[3] = {row[0], row[1], row[2]};
+        for (int x = 0; x < w; ++x) {
+            if (e[0] > 0 && e[1] > 0 && e[2] > 0) return true;
+            for (int i = 0; i < 3; ++i) e[i] -= t.edge[i].dcdx;
+        }
+        for (int i = 0; i < 3; ++i) row[i] += t.edge[i].dcdy;
+    }
+    return false;
+}
+
 } // namespace
 
 bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]) {
@@ -88,6 +116,7 @@ bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, 
     }
     if (!boundingBox(f, width, height, out)) return false;
     for (int i = 0; i < 3; ++i) out.edge[i] = edgeFunction(f, i);
+    if (!coversAPixelCentre(out)) return false;
     PlaneSetup s = planeSetup(window[order[0]], window[order[1]], window[order[2]]);
     out.z = makePlane(s, window[order[0]].z, window[order[1]].z, window[order[2]].z);
     out.front = front ? 1 : 0;

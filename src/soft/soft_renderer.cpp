@@ -26,9 +26,6 @@
 #include <malloc.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -41,6 +38,15 @@ namespace {
 constexpr int kMaxSize = 16384;          // llvmpipe's largest render target
 constexpr std::size_t kVertexChunk = 4096;
 constexpr std::size_t kTriangleChunk = 8192;
+constexpr std::size_t kMinVertexChunk = 512;
+constexpr std::size_t kMinTriangleChunk = 512;
+
+// Chunk size for `n` items: about 8 chunks per thread, within [lo, hi]. Which thread runs
+// which chunk never changes the output, nor does the chunk size (tiles walk chunks in order).
+std::size_t chunkSize(std::size_t n, std::size_t lo, std::size_t hi, int threads) {
+    if (threads <= 1) return hi;
+    return std::clamp(n / (std::size_t(threads) * 8) + 1, lo, hi);
+}
 
 void validate(const RenderOptions& o) {
     if (o.width < 1 || o.height < 1 || o.width > kMaxSize || o.height > kMaxSize)
@@ -70,9 +76,11 @@ const Mesh& prepareMesh(const Object& object, std::vector<std::unique_ptr<Mesh>>
     if (!object.mesh) throw backendError("soft: an object has no mesh");
     const Mesh& mesh = *object.mesh;
     if (mesh.indices.size() % 3 != 0) throw backendError("soft: mesh '" + mesh.name + "' has a partial triangle");
+    // Indices are checked where they are read: by primitive assembly, in parallel — and here
+    // first when smooth normals are to be computed from them.
+    if (mesh.normals.size() == mesh.positions.size()) return mesh;
     for (std::uint32_t i : mesh.indices)
         if (i >= mesh.positions.size()) throw backendError("soft: mesh '" + mesh.name + "' has an index out of range");
-    if (mesh.normals.size() == mesh.positions.size()) return mesh;
     owned.push_back(std::make_unique<Mesh>(mesh));
     computeSmoothNormals(*owned.back());
     return *owned.back();
@@ -128,6 +136,7 @@ private:
     // Kept from frame to frame so that their memory is reused, not faulted in again.
     std::vector<VertexBuffer> vertices_;
     std::vector<TriangleChunk> chunks_;
+    std::vector<std::uint32_t> tileCount_, tileOrder_;
 };
 
 void SoftRenderer::ensureThreads(int n) {
@@ -147,9 +156,10 @@ void SoftRenderer::runVertexStages(const Scene& scene, const RenderOptions& opti
         const Mesh& mesh = *meshes[i];
         out[i].stride = varyingStride(options.shading, options.twoSided);
         out[i].resize(mesh.positions.size());
-        std::size_t chunks = (mesh.positions.size() + kVertexChunk - 1) / kVertexChunk;
+        const std::size_t step = chunkSize(mesh.positions.size(), kMinVertexChunk, kVertexChunk, threads_);
+        std::size_t chunks = (mesh.positions.size() + step - 1) / step;
         pool_->parallelFor(chunks, [&](std::size_t c, int) {
-            runVertexStage(mesh, u, c * kVertexChunk, std::min(mesh.positions.size(), (c + 1) * kVertexChunk), out[i]);
+            runVertexStage(mesh, u, c * step, std::min(mesh.positions.size(), (c + 1) * step), out[i]);
         });
     }
 }
@@ -160,9 +170,14 @@ void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mes
                                Image& image) {
     const std::vector<VertexBuffer>& vertices = vertices_;
     std::vector<ChunkJob> jobs;
+    std::size_t total = 0;
+    for (const Mesh* m : meshes) total += m->triangleCount();
+    // Enough chunks that every thread gets several (small meshes too), not so many that the
+    // tile pass's walk over every chunk's bins costs more than it balances.
+    const std::size_t step = chunkSize(total, kMinTriangleChunk, kTriangleChunk, threads_);
     for (std::size_t o = 0; o < meshes.size(); ++o)
-        for (std::size_t t = 0; t < meshes[o]->triangleCount(); t += kTriangleChunk)
-            jobs.push_back({std::uint16_t(o), t, std::min(meshes[o]->triangleCount(), t + kTriangleChunk)});
+        for (std::size_t t = 0; t < meshes[o]->triangleCount(); t += step)
+            jobs.push_back({std::uint16_t(o), t, std::min(meshes[o]->triangleCount(), t + step)});
     chunks_.resize(jobs.size());
     pool_->parallelFor(jobs.size() + 1, [&](std::size_t j, int) {
         if (j == 0) {
@@ -182,11 +197,25 @@ void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mes
 
 void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
                             const Framebuffer& fb) {
-    pool_->parallelFor(std::size_t(grid.count()), [&](std::size_t tile, int thread) {
+    // Tiles are handed out busiest first (by their triangle count), so that the few heavy
+    // tiles of an object in mid-frame start early and the empty ones fill in at the end.
+    const std::size_t tiles = std::size_t(grid.count());
+    tileCount_.assign(tiles, 0);
+    for (const TriangleChunk& chunk : chunks)
+        for (std::size_t t = 0; t < tiles; ++t) tileCount_[t] += chunk.binStart[t + 1] - chunk.binStart[t];
+    tileOrder_.resize(tiles);
+    for (std::size_t t = 0; t < tiles; ++t) tileOrder_[t] = std::uint32_t(t);
+    if (threads_ > 1)
+        std::stable_sort(tileOrder_.begin(), tileOrder_.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return tileCount_[a] > tileCount_[b]; });
+    pool_->parallelFor(tiles, [&](std::size_t job, int thread) {
+        const std::size_t tile = tileOrder_[job];
         TileScratch& s = scratch_[std::size_t(thread)];
         int tileX = int(tile % std::size_t(grid.tilesX)) * kTileSize, tileY = int(tile / std::size_t(grid.tilesX)) * kTileSize;
         clearTileColour(fb, tileX, tileY, kTileSize);
         s.triangles.clear();
+        if (tileCount_[tile] == 0) return; // background only: the tile buffers stay clean
+        s.triangles.reserve(tileCount_[tile]);
         for (const TriangleChunk& chunk : chunks) // chunks in submission order: draw order
             for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k)
                 s.triangles.push_back({&chunk.triangles[chunk.binTriangles[k]], &chunk});
@@ -209,24 +238,13 @@ Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) {
     std::vector<const Mesh*> meshes;
     for (const Object& object : scene.objects) meshes.push_back(&prepareMesh(object, owned));
 
-    static const bool TIMES = getenv("PHONG_SOFT_TIMES") != nullptr; // TEMP
-    auto T0 = std::chrono::steady_clock::now();
     TileGrid grid = tileGrid(options.width, options.height);
     runVertexStages(scene, options, meshes);
-    auto T1 = std::chrono::steady_clock::now();
     Image image;
     runGeometry(options, meshes, grid, image);
-    auto T2 = std::chrono::steady_clock::now();
     FrameShading frame = frameShading(scene, options, vertices_, meshes);
-    auto T3 = std::chrono::steady_clock::now();
 
     runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background));
-    auto T4 = std::chrono::steady_clock::now();
-    if (TIMES) {
-        auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-        std::size_t tris = 0; for (auto& c : chunks_) tris += c.triangles.size();
-        fprintf(stderr, "TIMES vtx %.2f geom %.2f fs %.2f tiles %.2f total %.2f chunks %zu tris %zu\n", ms(T0,T1), ms(T1,T2), ms(T2,T3), ms(T3,T4), ms(T0,T4), chunks_.size(), tris);
-    }
     return image;
 }
 
