@@ -9,9 +9,10 @@ target_link_libraries(phong_cli PUBLIC phong_viewer)
 
 # The browser build (web/build.sh), part of the normal build where Debian's emscripten is
 # installed, so that `make test` can open it in chromium; `make web` runs the same script.
+option(PHONG_WEB "Build the browser viewer when em++ is installed" ON)
 find_program(PHONG_EMXX em++)
 set(PHONG_WEB_DIR ${CMAKE_BINARY_DIR}/web)
-if(PHONG_EMXX)
+if(PHONG_EMXX AND PHONG_WEB)
   file(GLOB web_inputs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/* ${CMAKE_SOURCE_DIR}/web/compat/*
        ${CMAKE_SOURCE_DIR}/src/scene/*.?pp ${CMAKE_SOURCE_DIR}/src/gl/*.?pp ${CMAKE_SOURCE_DIR}/src/viewer/*.?pp
        ${CMAKE_SOURCE_DIR}/include/phong/*.hpp ${CMAKE_SOURCE_DIR}/shaders/*)
