@@ -24,18 +24,20 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
         ->each([&o](const std::string&) { o.sizeGiven = true; });
     app.add_option("--backend", o.backend, "auto|gl|soft (auto: gl on a hardware GPU, else soft)")
         ->capture_default_str();
-    auto camera = [&](const char* name, std::optional<std::string>& field, const char* help) {
-        app.add_option(name, field, help)->group("Camera (chapter's defaults)");
+    // An optional string option shown under `group` in --help.
+    auto inGroup = [&app](const char* group) {
+        return [&app, group](const char* name, std::optional<std::string>& field, const char* help) {
+            app.add_option(name, field, help)->group(group);
+        };
     };
+    auto camera = inGroup("Camera (chapter's defaults)");
     camera("--eye", o.eye, "eye position X,Y,Z [30,30,30]");
     camera("--at", o.at, "look-at point X,Y,Z [0,0,0]");
     camera("--up", o.up, "up vector X,Y,Z [0,1,0]");
     camera("--fovy", o.fovy, "vertical field of view, degrees [60]");
     camera("--near", o.near, "near plane distance [5]");
     camera("--far", o.far, "far plane distance [300]");
-    auto light = [&](const char* name, std::optional<std::string>& field, const char* help) {
-        app.add_option(name, field, help)->group("Lights (the sun unless --light)");
-    };
+    auto light = inGroup("Lights (the sun unless --light)");
     light("--light-dir", o.lightDir, "direction to the light X,Y,Z [1,1,1]");
     light("--light-diffuse", o.lightDiffuse, "sd R,G,B [0.9,0.9,0.9]");
     light("--light-specular", o.lightSpecular, "ss R,G,B [1,1,1]");
@@ -44,9 +46,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
         ->group("Lights (the sun unless --light)")
         ->allow_extra_args(false); // one spec per --light, so MESH is never taken for a spec
     app.footer(lightSpecHelp());
-    auto material = [&](const char* name, std::optional<std::string>& field, const char* help) {
-        app.add_option(name, field, help)->group("Material");
-    };
+    auto material = inGroup("Material");
     material("--texture", o.texture, "md colour map, PNG or JPEG [mesh's map_Kd; brick for built-ins]");
     material("--mat-diffuse", o.matDiffuse, "md factor R,G,B [1,1,1]");
     material("--mat-specular", o.matSpecular, "ms R,G,B [1,1,1]");
