@@ -21,7 +21,11 @@ phong::RenderOptions fullHd(int threads, phong::Shading shading = phong::Shading
 void frames(benchmark::State& state, const phong::Scene& scene, const phong::RenderOptions& options) {
     auto renderer = phong::makeSoftRenderer();
     renderer->render(scene, options); // warm-up: thread pool, caches
-    for (auto _ : state) benchmark::DoNotOptimize(renderer->render(scene, options));
+    phong::Image image;
+    for (auto _ : state) {
+        renderer->render(scene, options, image);
+        benchmark::DoNotOptimize(image.pixels.data());
+    }
     state.SetLabel(renderer->description());
 }
 

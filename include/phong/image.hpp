@@ -19,6 +19,12 @@ struct Image {
         return &pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
     }
     bool empty() const { return width == 0 || height == 0; }
+    // Makes the image w × h, keeping its storage when the byte count is unchanged (the pixels
+    // are then left as they were: for producers that write every pixel).
+    void resize(int w, int h) {
+        width = w, height = h;
+        pixels.resize(std::size_t(w) * std::size_t(h) * 4);
+    }
 };
 
 // FloatImage: an RGBA float picture, top row first — the per-term images (`render --aov`) of

@@ -36,8 +36,16 @@ struct RenderOptions {
 class Renderer {
 public:
     virtual ~Renderer() = default;
-    // Renders one frame; the image is RGBA8, top row first. Throws phong::Error on failure.
-    virtual Image render(const Scene& scene, const RenderOptions& options) = 0;
+    // Renders one frame into `target` (RGBA8, top row first), resized to the options' size.
+    // Its storage is reused when it already has that size, so a frame loop that passes the
+    // same Image allocates nothing; every pixel is written. Throws phong::Error on failure.
+    virtual void render(const Scene& scene, const RenderOptions& options, Image& target) = 0;
+    // The same into a new Image.
+    Image render(const Scene& scene, const RenderOptions& options) {
+        Image image;
+        render(scene, options, image);
+        return image;
+    }
     // "gl: <GL_RENDERER string>" or "soft: <SIMD level>, N threads" — for bench and --verbose.
     virtual std::string description() const = 0;
 };

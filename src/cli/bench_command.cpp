@@ -52,11 +52,13 @@ Timing measure(const std::string& name, const Scene& scene, const RenderOptions&
     BackendChoice backend = chooseBackend(name);
     Timing t{name, backend.renderer->description(), options.width, options.height, options.threads, frames,
              triangleCount(scene)};
-    for (int i = 0; i < warmup; ++i) t.last = backend.renderer->render(scene, options);
+    // Every frame renders into the same Image, as a frame loop would: neither back end's time
+    // includes allocating (and page-faulting) a new 8 MB picture.
+    for (int i = 0; i < warmup; ++i) backend.renderer->render(scene, options, t.last);
     std::vector<double> ms;
     for (int i = 0; i < frames; ++i) {
         auto start = std::chrono::steady_clock::now();
-        t.last = backend.renderer->render(scene, options);
+        backend.renderer->render(scene, options, t.last);
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     std::sort(ms.begin(), ms.end());

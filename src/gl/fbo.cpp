@@ -83,8 +83,8 @@ void Framebuffer::bind(int width, int height, GLenum colourFormat) {
     }
 }
 
-Image Framebuffer::readBack() const {
-    Image image(width_, height_);
+void Framebuffer::readBack(Image& image) const {
+    image.resize(width_, height_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
     checkGl("glReadPixels");
@@ -92,7 +92,6 @@ Image Framebuffer::readBack() const {
     std::size_t rowBytes = std::size_t(width_) * 4;
     for (int y = 0; y < height_ / 2; ++y)
         std::swap_ranges(image.at(0, y), image.at(0, y) + rowBytes, image.at(0, height_ - 1 - y));
-    return image;
 }
 
 FloatImage Framebuffer::readBackFloat() const {

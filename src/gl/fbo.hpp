@@ -25,7 +25,7 @@ class Framebuffer {
 
     // glReadPixels(RGBA, UNSIGNED_BYTE) with pack alignment 1, rows flipped so that row 0 is
     // the top (GL's row 0 is the bottom).
-    Image readBack() const;
+    void readBack(Image& image) const; // resized to the framebuffer, top row first
     // The same with glReadPixels(RGBA, FLOAT), for a GL_RGBA32F target.
     FloatImage readBackFloat() const;
 

@@ -184,14 +184,14 @@ void GlRenderer::drawObject(const PhongProgram& p, const Object& object, const M
     checkGl("drawing mesh '" + object.mesh->name + "'");
 }
 
-Image GlRenderer::render(const Scene& scene, const RenderOptions& options) {
+void GlRenderer::render(const Scene& scene, const RenderOptions& options, Image& target) {
     // Another renderer may have made its own context current since the last frame.
     makeCurrent();
     checkFramebufferSize("--size", options.width, options.height); // before GL allocates it
     checkTriangleCount(scene.objects);
     framebuffer_.bind(options.width, options.height);
     drawFrame(scene, options);
-    return framebuffer_.readBack();
+    framebuffer_.readBack(target);
 }
 
 void GlRenderer::drawFrame(const Scene& scene, const RenderOptions& options) {

@@ -34,7 +34,8 @@ class GlRenderer final : public Renderer {
     explicit GlRenderer(InCurrentContext);
     ~GlRenderer() override;
 
-    Image render(const Scene& scene, const RenderOptions& options) override;
+    using Renderer::render;
+    void render(const Scene& scene, const RenderOptions& options, Image& target) override;
     std::string description() const override { return description_; }
     // One frame into the framebuffer bound now (a window's default one), viewport
     // options.width × options.height, without reading it back.

@@ -23,12 +23,20 @@ TileGrid tileGrid(int width, int height) {
 void binChunk(const TileGrid& grid, TriangleChunk& chunk) {
     std::vector<std::uint32_t>& start = chunk.binStart;
     start.assign(std::size_t(grid.count()) + 1, 0);
-    for (const SetupTriangle& t : chunk.triangles) forEachTile(t, [&](std::size_t tile) { ++start[tile + 1]; }, grid.tilesX);
+    // Most triangles of a dense mesh lie in one tile, which setup noted in tileOf: only the
+    // others' records are read again here.
+    const std::size_t n = chunk.triangles.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (chunk.tileOf[i] != kManyTiles) ++start[chunk.tileOf[i] + 1];
+        else forEachTile(chunk.triangles[i], [&](std::size_t tile) { ++start[tile + 1]; }, grid.tilesX);
+    }
     for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
     chunk.binTriangles.resize(start.back());
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t i = 0; i < chunk.triangles.size(); ++i)
-        forEachTile(chunk.triangles[i], [&](std::size_t tile) { chunk.binTriangles[fill[tile]++] = i; }, grid.tilesX);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (chunk.tileOf[i] != kManyTiles) chunk.binTriangles[fill[chunk.tileOf[i]]++] = i;
+        else forEachTile(chunk.triangles[i], [&](std::size_t tile) { chunk.binTriangles[fill[tile]++] = i; }, grid.tilesX);
+    }
 }
 
 } // namespace phong::soft

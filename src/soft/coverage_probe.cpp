@@ -46,7 +46,7 @@ CoverageGrid coverageOfClip(const std::vector<glm::vec4>& clip, int width, int h
     CoverageGrid out{width, height, std::vector<int>(std::size_t(width) * std::size_t(height), 0)};
     TriangleChunk chunk;
     chunk.clipped.stride = vb.stride;
-    assembleTriangles({&mesh, &vb, 0, width, height, cull}, 0, mesh.triangleCount(), chunk);
+    assembleTriangles({&mesh, &vb, 0, width, height, grid.tilesX, cull}, 0, mesh.triangleCount(), chunk);
     accumulate(chunk, grid, out);
     return out;
 }

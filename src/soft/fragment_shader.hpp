@@ -80,7 +80,11 @@ template <class F> inline Vec3<F> texel(const MapShading& map, F s, F t) {
         QuadCoords coords;
         std::memcpy(coords.s, ss + 4 * q, sizeof coords.s);
         std::memcpy(coords.t, ts + 4 * q, sizeof coords.t);
+#if defined(PHONG_SIMD_AVX2)
+        QuadColours c = detail::sampleQuadAvx2(*map.texture, coords);
+#else
         QuadColours c = sampleQuad(*map.texture, coords);
+#endif
         std::memcpy(r + 4 * q, c.r, sizeof c.r);
         std::memcpy(g + 4 * q, c.g, sizeof c.g);
         std::memcpy(bl + 4 * q, c.b, sizeof c.b);

@@ -162,6 +162,7 @@ void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const Tile
     for (int lx = 0; lx < w; lx += 2) {
         const std::uint32_t ids[4] = {row0[lx], row0[lx + 1], row1[lx], row1[lx + 1]};
         unsigned todo = (ids[0] ? 1u : 0u) | (ids[1] ? 2u : 0u) | (ids[2] ? 4u : 0u) | (ids[3] ? 8u : 0u);
+        if (todo != 0xF) storeBackground(fb, tileX + lx, tileY + ly, ~todo & 0xF);
         while (todo) {
             std::uint32_t id = ids[__builtin_ctz(todo)];
             unsigned lanes = 0;
@@ -174,14 +175,16 @@ void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const Tile
 
 void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles,
                               const TileBuffers& buffers, int tileX, int tileY, const Framebuffer& fb) {
-    if (triangles.empty()) return;
-    cache_.resize(std::max(cache_.size(), triangles.size()));
-    ready_.assign(triangles.size(), 0);
     const Image& img = *fb.image;
     int w = std::min(kTileSize, img.width - tileX), h = std::min(kTileSize, img.height - tileY);
+    if (triangles.empty()) return fillBackground(fb, tileX, tileY, w, h);
+    cache_.resize(std::max(cache_.size(), triangles.size()));
+    ready_.assign(triangles.size(), 0);
     avx2_ = avx2Available();
-    for (int ly = 0; ly < h; ly += 2)
+    for (int ly = 0; ly < h; ly += 2) {
         if (buffers.rowCovered[ly >> 1]) shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
+        else fillBackground(fb, tileX, tileY + ly, w, 2);
+    }
     flushPending(frame, fb);
 }
 

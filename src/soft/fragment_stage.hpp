@@ -3,7 +3,7 @@
 //
 // Consumes: the tile's id buffer (rasterizer.hpp), the tile's triangles and their vertices'
 //           varyings, the materials, colour maps (through sampler.hpp) and lights.
-// Produces: shaded quads for the framebuffer.
+// Produces: the tile's pixels in the framebuffer: shaded quads, the background elsewhere.
 //
 // Work goes by 2×2 quads at even (x, y) in GL window coordinates, as on a GPU: for each
 // triangle present in a quad, its perspective-correct interpolants are evaluated at all 4

@@ -15,20 +15,28 @@ Framebuffer makeFramebuffer(Image& image, glm::vec4 background) {
     return fb;
 }
 
-void clearTileColour(const Framebuffer& fb, int tileX, int tileY, int tileSize) {
+void fillBackground(const Framebuffer& fb, int x0, int y0, int w, int h) {
     Image& img = *fb.image;
-    int x1 = std::min(tileX + tileSize, img.width), y1 = std::min(tileY + tileSize, img.height);
-    if (x1 <= tileX) return;
-    // One row of the background, then a memcpy per row (tiles are at most 64 px wide here;
-    // wider ones go in pieces).
+    int x1 = std::min(x0 + w, img.width), y1 = std::min(y0 + h, img.height);
+    if (x1 <= x0) return;
+    // One row of the background, then a memcpy per row (in pieces of 64 pixels).
     std::uint8_t pattern[64 * 4];
     for (int i = 0; i < 64; ++i) std::memcpy(pattern + 4 * i, fb.background, 4);
-    for (int y = tileY; y < y1; ++y) {
-        std::uint8_t* row = img.at(tileX, img.height - 1 - y);
-        for (int x = tileX; x < x1; x += 64) {
+    for (int y = y0; y < y1; ++y) {
+        std::uint8_t* row = img.at(x0, img.height - 1 - y);
+        for (int x = x0; x < x1; x += 64) {
             int n = std::min(64, x1 - x);
-            std::memcpy(row + 4 * (x - tileX), pattern, std::size_t(n) * 4);
+            std::memcpy(row + 4 * (x - x0), pattern, std::size_t(n) * 4);
         }
+    }
+}
+
+void storeBackground(const Framebuffer& fb, int x, int y, unsigned laneMask) {
+    Image& img = *fb.image;
+    for (int i = 0; i < 4; ++i) {
+        int px = x + (i & 1), py = y + (i >> 1);
+        if (!(laneMask & (1u << i)) || px >= img.width || py >= img.height) continue;
+        std::memcpy(img.at(px, img.height - 1 - py), fb.background, 4);
     }
 }
 

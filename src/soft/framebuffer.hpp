@@ -3,7 +3,8 @@
 // Consumes: shaded quads (float colours per pixel of a 2×2 quad, GL window coordinates,
 //           y up) and the clear colour.
 // Produces: the RGBA8 Image, row 0 = top: toUnorm8 (clamp, round to nearest even) of the
-//           colour, alpha 255 on covered pixels, the background elsewhere. The flip from GL
+//           colour, alpha 255 on covered pixels, the background elsewhere — each pixel
+//           written once, so the Image needs no clearing first. The flip from GL
 //           window rows to image rows happens as each quad is stored (row H − 1 − y), which
 //           is what the gl back end's flip after glReadPixels does, without a second pass.
 #pragma once
@@ -25,8 +26,9 @@ struct Framebuffer {
 
 Framebuffer makeFramebuffer(Image& image, glm::vec4 background);
 
-// Fills the pixels of tile (tileX, tileY) (GL window coordinates) with the background.
-void clearTileColour(const Framebuffer& fb, int tileX, int tileY, int tileSize);
+// Fills the w × h pixels from (x, y) (GL window coordinates, clipped to the image) with the
+// background: tiles nothing covers, and the row pairs of a tile that no triangle touches.
+void fillBackground(const Framebuffer& fb, int x, int y, int w, int h);
 
 struct QuadColour {
     simd::F4 r, g, b;
@@ -34,5 +36,7 @@ struct QuadColour {
 
 // Stores the lanes of `laneMask` (bit i = quad pixel i: (x,y), (x+1,y), (x,y+1), (x+1,y+1)).
 void storeQuad(const Framebuffer& fb, int x, int y, unsigned laneMask, const QuadColour& c);
+// Stores the background in the lanes of `laneMask` (the quad's pixels no triangle won).
+void storeBackground(const Framebuffer& fb, int x, int y, unsigned laneMask);
 
 } // namespace phong::soft

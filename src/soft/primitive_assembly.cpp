@@ -28,6 +28,9 @@ void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std:
     t.primitive = prim;
     t.object = in.object;
     chunk.triangles.push_back(t);
+    const int tx = t.minX >> kTileOrder, ty = t.minY >> kTileOrder;
+    const bool oneTile = tx == (t.maxX >> kTileOrder) && ty == (t.maxY >> kTileOrder);
+    chunk.tileOf.push_back(oneTile ? std::uint32_t(ty * in.tilesX + tx) : kManyTiles);
 }
 
 bool validWindow(const glm::vec4& w) { return w.w > 0.0f && finite(w); }

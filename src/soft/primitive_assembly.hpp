@@ -17,6 +17,9 @@ namespace phong::soft {
 
 struct TriangleChunk {
     std::vector<SetupTriangle> triangles;
+    // Per triangle, the one tile its bounds lie in, or kManyTiles: what the binner reads,
+    // written while the triangle is still in cache (a dense mesh's records are not, later).
+    std::vector<std::uint32_t> tileOf;
     VertexBuffer clipped; // vertices referenced with kClipped
     // Bins (binner.hpp): triangles of tile t are binTriangles[binStart[t] .. binStart[t + 1]).
     std::vector<std::uint32_t> binStart;
@@ -28,8 +31,11 @@ struct AssemblyInput {
     const VertexBuffer* vertices = nullptr;
     std::uint16_t object = 0;
     int width = 1, height = 1;
+    int tilesX = 1; // the binner's grid (binner.hpp)
     Cull cull = Cull::None;
 };
+
+constexpr std::uint32_t kManyTiles = 0xFFFFFFFFu;
 
 // Assembles triangles [first, last) of the mesh into `chunk` (appending).
 void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t last, TriangleChunk& chunk);

@@ -1,6 +1,7 @@
 // The pixel probe: the pipeline of soft_renderer.cpp for one pixel, with every value kept.
 #include "soft/probe.hpp"
 
+#include "soft/binner.hpp"
 #include "soft/fragment_stage.hpp"
 #include "soft/primitive_assembly.hpp"
 #include "soft/rasterizer.hpp"
@@ -44,7 +45,8 @@ Geometry runGeometry(const Scene& scene, const RenderOptions& options) {
         vb.resize(g.meshes[i]->positions.size());
         runVertexStage(*g.meshes[i], vertexUniforms(scene.objects[i], scene, options), 0, vb.size(), vb);
         g.chunks[i].clipped.stride = vb.stride;
-        AssemblyInput in{g.meshes[i], &vb, std::uint16_t(i), options.width, options.height, options.cull};
+        AssemblyInput in{g.meshes[i], &vb, std::uint16_t(i), options.width, options.height,
+                         tileGrid(options.width, options.height).tilesX, options.cull};
         assembleTriangles(in, 0, g.meshes[i]->triangleCount(), g.chunks[i]);
     }
     return g;

@@ -1,6 +1,9 @@
 // Rasterizer: block descent with 64-bit trivial accept/reject per block and 32-bit SIMD edge
-// evaluation inside partially covered 4×4 blocks.
+// evaluation inside partially covered 4×4 blocks; small triangles by rows of 8 pixels with
+// AVX2 where the CPU has it (rasterizer_avx2.cpp), by 4×4 blocks with SSE2 elsewhere.
 #include "soft/rasterizer.hpp"
+
+#include "soft/fragment_stage.hpp" // avx2Available
 
 #include <emmintrin.h>
 
@@ -158,6 +161,7 @@ std::uint32_t depthUnorm24(float z) {
 }
 
 void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b) {
+    if (t.small && avx2Available()) return rasterizeSmallTriangleAvx2(t, id, tileX, tileY, b);
     if (t.small) {
         int x0 = std::max(tileX, t.minX & ~3), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
         int y0 = std::max(tileY, t.minY & ~3), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));

@@ -34,4 +34,8 @@ std::uint32_t depthUnorm24(float z);
 // where it wins.
 void rasterizeTriangle(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers);
 
+// The same for a triangle with `small` set, by rows with AVX2 (rasterizer_avx2.cpp): call only
+// where avx2Available(). Bit-identical to the SSE2 path.
+void rasterizeSmallTriangleAvx2(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers);
+
 } // namespace phong::soft

@@ -6,7 +6,8 @@
 // Produces: 4 RGBA colours in [0, 1] (unorm8 values / 255).
 //
 // The exact rules (and where in Mesa 22.3 they come from) are written at the top of
-// sampler.cpp; sampler_simd.cpp is the SSE2 form of the same arithmetic.
+// sampler.cpp; sampler_simd.cpp is the SSE2 form of the same arithmetic, sampler_avx2.cpp the
+// AVX2 form.
 #pragma once
 
 #include <phong/texture.hpp>
@@ -50,6 +51,9 @@ QuadColours sampleQuadScalar(const Texture& texture, const QuadCoords& coords);
 // Filter::Trilinear and Filter::Bilinear, 4 pixels at once with SSE2 (baseline x86-64).
 QuadColours sampleQuadSse2(const Texture& texture, const QuadCoords& coords);
 #endif
+// Every filter, both mip levels of a quad in one 8-lane pass with AVX2 gathers
+// (sampler_avx2.cpp). Call only where avx2Available() (fragment_stage.hpp).
+QuadColours sampleQuadAvx2(const Texture& texture, const QuadCoords& coords);
 // a + ((b − a)·w + 128) >> 8, llvmpipe's 8-bit lerp (pmulhrsw form), w in 0..255.
 inline int lerp8(int a, int b, int w) { return a + (((b - a) * w + 128) >> 8); }
 } // namespace detail

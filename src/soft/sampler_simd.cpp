@@ -10,6 +10,7 @@
 // it modulo 2^16 with pmullw loses nothing — and avoids SSSE3's pmulhrsw that llvmpipe uses.
 
 #include "soft/sampler.hpp"
+#include "soft/sampler_lod.hpp"
 
 #if defined(__SSE2__)
 
@@ -161,7 +162,7 @@ QuadColours toFloats(__m128i lo, __m128i hi) {
 
 QuadColours sampleQuadSse2(const Texture& texture, const QuadCoords& q) {
     MipBlend mip;
-    if (texture.filter == Filter::Trilinear) mip = mipBlend(quadLod(texture, q), int(texture.levels.size()));
+    if (texture.filter == Filter::Trilinear) mip = lod::mipBlend(lod::quadLod(texture, q), int(texture.levels.size()));
     const __m128 s = _mm_loadu_ps(q.s);
     const __m128 t = _mm_loadu_ps(q.t);
     __m128i lo, hi;

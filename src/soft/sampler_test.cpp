@@ -2,6 +2,8 @@
 // mip blending, plus SIMD-vs-scalar agreement on random inputs and NaN/Inf robustness.
 #include "soft/sampler.hpp"
 
+#include "soft/fragment_stage.hpp" // avx2Available
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -239,6 +241,9 @@ TEST(SamplerTest, NonFiniteCoordinatesAreDeterministicAndInRange) {
                          {same(x, 0.5f), same(0.5f, x), QuadCoords{{0.1f, x, 0.2f, 0.3f}, {x, 0, 0, x}}}) {
                         const QuadColours a = sampleQuad(tex, q), b = detail::sampleQuadScalar(tex, q);
                         EXPECT_TRUE(bitEqual(a, b)) << x;
+                        if (avx2Available()) {
+                            EXPECT_TRUE(bitEqual(detail::sampleQuadAvx2(tex, q), b)) << x;
+                        }
                         EXPECT_TRUE(bitEqual(a, sampleQuad(tex, q)));
                         for (int p = 0; p < 4; ++p) EXPECT_TRUE(a.r[p] >= 0.0f && a.r[p] <= 1.0f);
                     }
@@ -247,6 +252,7 @@ TEST(SamplerTest, NonFiniteCoordinatesAreDeterministicAndInRange) {
     }
 }
 
+// The SSE2 path (sampleQuad) and, on CPUs that have it, the AVX2 path both equal the scalar one.
 TEST(SamplerTest, SimdPathMatchesScalarPathBitForBit) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> coord(-3.0f, 3.0f);
@@ -266,8 +272,11 @@ TEST(SamplerTest, SimdPathMatchesScalarPathBitForBit) {
                     const float sx = std::exp2(logScale(rng)), sy = std::exp2(logScale(rng));
                     const QuadCoords q = stepped(coord(rng), coord(rng), sx * coord(rng), sy * coord(rng),
                                                  sx * coord(rng), sy * coord(rng));
-                    ASSERT_TRUE(bitEqual(sampleQuad(tex, q), detail::sampleQuadScalar(tex, q)))
-                        << w << "x" << h << " case " << i;
+                    const QuadColours scalar = detail::sampleQuadScalar(tex, q);
+                    ASSERT_TRUE(bitEqual(sampleQuad(tex, q), scalar)) << w << "x" << h << " case " << i;
+                    if (avx2Available()) {
+                        ASSERT_TRUE(bitEqual(detail::sampleQuadAvx2(tex, q), scalar)) << w << "x" << h << " case " << i;
+                    }
                 }
             }
     }

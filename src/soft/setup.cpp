@@ -19,15 +19,27 @@ struct FixedTriangle {
     std::int32_t x[3], y[3];
 };
 
+// The 4 lanes' 32-bit integers as scalars (SSE2 has no pextrd).
+void extract3(__m128i v, std::int32_t out[3]) {
+    out[0] = _mm_cvtsi128_si32(v);
+    out[1] = _mm_cvtsi128_si32(_mm_shuffle_epi32(v, _MM_SHUFFLE(1, 1, 1, 1)));
+    out[2] = _mm_cvtsi128_si32(_mm_shuffle_epi32(v, _MM_SHUFFLE(2, 2, 2, 2)));
+}
+
 // lp_setup_tri.c: calc_fixed_position — (v − pixel_offset)·FIXED_ONE rounded to nearest
-// even (cvtps2dq), so pixel centres land on integers.
+// even (cvtps2dq), so pixel centres land on integers. All three vertices at once: written
+// one float at a time, the compiler stored the six results separately and reloaded pairs of
+// them as one 64-bit value, a store-forwarding stall that took most of setup's time.
 bool snap(const glm::vec4 window[3], FixedTriangle& f) {
-    for (int i = 0; i < 3; ++i) {
-        float x = window[i].x, y = window[i].y;
-        if (!(x >= kMinCoord && x <= kMaxCoord && y >= kMinCoord && y <= kMaxCoord)) return false;
-        f.x[i] = _mm_cvtss_si32(_mm_set_ss((x - 0.5f) * float(kFixedOne)));
-        f.y[i] = _mm_cvtss_si32(_mm_set_ss((y - 0.5f) * float(kFixedOne)));
-    }
+    const __m128 x = _mm_setr_ps(window[0].x, window[1].x, window[2].x, window[2].x);
+    const __m128 y = _mm_setr_ps(window[0].y, window[1].y, window[2].y, window[2].y);
+    const __m128 lo = _mm_set1_ps(kMinCoord), hi = _mm_set1_ps(kMaxCoord);
+    const __m128 inRange = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(x, lo), _mm_cmple_ps(x, hi)),
+                                      _mm_and_ps(_mm_cmpge_ps(y, lo), _mm_cmple_ps(y, hi))); // false for NaN
+    if (_mm_movemask_ps(inRange) != 0xF) return false;
+    const __m128 half = _mm_set1_ps(0.5f), one = _mm_set1_ps(float(kFixedOne));
+    extract3(_mm_cvtps_epi32(_mm_mul_ps(_mm_sub_ps(x, half), one)), f.x);
+    extract3(_mm_cvtps_epi32(_mm_mul_ps(_mm_sub_ps(y, half), one)), f.y);
     return true;
 }
 

@@ -6,7 +6,7 @@
 //   per tile (parallel over tiles):
 //     rasterizer: depth test + triangle ids, in draw order       rasterizer.hpp
 //     fragment stage: shade each covered pixel once              fragment_stage.hpp
-//     framebuffer: clear, toUnorm8, flip to top-row-first        framebuffer.hpp
+//     framebuffer: toUnorm8, background, flip to top-row-first    framebuffer.hpp
 //
 // Every parallel step writes only its own chunk or tile, and tiles walk chunks in order,
 // so the image is byte-identical for any thread count.
@@ -117,7 +117,8 @@ void keepFrameBuffersInTheHeap() {
 class SoftRenderer final : public Renderer {
 public:
     SoftRenderer() { keepFrameBuffersInTheHeap(); }
-    Image render(const Scene& scene, const RenderOptions& options) override;
+    using Renderer::render;
+    void render(const Scene& scene, const RenderOptions& options, Image& target) override;
     std::string description() const override {
         return std::string("soft: ") + (avx2Available() ? "avx2, " : "sse2, ") + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
     }
@@ -164,8 +165,8 @@ void SoftRenderer::runVertexStages(const Scene& scene, const RenderOptions& opti
     }
 }
 
-// Job 0 allocates the frame's Image (std::vector zero-fills its 8 MB at 1080p on one thread)
-// while the other threads start on the triangle chunks.
+// Job 0 sizes the frame's Image (allocating it, the first time, costs a page fault per 4 KiB:
+// 2,000 at 1080p) while the other threads start on the triangle chunks.
 void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid,
                                Image& image) {
     const std::vector<VertexBuffer>& vertices = vertices_;
@@ -181,13 +182,15 @@ void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mes
     chunks_.resize(jobs.size());
     pool_->parallelFor(jobs.size() + 1, [&](std::size_t j, int) {
         if (j == 0) {
-            image = Image(options.width, options.height);
+            image.resize(options.width, options.height);
             return;
         }
         const ChunkJob& job = jobs[j - 1];
-        AssemblyInput in{meshes[job.object], &vertices[job.object], job.object, options.width, options.height, options.cull};
+        AssemblyInput in{meshes[job.object], &vertices[job.object], job.object, options.width, options.height,
+                         grid.tilesX, options.cull};
         TriangleChunk& chunk = chunks_[j - 1];
         chunk.triangles.clear();
+        chunk.tileOf.clear();
         chunk.clipped.resize(0);
         chunk.clipped.stride = vertices[job.object].stride;
         assembleTriangles(in, job.first, job.last, chunk);
@@ -212,14 +215,13 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
         const std::size_t tile = tileOrder_[job];
         TileScratch& s = scratch_[std::size_t(thread)];
         int tileX = int(tile % std::size_t(grid.tilesX)) * kTileSize, tileY = int(tile / std::size_t(grid.tilesX)) * kTileSize;
-        clearTileColour(fb, tileX, tileY, kTileSize);
         s.triangles.clear();
-        if (tileCount_[tile] == 0) return; // background only: the tile buffers stay clean
+        if (tileCount_[tile] == 0) // background only: the tile buffers stay clean
+            return fillBackground(fb, tileX, tileY, kTileSize, kTileSize);
         s.triangles.reserve(tileCount_[tile]);
         for (const TriangleChunk& chunk : chunks) // chunks in submission order: draw order
             for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k)
                 s.triangles.push_back({&chunk.triangles[chunk.binTriangles[k]], &chunk});
-        if (s.triangles.empty()) return; // background only: the tile buffers stay clean
         if (s.fresh) clearTile(*s.buffers);
         else clearCoveredRows(*s.buffers);
         s.fresh = false;
@@ -229,7 +231,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
     });
 }
 
-Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) {
+void SoftRenderer::render(const Scene& scene, const RenderOptions& options, Image& image) {
     validate(options);
     validate(scene);
     ensureThreads(threadCount(options));
@@ -240,12 +242,10 @@ Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) {
 
     TileGrid grid = tileGrid(options.width, options.height);
     runVertexStages(scene, options, meshes);
-    Image image;
     runGeometry(options, meshes, grid, image);
     FrameShading frame = frameShading(scene, options, vertices_, meshes);
 
     runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background));
-    return image;
 }
 
 } // namespace

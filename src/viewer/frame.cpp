@@ -27,7 +27,8 @@ void FramePainter::paint(ViewerState& state, int width, int height) {
     state.options.height = height;
     if (state.backend == Backend::Soft && !soft_ && makeSoft_) soft_ = makeSoft_();
     if (state.backend == Backend::Soft && soft_) {
-        showImage(soft_->render(state.scene, state.options));
+        soft_->render(state.scene, state.options, softFrame_);
+        showImage(softFrame_);
         return;
     }
     state.backend = Backend::Gl;
@@ -67,7 +68,8 @@ Image FramePainter::readWindow(int width, int height) {
     glDisable(GL_SCISSOR_TEST);
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     capture_.bind(width, height); // as read framebuffer too, for readBack
-    Image image = capture_.readBack();
+    Image image;
+    capture_.readBack(image);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return image;
 }

@@ -36,6 +36,7 @@ class FramePainter {
     gl::GlRenderer gl_{gl::GlRenderer::InCurrentContext{}};
     std::function<std::unique_ptr<Renderer>()> makeSoft_;
     std::unique_ptr<Renderer> soft_;
+    Image softFrame_; // reused from frame to frame
     gl::Framebuffer capture_; // the window copied here, to read it back the way gl renders do
     unsigned texture_ = 0, readFbo_ = 0; // the soft back end's image, and a framebuffer to blit it from
     int textureWidth_ = 0, textureHeight_ = 0;
