@@ -11,6 +11,7 @@
 #include <phong/error.hpp>
 
 #include <atomic>
+#include <cstring>
 
 namespace phong::soft {
 
@@ -65,6 +66,37 @@ glm::vec3 flatNormalOf(const ObjectShading& o, std::uint32_t primitive) {
     return shading::flatNormal(w[0], w[1], w[2]);
 }
 
+// makePlane (setup.hpp) for every varying of a triangle, 4 at a time: the same float
+// operations in the same order, lane by lane, so each plane is bit-identical to makePlane's.
+// (One call per varying and triangle showed in profiles of dense meshes.)
+static_assert(sizeof(Plane) == 3 * sizeof(float));
+
+void makeAttributePlanes(const PlaneSetup& s, const VertexRef v[3], int stride, Plane out[varying::max]) {
+    constexpr int kPadded = (varying::max + 3) / 4 * 4;
+    float a[3][kPadded] = {};
+    for (int i = 0; i < 3; ++i) std::memcpy(a[i], v[i].varyings, sizeof(float) * std::size_t(stride));
+    const __m128 w[3] = {_mm_set1_ps(v[0].position->window.w), _mm_set1_ps(v[1].position->window.w),
+                         _mm_set1_ps(v[2].position->window.w)};
+    const __m128 dx01 = _mm_set1_ps(s.dx01), dy01 = _mm_set1_ps(s.dy01), dx20 = _mm_set1_ps(s.dx20),
+                 dy20 = _mm_set1_ps(s.dy20), oneOverArea = _mm_set1_ps(s.oneOverArea), x0 = _mm_set1_ps(s.x0),
+                 y0 = _mm_set1_ps(s.y0);
+    for (int k = 0; k < stride; k += 4) {
+        const __m128 a0 = _mm_mul_ps(_mm_loadu_ps(&a[0][k]), w[0]);
+        const __m128 a1 = _mm_mul_ps(_mm_loadu_ps(&a[1][k]), w[1]);
+        const __m128 a2 = _mm_mul_ps(_mm_loadu_ps(&a[2][k]), w[2]);
+        const __m128 da01 = _mm_sub_ps(a0, a1), da20 = _mm_sub_ps(a2, a0);
+        __m128 dadx = _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(da01, dy20), _mm_mul_ps(dy01, da20)), oneOverArea);
+        __m128 dady = _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(da20, dx01), _mm_mul_ps(dx20, da01)), oneOverArea);
+        __m128 a0Plane = _mm_sub_ps(a0, _mm_add_ps(_mm_mul_ps(dadx, x0), _mm_mul_ps(dady, y0)));
+        __m128 unused = _mm_setzero_ps();
+        _MM_TRANSPOSE4_PS(a0Plane, dadx, dady, unused); // now plane k + i = lane 0..2 of the i-th
+        alignas(16) float planes[4][4];
+        _mm_store_ps(planes[0], a0Plane), _mm_store_ps(planes[1], dadx), _mm_store_ps(planes[2], dady);
+        _mm_store_ps(planes[3], unused);
+        for (int i = 0; i < 4 && k + i < stride; ++i) out[k + i] = {planes[i][0], planes[i][1], planes[i][2]};
+    }
+}
+
 } // namespace
 
 FrameShading frameShading(const Scene& scene, const RenderOptions& options, std::span<const VertexBuffer> vertices,
@@ -110,8 +142,7 @@ const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShadin
     const glm::vec4 &w0 = v[0].position->window, &w1 = v[1].position->window, &w2 = v[2].position->window;
     PlaneSetup s = planeSetup(w0, w1, w2);
     in.oneOverW = makePlane(s, w0.w, w1.w, w2.w);
-    for (int k = 0; k < o.vertices->stride; ++k)
-        in.attribute[k] = makePlane(s, v[0].varyings[k] * w0.w, v[1].varyings[k] * w1.w, v[2].varyings[k] * w2.w);
+    makeAttributePlanes(s, v, o.vertices->stride, in.attribute);
     in.front = tri.front != 0;
     in.object = tri.object;
     if (frame.shading == Shading::Flat) in.flatNormal = flatNormalOf(o, tri.primitive);

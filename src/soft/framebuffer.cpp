@@ -15,45 +15,77 @@ Framebuffer makeFramebuffer(Image& image, glm::vec4 background) {
     return fb;
 }
 
+// Most of a frame is often background (the chapter's teapot covers 7 % of a 1080p frame):
+// streaming stores write it without first reading each line into the cache, which halves
+// the memory traffic of 8 MB per frame. Unaligned heads and tails go pixel by pixel.
 void fillBackground(const Framebuffer& fb, int x0, int y0, int w, int h) {
     Image& img = *fb.image;
     int x1 = std::min(x0 + w, img.width), y1 = std::min(y0 + h, img.height);
     if (x1 <= x0) return;
-    // One row of the background, then a memcpy per row (in pieces of 64 pixels).
-    std::uint8_t pattern[64 * 4];
-    for (int i = 0; i < 64; ++i) std::memcpy(pattern + 4 * i, fb.background, 4);
+    std::uint32_t pixel;
+    std::memcpy(&pixel, fb.background, 4);
+    const __m128i four = _mm_set1_epi32(std::int32_t(pixel));
     for (int y = y0; y < y1; ++y) {
-        std::uint8_t* row = img.at(x0, img.height - 1 - y);
-        for (int x = x0; x < x1; x += 64) {
-            int n = std::min(64, x1 - x);
-            std::memcpy(row + 4 * (x - x0), pattern, std::size_t(n) * 4);
-        }
+        std::uint8_t* p = img.at(x0, img.height - 1 - y);
+        std::uint8_t* end = p + std::size_t(x1 - x0) * 4;
+        for (; p < end && (reinterpret_cast<std::uintptr_t>(p) & 15) != 0; p += 4) std::memcpy(p, &pixel, 4);
+        for (; p + 16 <= end; p += 16) _mm_stream_si128(reinterpret_cast<__m128i*>(p), four);
+        for (; p < end; p += 4) std::memcpy(p, &pixel, 4);
     }
+    _mm_sfence(); // streaming stores are weakly ordered: make them visible before the tile is done
+}
+
+
+namespace {
+
+// The quad's 4 pixels as RGBA8, one per 32-bit lane (alpha 255).
+__m128i packQuad(const QuadColour& c) {
+    using namespace simd;
+    const F4 scale = splat(255.0f);
+    const __m128i r = _mm_cvtps_epi32(clamp(c.r, 0.0f, 1.0f) * scale);
+    const __m128i g = _mm_cvtps_epi32(clamp(c.g, 0.0f, 1.0f) * scale);
+    const __m128i b = _mm_cvtps_epi32(clamp(c.b, 0.0f, 1.0f) * scale);
+    const __m128i rgb = _mm_or_si128(r, _mm_or_si128(_mm_slli_epi32(g, 8), _mm_slli_epi32(b, 16)));
+    return _mm_or_si128(rgb, _mm_set1_epi32(std::int32_t(0xFF000000u)));
+}
+
+// Writes the lanes of `laneMask` of `pixels` (lane i = quad pixel i, as storeQuad's).
+// Inside the image both rows of the quad are read, merged and written back 8 bytes at a
+// time — no branch per lane, whose outcome partial quads make unpredictable. A quad is
+// never split between tiles, so no other thread writes its pixels.
+void storeLanes(const Framebuffer& fb, int x, int y, unsigned laneMask, __m128i pixels) {
+    Image& img = *fb.image;
+    if (x + 1 < img.width && y + 1 < img.height) {
+        const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
+        const __m128i keep = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(std::int32_t(laneMask)), bits), bits);
+        for (int row = 0; row < 2; ++row) {
+            void* p = img.at(x, img.height - 1 - (y + row));
+            const __m128i old = _mm_loadl_epi64(static_cast<const __m128i*>(p));
+            const __m128i mine = row ? _mm_srli_si128(pixels, 8) : pixels;
+            const __m128i use = row ? _mm_srli_si128(keep, 8) : keep;
+            _mm_storel_epi64(static_cast<__m128i*>(p), _mm_or_si128(_mm_and_si128(use, mine), _mm_andnot_si128(use, old)));
+        }
+        return;
+    }
+    alignas(16) std::uint32_t lane[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(lane), pixels);
+    for (int i = 0; i < 4; ++i) { // the last column or row of an odd-sized image
+        int px = x + (i & 1), py = y + (i >> 1);
+        if ((laneMask & (1u << i)) && px < img.width && py < img.height)
+            std::memcpy(img.at(px, img.height - 1 - py), &lane[i], 4);
+    }
+}
+
+} // namespace
+
+void storeQuad(const Framebuffer& fb, int x, int y, unsigned laneMask, const QuadColour& c) {
+    storeLanes(fb, x, y, laneMask, packQuad(c));
 }
 
 void storeBackground(const Framebuffer& fb, int x, int y, unsigned laneMask) {
-    Image& img = *fb.image;
-    for (int i = 0; i < 4; ++i) {
-        int px = x + (i & 1), py = y + (i >> 1);
-        if (!(laneMask & (1u << i)) || px >= img.width || py >= img.height) continue;
-        std::memcpy(img.at(px, img.height - 1 - py), fb.background, 4);
-    }
-}
-
-void storeQuad(const Framebuffer& fb, int x, int y, unsigned laneMask, const QuadColour& c) {
-    using namespace simd;
-    const F4 scale = splat(255.0f);
-    alignas(16) std::int32_t r[4], g[4], b[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(r), _mm_cvtps_epi32(clamp(c.r, 0.0f, 1.0f) * scale));
-    _mm_store_si128(reinterpret_cast<__m128i*>(g), _mm_cvtps_epi32(clamp(c.g, 0.0f, 1.0f) * scale));
-    _mm_store_si128(reinterpret_cast<__m128i*>(b), _mm_cvtps_epi32(clamp(c.b, 0.0f, 1.0f) * scale));
-    Image& img = *fb.image;
-    for (int i = 0; i < 4; ++i) {
-        int px = x + (i & 1), py = y + (i >> 1);
-        if (!(laneMask & (1u << i)) || px >= img.width || py >= img.height) continue;
-        std::uint8_t* p = img.at(px, img.height - 1 - py);
-        p[0] = std::uint8_t(r[i]), p[1] = std::uint8_t(g[i]), p[2] = std::uint8_t(b[i]), p[3] = 255;
-    }
+    std::uint32_t pixel;
+    std::memcpy(&pixel, fb.background, 4);
+    storeLanes(fb, x, y, laneMask, _mm_set1_epi32(std::int32_t(pixel)));
 }
 
 } // namespace phong::soft
