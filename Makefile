@@ -32,24 +32,24 @@ bench: build
 golden: build
 	PHONG_UPDATE_GOLDEN=1 ctest --test-dir $(BUILD) -R Golden --output-on-failure
 
-# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset).
-# Mesa's one-time allocations are suppressed by library name in tests/lsan_mesa.supp.
-# ASAN_TEST_EXCLUDE: tests too slow under the sanitizers (docs/robustness.md says which, why).
-ASAN_TEST_EXCLUDE ?= ^Endurance\.
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset: clang,
+# one build for these tests and for the fuzzers below). Leak detection is on, with no
+# suppressions: the build's no-op dlclose() (cmake/sanitizer_no_dlclose.cpp) keeps Mesa's
+# driver mapped until LeakSanitizer's check at exit.
 SAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
-	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan_mesa.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 asan-test: deps
 	cmake --preset asan
 	cmake --build build/asan -j$(JOBS)
-	$(SAN_ENV) ctest --test-dir build/asan -j$(JOBS) --output-on-failure --timeout 900 -E '$(ASAN_TEST_EXCLUDE)'
+	$(SAN_ENV) ctest --test-dir build/asan -j$(JOBS) --output-on-failure --timeout 900
 
-# libFuzzer targets (clang, fuzz/): each runs FUZZ_SECONDS on its seed corpus fuzz/corpus/NAME.
+# libFuzzer targets (fuzz/, in the asan preset's build): each runs FUZZ_SECONDS on its seed
+# corpus fuzz/corpus/NAME. After `make asan-test` nothing is left to build.
 FUZZ_SECONDS ?= 60
 fuzz: deps
-	cmake --preset fuzz
-	cmake --build build/fuzz --target phong_fuzzers -j$(JOBS)
-	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan_mesa.supp fuzz/run.sh $(FUZZ_SECONDS)
+	cmake --preset asan
+	cmake --build build/asan --target phong_fuzzers -j$(JOBS)
+	fuzz/run.sh $(FUZZ_SECONDS)
 
 # Regenerates the README's images in docs/images/ (look at them before committing).
 docs: build

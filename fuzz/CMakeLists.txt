@@ -1,8 +1,9 @@
-# libFuzzer targets (clang): the `fuzz` preset builds the whole tree with
+# libFuzzer targets (clang): the `asan` preset builds the whole tree, tests included, with
 # -fsanitize=fuzzer-no-link,address,undefined and links these with -fsanitize=fuzzer.
-# `make fuzz FUZZ_SECONDS=60` runs each on its seed corpus in fuzz/corpus/<name>/.
+# `make fuzz FUZZ_SECONDS=60` builds only these in build/asan and runs each on its seed corpus
+# in fuzz/corpus/<name>/; the test executables of the same build are `make asan-test`'s.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "fuzz/: libFuzzer needs clang (use the `fuzz` preset)")
+  message(FATAL_ERROR "fuzz/: libFuzzer needs clang (use the `asan` preset)")
 endif()
 
 add_custom_target(phong_fuzzers)

@@ -3,6 +3,11 @@
 // ends (gl, soft). Resident memory may grow less than 5 % after a warm-up of 200 renders, and
 // no frame may be blank or stale: each frame differs from the previous one (another scene)
 // and is byte-identical to the first render of the same back end, scene and size.
+//
+// `make asan-test` runs it too, all 5,000 frames (about 6 s there), but without the
+// resident-memory bound: AddressSanitizer keeps freed blocks in its quarantine (256 MiB by
+// default) on purpose, so resident memory grows however phong behaves (213 → 461 MB measured);
+// LeakSanitizer's check at exit looks for leaks there instead.
 #include "support/scenes.hpp"
 
 #include "scene/assets.hpp"
@@ -25,6 +30,17 @@ namespace {
 
 constexpr int kRenders = 5000;
 constexpr int kWarmup = 200;
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
 
 // Resident set size in bytes (/proc/self/statm's second field is in pages).
 std::size_t residentBytes() {
@@ -110,8 +126,10 @@ TEST(Endurance, FiveThousandRendersNeitherLeakNorGoBlankOrStale) {
     std::size_t residentAtEnd = residentBytes();
     RecordProperty("resident_after_warmup", std::to_string(residentAfterWarmup));
     RecordProperty("resident_at_end", std::to_string(residentAtEnd));
-    EXPECT_LT(double(residentAtEnd), double(residentAfterWarmup) * 1.05)
-        << "resident memory grew from " << residentAfterWarmup << " to " << residentAtEnd << " bytes";
+    if (!kAddressSanitizer) {
+        EXPECT_LT(double(residentAtEnd), double(residentAfterWarmup) * 1.05)
+            << "resident memory grew from " << residentAfterWarmup << " to " << residentAtEnd << " bytes";
+    }
 }
 
 } // namespace

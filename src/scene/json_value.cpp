@@ -59,6 +59,8 @@ nlohmann::json parse(const std::string& file, std::string_view text) {
         return nlohmann::json::parse(text.begin(), text.end());
     } catch (const nlohmann::json::parse_error& e) {
         throw inputError(file, lineOf(text, e.byte == 0 ? 0 : e.byte - 1), "invalid JSON: " + reasonOf(e));
+    } catch (const nlohmann::json::out_of_range&) { // 406: a number too large for a double (1e412)
+        throw inputError(file, 0, "invalid JSON: a number is out of range");
     }
 }
 

@@ -149,5 +149,13 @@ TEST(SceneFileErrors, MissingFilesAndBadJson) {
     EXPECT_EQ(message.substr(0, (dir / "t.json").string().size() + 17), (dir / "t.json").string() + ":2: invalid JSON:");
 }
 
+// nlohmann reports a number beyond a double's range (1e412) as out_of_range, not parse_error:
+// found by fuzz_scene (fuzz/corpus/scene/number-overflow-406.json), once a std::terminate.
+TEST(SceneFileErrors, NumberBeyondADoubleIsBadInput) {
+    std::filesystem::path dir = writeFiles("scene-file-huge-number", {{"h.json", R"({"camera": {"eye": [1e412, 0, 0]}})"}});
+    EXPECT_EQ(errorMessage([&] { loadSceneFile((dir / "h.json").string()); }, ExitCode::BadInput),
+              (dir / "h.json").string() + ": invalid JSON: a number is out of range");
+}
+
 } // namespace
 } // namespace phong
