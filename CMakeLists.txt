@@ -28,6 +28,11 @@ if(PHONG_TESTS)
   enable_testing()
 endif()
 
+# Test code itself (not the code it tests) is compiled at -O1 in optimized builds: GoogleTest's
+# macros make -O3 slow to compile and gain nothing at run time. Linked by every test target.
+add_library(phong_test_flags INTERFACE)
+target_compile_options(phong_test_flags INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+
 add_library(phong_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false positives inside libstdc++ string concatenation at -O3 (GCC PR105651).
 target_compile_options(phong_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
@@ -57,7 +62,7 @@ function(phong_folder name)
   endif()
   if(PHONG_TESTS AND tests)
     add_executable(phong_${name}_test ${tests})
-    target_link_libraries(phong_${name}_test PRIVATE phong_${name} phong_testing GTest::gtest_main)
+    target_link_libraries(phong_${name}_test PRIVATE phong_${name} phong_testing phong_test_flags GTest::gtest_main)
     gtest_discover_tests(phong_${name}_test WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
                          PROPERTIES LABELS ${name} DISCOVERY_TIMEOUT 60)
   endif()

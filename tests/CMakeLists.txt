@@ -2,7 +2,7 @@
 file(GLOB support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(phong_testing STATIC ${support})
 target_include_directories(phong_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # "support/..." for every test
-target_link_libraries(phong_testing PUBLIC phong_image phong_scene GTest::gtest)
+target_link_libraries(phong_testing PUBLIC phong_image phong_scene GTest::gtest PRIVATE phong_test_flags)
 target_compile_definitions(phong_testing PUBLIC PHONG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                 PHONG_BINARY="$<TARGET_FILE:phong>")
 
@@ -10,7 +10,7 @@ target_compile_definitions(phong_testing PUBLIC PHONG_GOLDEN_DIR="${CMAKE_CURREN
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(tests)
   add_executable(phong_integration_test ${tests})
-  target_link_libraries(phong_integration_test PRIVATE phong_cli phong_testing GTest::gtest_main)
+  target_link_libraries(phong_integration_test PRIVATE phong_cli phong_testing phong_test_flags GTest::gtest_main)
   add_dependencies(phong_integration_test phong)
   gtest_discover_tests(phong_integration_test WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
                        PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

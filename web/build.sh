@@ -33,6 +33,8 @@ for f in orbit controls viewer_state frame input; do sources+=("$root/src/viewer
 flags=(-std=c++20 -O2 -fexceptions -Wall -Wextra -Werror -Wno-missing-field-initializers
        -isystem "$root/web/compat" -I"$root/include" -I"$root/src" -isystem "$out/include"
        -DPHONG_VERSION=\"web\" -DPHONG_SOURCE_DIR=\"\")
+# The objects compile WEB_JOBS at a time (default: one per core); a failed one stops the build.
+jobs_max=${WEB_JOBS:-$(nproc)}
 objects=()
 for src in "${sources[@]}"; do
   obj="$out/obj/$(echo "${src#$root/}" | tr '/' '_').o"
@@ -40,9 +42,12 @@ for src in "${sources[@]}"; do
   # Rebuild when the source or any header of the project is newer than the object.
   if [[ ! -f $obj || $src -nt $obj || -n $(find "$root/src" "$root/include" -name '*.hpp' -newer "$obj" -print -quit) ]]; then
     echo "em++ ${src#$root/}"
-    em++ "${flags[@]}" -c "$src" -o "$obj"
+    rm -f "$obj"
+    em++ "${flags[@]}" -c "$src" -o "$obj" &
+    while (($(jobs -rp | wc -l) >= jobs_max)); do wait -n; done
   fi
 done
+while (($(jobs -rp | wc -l) > 0)); do wait -n; done
 
 exports='_main,_phong_controls,_phong_set,_phong_add_light,_phong_remove_light,_phong_set_spin,_phong_frame_ms,_phong_load,_phong_capture,_phong_capture_width,_phong_capture_height'
 em++ -O2 -fexceptions "${objects[@]}" -o "$out/index.html" \

@@ -27,7 +27,7 @@ if(PHONG_TESTS)
   foreach(kind viewer web)
     file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${kind}/*_test.cpp)
     add_executable(phong_${kind}_page_test ${tests})
-    target_link_libraries(phong_${kind}_page_test PRIVATE phong_image phong_testing GTest::gtest_main)
+    target_link_libraries(phong_${kind}_page_test PRIVATE phong_image phong_testing phong_test_flags GTest::gtest_main)
     target_compile_definitions(phong_${kind}_page_test PRIVATE PHONG_WEB_DIR="${PHONG_WEB_DIR}")
     add_dependencies(phong_${kind}_page_test phong)
     gtest_discover_tests(phong_${kind}_page_test WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
