@@ -1,5 +1,6 @@
 // Micro-benchmark of the soft sampler: quads per second for trilinear and bilinear lookups,
-// SSE2 path against the portable scalar path. Consumes nothing; prints Google Benchmark rows.
+// SSE2 and AVX2 paths against the portable scalar path. Consumes nothing; prints Google Benchmark rows.
+#include "soft/fragment_stage.hpp" // avx2Available
 #include "soft/sampler.hpp"
 
 #include <benchmark/benchmark.h>
@@ -50,8 +51,14 @@ template <QuadColours (*Sample)(const Texture&, const QuadCoords&)> void run(ben
 void BM_SampleQuadTrilinear(benchmark::State& state) { run<sampleQuad>(state, Filter::Trilinear); }
 void BM_SampleQuadBilinear(benchmark::State& state) { run<sampleQuad>(state, Filter::Bilinear); }
 void BM_SampleQuadScalarTrilinear(benchmark::State& state) { run<detail::sampleQuadScalar>(state, Filter::Trilinear); }
+// The AVX2 fragment shader's sampler (both mip levels in one pass, gathers).
+void BM_SampleQuadAvx2Trilinear(benchmark::State& state) {
+    if (!avx2Available()) return state.SkipWithError("this CPU has no AVX2");
+    run<detail::sampleQuadAvx2>(state, Filter::Trilinear);
+}
 BENCHMARK(BM_SampleQuadTrilinear);
 BENCHMARK(BM_SampleQuadBilinear);
 BENCHMARK(BM_SampleQuadScalarTrilinear);
+BENCHMARK(BM_SampleQuadAvx2Trilinear);
 
 } // namespace

@@ -1,7 +1,14 @@
 // Micro-benchmarks of the soft back end: whole frames at 1920×1080 with 2 threads (the
-// numbers `phong bench` compares with llvmpipe), and the stages that dominate them.
+// numbers `phong bench` compares with llvmpipe), and its stages one at a time — setup,
+// rasterization, fragment shading — so that later work can see where the time goes.
 #include "soft/coverage_probe.hpp"
+#include "soft/fragment_stage.hpp"
+#include "soft/rasterizer.hpp"
+#include "soft/setup.hpp"
 #include "scene/assets.hpp"
+
+#include <array>
+#include <memory>
 
 #include <phong/renderer.hpp>
 
@@ -61,5 +68,78 @@ void BM_SoftSetupAndRaster(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(phong::soft::coverageOfWindow(tris, 512, 512));
 }
 BENCHMARK(BM_SoftSetupAndRaster)->Unit(benchmark::kMillisecond);
+
+// The dense sphere's triangles (about 3 pixels each) in window coordinates, both facings.
+std::vector<std::array<glm::vec4, 3>> smallTriangles() {
+    std::vector<std::array<glm::vec4, 3>> tris;
+    for (int i = 0; i < 20000; ++i) {
+        glm::vec4 p(float(i * 37 % 180) + 4.3f, float(i * 91 % 180) + 4.7f, float(i % 97) / 97.0f, 1.0f);
+        glm::vec4 b = p + glm::vec4(3.1f, 0.4f, 0.01f, 0.0f), c = p + glm::vec4(0.8f, 2.9f, 0.02f, 0.0f);
+        tris.push_back(i % 2 ? std::array{p, b, c} : std::array{p, c, b});
+    }
+    return tris;
+}
+
+// Setup alone: snap, area and facing, bounds, edge functions, the pixel-centre test, z plane.
+void BM_SoftSetup(benchmark::State& state) {
+    const auto tris = smallTriangles();
+    phong::soft::SetupTriangle out;
+    int order[3];
+    std::int64_t kept = 0;
+    for (auto _ : state) {
+        for (const auto& t : tris) kept += phong::soft::setupTriangle(t.data(), phong::Cull::None, 192, 192, out, order);
+        benchmark::DoNotOptimize(kept);
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(tris.size()));
+}
+BENCHMARK(BM_SoftSetup);
+
+// Rasterization alone: the same triangles, set up once, depth-tested into their tiles.
+void BM_SoftRasterize(benchmark::State& state) {
+    std::vector<phong::soft::SetupTriangle> setUp;
+    for (const auto& t : smallTriangles()) {
+        phong::soft::SetupTriangle s;
+        int order[3];
+        if (phong::soft::setupTriangle(t.data(), phong::Cull::None, 192, 192, s, order)) setUp.push_back(s);
+    }
+    auto tile = std::make_unique<phong::soft::TileBuffers>();
+    for (auto _ : state) {
+        phong::soft::clearTile(*tile);
+        std::uint32_t id = 0;
+        for (const phong::soft::SetupTriangle& t : setUp)
+            for (int ty = t.minY >> 6; ty <= t.maxY >> 6; ++ty)
+                for (int tx = t.minX >> 6; tx <= t.maxX >> 6; ++tx)
+                    phong::soft::rasterizeTriangle(t, ++id, tx * 64, ty * 64, *tile);
+        benchmark::DoNotOptimize(tile->id[0]);
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(setUp.size()));
+    state.SetLabel(phong::soft::avx2Available() ? "avx2" : "sse2");
+}
+BENCHMARK(BM_SoftRasterize);
+
+// Fragment shading alone: the chapter's fragment shader on one quad of the teapot's material
+// and the sun (SSE2 build, 4 pixels per call; the AVX2 build shades two quads per call).
+void BM_SoftShadeQuad(benchmark::State& state) {
+    phong::Scene scene;
+    scene.objects = phong::loadMesh("builtin:teapot");
+    std::vector<phong::soft::VertexBuffer> vertices(1);
+    const phong::Mesh* mesh = scene.objects[0].mesh.get();
+    const phong::soft::FrameShading frame =
+        phong::soft::frameShading(scene, fullHd(1), vertices, std::span<const phong::Mesh* const>(&mesh, 1));
+    phong::soft::FragmentStage::Interpolants in;
+    in.oneOverW = {1.0f, 0.0f, 0.0f};
+    const float planes[][3] = {{0, 0.1f, 0}, {0, 0, 0.1f}, {5, 0, 0}, {0.2f, 0.01f, 0}, {0.3f, 0, 0.01f}, {0.9f, 0, 0},
+                               {0.1f, 0.01f, 0}, {0.2f, 0, 0.01f}, {1, 0, 0}, {0, 0.002f, 0}, {0, 0, 0.002f}};
+    for (int k = 0; k < 11; ++k) in.attribute[k] = {planes[k][0], planes[k][1], planes[k][2]};
+    float sink = 0.0f;
+    int x = 0;
+    for (auto _ : state) {
+        sink += phong::soft::shadeQuad(frame, in, x, 64).r[0];
+        x = (x + 2) & 255;
+        benchmark::DoNotOptimize(sink);
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * 4);
+}
+BENCHMARK(BM_SoftShadeQuad);
 
 } // namespace

@@ -65,6 +65,16 @@ TEST(LoadObjErrors, EveryMalformedLineNamesFileLineAndProblem) {
     }
 }
 
+// mtllib with several names first asks whether the whole rest of the line names a file; a
+// name over 255 bytes made std::filesystem throw there (found by fuzz_obj).
+TEST(LoadObjErrors, MaterialLibraryNameTooLongForTheFileSystemIsAnInputError) {
+    std::filesystem::path dir = testing::freshTempDir("obj-errors-long-name");
+    std::string path = (dir / "m.obj").string();
+    testing::writeText(path, std::string(kHead) + "mtllib a.mtl " + std::string(300, 'x') + "\nf 1 2 3\n");
+    EXPECT_EQ(errorMessage([&] { loadObj(path); }, ExitCode::BadInput),
+              path + ":5: cannot open material library 'a.mtl': No such file or directory");
+}
+
 TEST(LoadObjErrors, LineNumbersCountPhysicalLinesAndNameAContinuedLinesFirst) {
     std::filesystem::path dir = writeFiles("obj-errors-lines", {{"m.obj", "# one\n\nv 0 0 \\\n 0 \\\n 1 2 3 4\n"}});
     std::string path = (dir / "m.obj").string();

@@ -232,8 +232,10 @@ void ObjReader::materialLibraries(const Statement& s) {
     std::filesystem::path folder = std::filesystem::path(in_.path()).parent_path();
     // Several names, or one name with spaces in it (as some exporters write): the whole rest
     // of the line wins when it names a file.
+    // (The error_code form: a name the file system refuses, e.g. over 255 bytes, would throw.)
     std::vector<std::string_view> names = s.args;
-    if (names.size() > 1 && std::filesystem::is_regular_file(folder / s.rest)) names = {s.rest};
+    std::error_code ec;
+    if (names.size() > 1 && std::filesystem::is_regular_file(folder / s.rest, ec)) names = {s.rest};
     for (std::string_view name : names) {
         std::string path = (folder / name).string();
         if (std::find(librariesRead_.begin(), librariesRead_.end(), path) != librariesRead_.end()) continue;
