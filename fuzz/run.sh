@@ -24,6 +24,6 @@ for name in "${names[@]}"; do
     echo "fuzz: $name FAILED (log: $build/$name.log, input: $build/artifacts/$name-*)"
     exit 1
   }
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$name.log" | tr '\n' ' '
+  grep -aE "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$name.log" | tr '\n' ' '
   echo "($(($(date +%s) - start))s)"
 done
