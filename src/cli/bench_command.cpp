@@ -50,8 +50,7 @@ Timing measure(const std::string& name, const Scene& scene, const RenderOptions&
     if (name == "gl") // llvmpipe reads it when its screen is made, so before the context exists
         setenv("LP_NUM_THREADS", std::to_string(options.threads).c_str(), 1);
     BackendChoice backend = chooseBackend(name);
-    Timing t{name, backend.renderer->description(), options.width, options.height, options.threads, frames,
-             triangleCount(scene)};
+    Timing t{name, "", options.width, options.height, options.threads, frames, triangleCount(scene)};
     // Every frame renders into the same Image, as a frame loop would: neither back end's time
     // includes allocating (and page-faulting) a new 8 MB picture.
     for (int i = 0; i < warmup; ++i) backend.renderer->render(scene, options, t.last);
@@ -61,6 +60,7 @@ Timing measure(const std::string& name, const Scene& scene, const RenderOptions&
         backend.renderer->render(scene, options, t.last);
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
+    t.renderer = backend.renderer->description(); // after the frames: soft names the threads it used
     std::sort(ms.begin(), ms.end());
     std::size_t n = ms.size();
     t.medianMs = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);

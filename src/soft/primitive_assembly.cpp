@@ -3,6 +3,7 @@
 #include "soft/primitive_assembly.hpp"
 
 #include "soft/clipper.hpp"
+#include "soft/fragment_stage.hpp" // avx2Available
 #include "soft/setup.hpp"
 
 #include <phong/error.hpp>
@@ -19,11 +20,9 @@ std::uint32_t keep(const ClipVertex& v, VertexBuffer& clipped) {
     return std::uint32_t(i) | kClipped;
 }
 
-void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std::uint32_t ref[3], std::uint32_t prim,
-                  TriangleChunk& chunk) {
-    SetupTriangle t;
-    int order[3];
-    if (!setupTriangle(window, in.cull, in.width, in.height, t, order)) return;
+// Appends a set-up triangle with its vertex references (in setup's order), and its tile.
+void keepTriangle(const AssemblyInput& in, SetupTriangle t, const int order[3], const std::uint32_t ref[3],
+                  std::uint32_t prim, TriangleChunk& chunk) {
     for (int i = 0; i < 3; ++i) t.vertex[i] = ref[order[i]];
     t.primitive = prim;
     t.object = in.object;
@@ -32,6 +31,38 @@ void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std:
     const bool oneTile = tx == (t.maxX >> kTileOrder) && ty == (t.maxY >> kTileOrder);
     chunk.tileOf.push_back(oneTile ? std::uint32_t(ty * in.tilesX + tx) : kManyTiles);
 }
+
+void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std::uint32_t ref[3], std::uint32_t prim,
+                  TriangleChunk& chunk) {
+    SetupTriangle t;
+    int order[3];
+    if (setupTriangle(window, in.cull, in.width, in.height, t, order)) keepTriangle(in, t, order, ref, prim, chunk);
+}
+
+// Unclipped triangles wait here in groups of 8 for the AVX2 setup (setup_avx2.cpp); a group
+// left short, or one that a clipped triangle interrupts, goes through the scalar setup, so
+// the chunk keeps its triangles in submission order either way.
+struct SetupBatch {
+    glm::vec4 window[8][3];
+    std::uint32_t ref[8][3];
+    std::uint32_t prim[8];
+    int count = 0;
+
+    void flush(const AssemblyInput& in, TriangleChunk& chunk) {
+        if (count == 8) {
+            SetupTriangle out[8];
+            int order[8][3];
+            for (unsigned kept = setupTrianglesAvx2(window, in.cull, in.width, in.height, out, order); kept;
+                 kept &= kept - 1) {
+                const int t = __builtin_ctz(kept);
+                keepTriangle(in, out[t], order[t], ref[t], prim[t], chunk);
+            }
+        } else {
+            for (int t = 0; t < count; ++t) setupAndKeep(in, window[t], ref[t], prim[t], chunk);
+        }
+        count = 0;
+    }
+};
 
 bool validWindow(const glm::vec4& w) { return w.w > 0.0f && finite(w); }
 
@@ -65,6 +96,8 @@ void clipAndSetup(const AssemblyInput& in, const std::uint32_t idx[3], std::uint
 void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t last, TriangleChunk& chunk) {
     const VertexBuffer& vb = *in.vertices;
     const std::vector<std::uint32_t>& indices = in.mesh->indices;
+    const bool batched = avx2Available();
+    SetupBatch batch;
     for (std::size_t t = first; t < last; ++t) {
         const std::uint32_t idx[3] = {indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]};
         if (idx[0] >= vb.size() || idx[1] >= vb.size() || idx[2] >= vb.size()) [[unlikely]]
@@ -76,12 +109,22 @@ void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t l
         if (a.clipMask & b.clipMask & c.clipMask) continue; // all outside one plane
         std::uint32_t mask = a.clipMask | b.clipMask | c.clipMask;
         if (mask) {
+            batch.flush(in, chunk); // the triangles before it first
             clipAndSetup(in, idx, mask, std::uint32_t(t), chunk);
+            continue;
+        }
+        if (batched) {
+            const int k = batch.count++;
+            batch.window[k][0] = a.window, batch.window[k][1] = b.window, batch.window[k][2] = c.window;
+            for (int i = 0; i < 3; ++i) batch.ref[k][i] = idx[i];
+            batch.prim[k] = std::uint32_t(t);
+            if (batch.count == 8) batch.flush(in, chunk);
             continue;
         }
         const glm::vec4 window[3] = {a.window, b.window, c.window};
         setupAndKeep(in, window, idx, std::uint32_t(t), chunk);
     }
+    batch.flush(in, chunk);
 }
 
 } // namespace phong::soft

@@ -18,6 +18,13 @@ namespace phong::soft {
 // permutation setup rasterizes with (llvmpipe turns clockwise triangles by swapping v0, v1).
 bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]);
 
+// setupTriangle for 8 triangles at once with AVX2 (setup_avx2.cpp; call only where
+// avx2Available()): bit i of the result is set where triangle i is kept, and then out[i] and
+// order[i] are exactly what setupTriangle gives. Only edge, z, the bounds, front and small are
+// written, as by setupTriangle.
+unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
+                            int order[8][3]);
+
 // The shared part of every attribute plane of one triangle (lp_state_setup.c's dx01, dy20,
 // 1/area), from the float window coordinates with llvmpipe's half-pixel offset.
 struct PlaneSetup {

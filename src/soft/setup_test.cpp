@@ -1,10 +1,14 @@
 // Setup's fill rule: pixels on an edge shared by two triangles are covered exactly once,
 // whatever the winding or vertex order (DESIGN.md §2, lp_setup_tri.c).
 #include "soft/coverage_probe.hpp"
+#include "soft/fragment_stage.hpp"
+#include "soft/setup.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 
 namespace phong::soft {
@@ -105,6 +109,64 @@ TEST(SetupCull, BackAndFrontFollowCounterClockwiseInWindowCoordinates) {
     EXPECT_EQ(covered(coverageOfWindow(cw, kSize, kSize, Cull::Back)), 0);
     EXPECT_EQ(covered(coverageOfWindow(ccw, kSize, kSize, Cull::Front)), 0);
     EXPECT_GT(covered(coverageOfWindow(cw, kSize, kSize, Cull::Front)), 0);
+}
+
+// What setupTriangle writes (edge, z, bounds, front, small) and the vertex order, bitwise.
+bool sameSetup(const SetupTriangle& a, const int ao[3], const SetupTriangle& b, const int bo[3]) {
+    for (int i = 0; i < 3; ++i)
+        if (a.edge[i].c != b.edge[i].c || a.edge[i].dcdx != b.edge[i].dcdx || a.edge[i].dcdy != b.edge[i].dcdy ||
+            ao[i] != bo[i])
+            return false;
+    return std::memcmp(&a.z, &b.z, sizeof a.z) == 0 && a.minX == b.minX && a.minY == b.minY && a.maxX == b.maxX &&
+           a.maxY == b.maxY && a.front == b.front && a.small == b.small;
+}
+
+// Triangles of every size a frame can hold — sub-pixel to beyond the viewport — with some
+// vertices made NaN, infinite, out of the snap range, repeated or collinear.
+glm::vec4 randomVertex(std::mt19937& rng, glm::vec2 centre, float extent) {
+    std::uniform_real_distribution<float> offset(-extent, extent), depth(-0.2f, 1.2f), pick(0.0f, 1.0f);
+    glm::vec4 v(centre.x + offset(rng), centre.y + offset(rng), depth(rng), 1.0f);
+    const float p = pick(rng);
+    if (p < 0.01f) v.x = std::numeric_limits<float>::quiet_NaN();
+    else if (p < 0.02f) v.y = std::numeric_limits<float>::infinity();
+    else if (p < 0.03f) v.x = 20000.0f;
+    else if (p < 0.04f) v.y = -70.0f;
+    return v;
+}
+
+TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetup) {
+    if (!avx2Available()) GTEST_SKIP() << "this CPU has no AVX2: only the scalar setup runs";
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> pos(-40.0f, 240.0f), pick(0.0f, 1.0f);
+    const float extents[] = {0.6f, 1.5f, 3.0f, 8.0f, 30.0f, 400.0f};
+    int kept = 0, tested = 0;
+    for (Cull cull : {Cull::None, Cull::Back, Cull::Front})
+        for (auto [width, height] : {std::pair{192, 160}, std::pair{1, 1}, std::pair{64, 7}})
+            for (int group = 0; group < 1500; ++group) {
+                glm::vec4 window[8][3];
+                for (auto& tri : window) {
+                    const glm::vec2 centre(pos(rng), pos(rng));
+                    const float extent = extents[std::size_t(rng() % 6)];
+                    for (glm::vec4& v : tri) v = randomVertex(rng, centre, extent);
+                    if (pick(rng) < 0.05f) tri[2] = tri[0];                          // zero area
+                    if (pick(rng) < 0.05f) tri[2] = tri[0] + 2.0f * (tri[1] - tri[0]); // collinear
+                }
+                SetupTriangle batch[8];
+                int batchOrder[8][3];
+                const unsigned bits = setupTrianglesAvx2(window, cull, width, height, batch, batchOrder);
+                for (int t = 0; t < 8; ++t) {
+                    SetupTriangle one;
+                    int order[3];
+                    const bool keep = setupTriangle(window[t], cull, width, height, one, order);
+                    ASSERT_EQ(keep, ((bits >> t) & 1u) != 0) << "group " << group << " lane " << t;
+                    if (keep) {
+                        ASSERT_TRUE(sameSetup(one, order, batch[t], batchOrder[t])) << "group " << group << " lane " << t;
+                    }
+                    kept += keep;
+                    ++tested;
+                }
+            }
+    EXPECT_GT(kept, 3000) << tested; // plenty of kept triangles were compared, not only rejections
 }
 
 } // namespace
