@@ -40,8 +40,12 @@ constexpr int max = 23;
 struct VertexPosition {
     glm::vec4 clip{0.0f};   // gl_Position
     glm::vec4 window{0.0f}; // x_w, y_w, z_w, 1/w — meaningful when clipMask == 0
-    std::uint32_t clipMask = 0; // bit i: outside clip plane i (clipper.hpp's plane order)
+    std::uint32_t clipMask = 0; // bit i: outside clip plane i (clipper.hpp's plane order); kNonFinite
 };
+
+// clipMask's bit for a gl_Position with a NaN or infinite coordinate: primitive assembly drops
+// every triangle that uses such a vertex, testing it once per vertex rather than per triangle.
+constexpr std::uint32_t kNonFinite = 1u << 31;
 
 // Vertices with their varyings, `stride` floats each (11, 17 or 23: only what the shading needs).
 struct VertexBuffer {

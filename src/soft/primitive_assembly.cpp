@@ -105,9 +105,9 @@ void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t l
         const VertexPosition& a = vb.positions[idx[0]];
         const VertexPosition& b = vb.positions[idx[1]];
         const VertexPosition& c = vb.positions[idx[2]];
-        if (!finite(a.clip) || !finite(b.clip) || !finite(c.clip)) continue;
+        const std::uint32_t mask = a.clipMask | b.clipMask | c.clipMask;
+        if (mask & kNonFinite) continue;
         if (a.clipMask & b.clipMask & c.clipMask) continue; // all outside one plane
-        std::uint32_t mask = a.clipMask | b.clipMask | c.clipMask;
         if (mask) {
             batch.flush(in, chunk); // the triangles before it first
             clipAndSetup(in, idx, mask, std::uint32_t(t), chunk);

@@ -1,6 +1,8 @@
 // Vertex stage: phong.vert line by line, in float, with GLSL's order of operations.
 #include "soft/vertex_stage.hpp"
 
+#include "soft/clipper.hpp" // finite
+
 #include "shading/phong.hpp"
 
 #include <phong/error.hpp>
@@ -90,7 +92,8 @@ int varyingStride(Shading shading, bool twoSided) {
 std::uint32_t clipMask(glm::vec4 c) {
     // Plane order of draw_context.c: x ≤ w, x ≥ −w, y ≤ w, y ≥ −w, z ≥ −w, z ≤ w.
     return std::uint32_t(c.x > c.w) | std::uint32_t(-c.x > c.w) << 1 | std::uint32_t(c.y > c.w) << 2 |
-           std::uint32_t(-c.y > c.w) << 3 | std::uint32_t(-c.z > c.w) << 4 | std::uint32_t(c.z > c.w) << 5;
+           std::uint32_t(-c.y > c.w) << 3 | std::uint32_t(-c.z > c.w) << 4 | std::uint32_t(c.z > c.w) << 5 |
+           (finite(c) ? 0u : kNonFinite);
 }
 
 glm::vec4 viewportTransform(glm::vec4 clip, int width, int height) { return viewport(clip, width, height, hostHasFma()); }

@@ -39,7 +39,8 @@ int varyingStride(Shading shading, bool twoSided);
 // Runs the vertex shader on vertices [begin, end) of `mesh` into `out` (already sized).
 void runVertexStage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end, VertexBuffer& out);
 
-// draw's clip test (draw_cliptest_tmp.h): bit i set when the vertex is outside plane i.
+// draw's clip test (draw_cliptest_tmp.h): bit i set when the vertex is outside plane i, and
+// kNonFinite (pipeline.hpp) when a coordinate is NaN or infinite.
 std::uint32_t clipMask(glm::vec4 clip);
 
 // Perspective divide and viewport transform of a vertex that needs no clipping, as draw_llvm.c's
