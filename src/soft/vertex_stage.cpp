@@ -1,7 +1,8 @@
 // Vertex stage: phong.vert line by line, in float, with GLSL's order of operations.
 #include "soft/vertex_stage.hpp"
 
-#include "soft/clipper.hpp" // finite
+#include "soft/clipper.hpp"        // finite
+#include "soft/fragment_stage.hpp" // avx2Available
 
 #include "shading/phong.hpp"
 
@@ -102,6 +103,11 @@ glm::vec4 viewportTransformUnfused(glm::vec4 clip, int width, int height) { retu
 
 void runVertexStage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end, VertexBuffer& out) {
     const bool hasUv = mesh.uvs.size() == mesh.positions.size();
+    if (u.shading != Shading::Vertex && avx2Available()) { // 8 at a time; the rest below
+        const std::size_t whole = begin + (end - begin) / 8 * 8;
+        runVertexStageAvx2(mesh, u, begin, whole, out);
+        begin = whole;
+    }
     for (std::size_t i = begin; i < end; ++i) {
         glm::vec4 worldPos = mul(u.worldMat, glm::vec4(mesh.positions[i], 1.0f));
         glm::vec4 glPosition = mul(u.projMat, mul(u.viewMat, worldPos));

@@ -39,6 +39,10 @@ int varyingStride(Shading shading, bool twoSided);
 // Runs the vertex shader on vertices [begin, end) of `mesh` into `out` (already sized).
 void runVertexStage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end, VertexBuffer& out);
 
+// The same for the whole groups of 8 in [begin, end) with AVX2 + FMA, bit-identical
+// (vertex_stage_avx2.cpp): not for Shading::Vertex; call only where avx2Available().
+void runVertexStageAvx2(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end, VertexBuffer& out);
+
 // draw's clip test (draw_cliptest_tmp.h): bit i set when the vertex is outside plane i, and
 // kNonFinite (pipeline.hpp) when a coordinate is NaN or infinite.
 std::uint32_t clipMask(glm::vec4 clip);
