@@ -4,9 +4,8 @@
 // (min ≤ median ≤ max, positive): tests never judge speed.
 #include "support/run_phong.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace phong::testing {
 namespace {
@@ -43,7 +42,8 @@ TEST(Bench, JsonHasBothBackEndsWithTheDesignsKeysAndTheThreadCountUsed) {
 }
 
 TEST(Bench, BackendsOptionChoosesWhichRunAndBadValuesAreUsageErrors) {
-    const nlohmann::json runs = benchJson("builtin:cube --size 32x32 --frames 1 --warmup 0 --backends soft --threads 2");
+    const nlohmann::json runs =
+        benchJson("builtin:cube --size 32x32 --frames 1 --warmup 0 --backends soft --threads 2");
     ASSERT_EQ(runs.size(), 1u);
     EXPECT_EQ(runs[0]["backend"], "soft");
     EXPECT_EQ(runs[0]["triangles"], 12);

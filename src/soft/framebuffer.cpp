@@ -35,7 +35,6 @@ void fillBackground(const Framebuffer& fb, int x0, int y0, int w, int h) {
     _mm_sfence(); // streaming stores are weakly ordered: make them visible before the tile is done
 }
 
-
 namespace {
 
 // The quad's 4 pixels as RGBA8, one per 32-bit lane (alpha 255).

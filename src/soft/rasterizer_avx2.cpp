@@ -17,9 +17,8 @@
 #error "rasterizer_avx2.cpp must be compiled with -mavx2"
 #endif
 
-#include <immintrin.h>
-
 #include <algorithm>
+#include <immintrin.h>
 
 namespace phong::soft {
 
@@ -45,9 +44,9 @@ void rasterizeSmallTriangleAvx2(const SetupTriangle& t, std::uint32_t id, int ti
     __m256 zx[3];
     const __m256 columns = _mm256_cvtepi32_ps(lane);
     for (int g = 0; g < groups; ++g)
-        zx[g] = _mm256_add_ps(_mm256_set1_ps(t.z.a0),
-                              _mm256_mul_ps(_mm256_set1_ps(t.z.dadx),
-                                            _mm256_add_ps(_mm256_set1_ps(float(x0 + 8 * g)), columns)));
+        zx[g] = _mm256_add_ps(
+            _mm256_set1_ps(t.z.a0),
+            _mm256_mul_ps(_mm256_set1_ps(t.z.dadx), _mm256_add_ps(_mm256_set1_ps(float(x0 + 8 * g)), columns)));
     const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), unorm24 = _mm256_set1_ps(16777215.0f);
     const __m256i idv = _mm256_set1_epi32(std::int32_t(id));
 

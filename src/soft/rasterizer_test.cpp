@@ -21,7 +21,8 @@ struct ForceSse2 {
 // Random triangles up to `extent` pixels across around random points of a 192×192 frame (a
 // 3×3 grid of tiles), with random depths, drawn in order into every tile they touch.
 std::vector<SetupTriangle> randomTriangles(std::mt19937& rng, float extent, int count) {
-    std::uniform_real_distribution<float> centre(-8.0f, 200.0f), offset(-extent * 0.5f, extent * 0.5f), depth(0.0f, 1.0f);
+    std::uniform_real_distribution<float> centre(-8.0f, 200.0f), offset(-extent * 0.5f, extent * 0.5f),
+        depth(0.0f, 1.0f);
     std::vector<SetupTriangle> out;
     while (int(out.size()) < count) {
         const float cx = centre(rng), cy = centre(rng);
@@ -49,7 +50,8 @@ TEST(Rasterizer, SmallTrianglesRasterizeAlikeWithAvx2AndSse2) {
             clearTile(*sse2);
             for (std::size_t i = 0; i < tris.size(); ++i) {
                 const SetupTriangle& t = tris[i];
-                if (t.maxX < tileX || t.minX >= tileX + kTileSize || t.maxY < tileY || t.minY >= tileY + kTileSize) continue;
+                if (t.maxX < tileX || t.minX >= tileX + kTileSize || t.maxY < tileY || t.minY >= tileY + kTileSize)
+                    continue;
                 rasterizeTriangle(t, std::uint32_t(i + 1), tileX, tileY, *avx2);
                 ForceSse2 force;
                 rasterizeTriangle(t, std::uint32_t(i + 1), tileX, tileY, *sse2);
@@ -57,7 +59,8 @@ TEST(Rasterizer, SmallTrianglesRasterizeAlikeWithAvx2AndSse2) {
             int drawn = 0;
             for (std::uint32_t id : avx2->id) drawn += id != 0;
             EXPECT_GT(drawn, 100) << "extent " << extent << " tile " << tile;
-            EXPECT_EQ(std::memcmp(avx2->depth, sse2->depth, sizeof avx2->depth), 0) << "extent " << extent << " tile " << tile;
+            EXPECT_EQ(std::memcmp(avx2->depth, sse2->depth, sizeof avx2->depth), 0)
+                << "extent " << extent << " tile " << tile;
             EXPECT_EQ(std::memcmp(avx2->id, sse2->id, sizeof avx2->id), 0) << "extent " << extent << " tile " << tile;
             EXPECT_EQ(std::memcmp(avx2->rowCovered, sse2->rowCovered, sizeof avx2->rowCovered), 0) << "tile " << tile;
         }

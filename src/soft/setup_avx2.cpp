@@ -81,8 +81,10 @@ unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, 
     __m256 inRange = _mm256_castsi256_ps(allOnes);
     __m256i x[3], y[3];
     for (int v = 0; v < 3; ++v) {
-        inRange = _mm256_and_ps(inRange, _mm256_and_ps(_mm256_cmp_ps(fx[v], lo, _CMP_GE_OQ), _mm256_cmp_ps(fx[v], hi, _CMP_LE_OQ)));
-        inRange = _mm256_and_ps(inRange, _mm256_and_ps(_mm256_cmp_ps(fy[v], lo, _CMP_GE_OQ), _mm256_cmp_ps(fy[v], hi, _CMP_LE_OQ)));
+        inRange = _mm256_and_ps(
+            inRange, _mm256_and_ps(_mm256_cmp_ps(fx[v], lo, _CMP_GE_OQ), _mm256_cmp_ps(fx[v], hi, _CMP_LE_OQ)));
+        inRange = _mm256_and_ps(
+            inRange, _mm256_and_ps(_mm256_cmp_ps(fy[v], lo, _CMP_GE_OQ), _mm256_cmp_ps(fy[v], hi, _CMP_LE_OQ)));
         x[v] = _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_sub_ps(fx[v], half), fixedOne));
         y[v] = _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_sub_ps(fy[v], half), fixedOne));
     }
@@ -105,8 +107,10 @@ unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, 
     const __m256i roundUp = _mm256_set1_epi32(kFixedOne - 1), one = _mm256_set1_epi32(1), zero = _mm256_setzero_si256();
     const __m256i bx0 = _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(minX, roundUp), kFixedOrder), zero);
     const __m256i by0 = _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(minY, roundUp), kFixedOrder), zero);
-    const __m256i bx1 = _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(maxX, one), kFixedOrder), _mm256_set1_epi32(width - 1));
-    const __m256i by1 = _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(maxY, one), kFixedOrder), _mm256_set1_epi32(height - 1));
+    const __m256i bx1 =
+        _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(maxX, one), kFixedOrder), _mm256_set1_epi32(width - 1));
+    const __m256i by1 =
+        _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(maxY, one), kFixedOrder), _mm256_set1_epi32(height - 1));
     keep = _mm256_andnot_si256(_mm256_or_si256(_mm256_cmpgt_epi32(bx0, bx1), _mm256_cmpgt_epi32(by0, by1)), keep);
     if (_mm256_testz_si256(keep, keep)) return 0;
 
@@ -126,15 +130,17 @@ unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, 
         const int j = (i + 1) % 3;
         dcdx[i] = _mm256_sub_epi32(y[i], y[j]);
         dcdy[i] = _mm256_sub_epi32(x[i], x[j]);
-        const __m256i inclusive = _mm256_or_si256(
-            _mm256_cmpgt_epi32(zero, dcdx[i]), _mm256_and_si256(_mm256_cmpeq_epi32(dcdx[i], zero), _mm256_cmpgt_epi32(dcdy[i], zero)));
+        const __m256i inclusive =
+            _mm256_or_si256(_mm256_cmpgt_epi32(zero, dcdx[i]),
+                            _mm256_and_si256(_mm256_cmpeq_epi32(dcdx[i], zero), _mm256_cmpgt_epi32(dcdy[i], zero)));
         c[i] = add(sub(mul(wide(dcdx[i]), wide(x[i])), mul(wide(dcdy[i]), wide(y[i]))),
                    wide(_mm256_and_si256(inclusive, one)));
     }
 
     // The pixel-centre test of bounds of at most 16 pixels (coversAPixelCentre), every lane
     // stepping its own w × h pixels in row order; larger bounds pass untested.
-    const __m256i w = _mm256_add_epi32(_mm256_sub_epi32(bx1, bx0), one), h = _mm256_add_epi32(_mm256_sub_epi32(by1, by0), one);
+    const __m256i w = _mm256_add_epi32(_mm256_sub_epi32(bx1, bx0), one),
+                  h = _mm256_add_epi32(_mm256_sub_epi32(by1, by0), one);
     const __m256i pixels = _mm256_mullo_epi32(w, h);
     const __m256i tested = _mm256_and_si256(keep, _mm256_cmpgt_epi32(_mm256_set1_epi32(17), pixels));
     if (!_mm256_testz_si256(tested, tested)) {
@@ -173,9 +179,9 @@ unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, 
     const __m256 dadx = _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(da01, dy20), _mm256_mul_ps(dy01, da20)), oneOverArea);
     const __m256 dady = _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(da20, dx01), _mm256_mul_ps(dx20, da01)), oneOverArea);
     const __m256 a0 = _mm256_sub_ps(fz[0], _mm256_add_ps(_mm256_mul_ps(dadx, px0), _mm256_mul_ps(dady, py0)));
-    const __m256i small = _mm256_and_si256(
-        _mm256_cmpgt_epi32(_mm256_set1_epi32(16 * kFixedOne), _mm256_sub_epi32(maxX, minX)),
-        _mm256_cmpgt_epi32(_mm256_set1_epi32(16 * kFixedOne), _mm256_sub_epi32(maxY, minY)));
+    const __m256i small =
+        _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(16 * kFixedOne), _mm256_sub_epi32(maxX, minX)),
+                         _mm256_cmpgt_epi32(_mm256_set1_epi32(16 * kFixedOne), _mm256_sub_epi32(maxY, minY)));
 
     alignas(32) std::int32_t ex[3][8], ey[3][8], bounds[4][8], smallLanes[8], frontLanes[8];
     alignas(32) float za0[8], zdx[8], zdy[8];

@@ -53,7 +53,8 @@ V3 mul(const glm::mat3& m, const V3& v) {
 
 // glm::normalize: v · inversesqrt(dot(v, v)), inversesqrt(x) = 1 / sqrt(x).
 V3 normalize(const V3& v) {
-    const __m256 dot = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(v.x, v.x), _mm256_mul_ps(v.y, v.y)), _mm256_mul_ps(v.z, v.z));
+    const __m256 dot =
+        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(v.x, v.x), _mm256_mul_ps(v.y, v.y)), _mm256_mul_ps(v.z, v.z));
     const __m256 inv = _mm256_div_ps(splat(1.0f), _mm256_sqrt_ps(dot));
     return {_mm256_mul_ps(v.x, inv), _mm256_mul_ps(v.y, inv), _mm256_mul_ps(v.z, inv)};
 }
@@ -70,8 +71,10 @@ __m256i clipMask(const V4& c) {
     __m256i m = _mm256_or_si256(bit(greater(c.x, c.w), 0), bit(greater(negate(c.x), c.w), 1));
     m = _mm256_or_si256(m, _mm256_or_si256(bit(greater(c.y, c.w), 2), bit(greater(negate(c.y), c.w), 3)));
     m = _mm256_or_si256(m, _mm256_or_si256(bit(greater(negate(c.z), c.w), 4), bit(greater(c.z, c.w), 5)));
-    const __m256 finite = _mm256_and_ps(_mm256_and_ps(isFinite(c.x), isFinite(c.y)), _mm256_and_ps(isFinite(c.z), isFinite(c.w)));
-    return _mm256_or_si256(m, _mm256_andnot_si256(_mm256_castps_si256(finite), _mm256_set1_epi32(std::int32_t(kNonFinite))));
+    const __m256 finite =
+        _mm256_and_ps(_mm256_and_ps(isFinite(c.x), isFinite(c.y)), _mm256_and_ps(isFinite(c.z), isFinite(c.w)));
+    return _mm256_or_si256(
+        m, _mm256_andnot_si256(_mm256_castps_si256(finite), _mm256_set1_epi32(std::int32_t(kNonFinite))));
 }
 
 // viewport (vertex_stage.cpp) on an FMA host: fma(coord · (1/w), scale, translate).
@@ -84,7 +87,8 @@ V4 viewport(const V4& c, int width, int height) {
 
 } // namespace
 
-void runVertexStageAvx2(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end, VertexBuffer& out) {
+void runVertexStageAvx2(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end,
+                        VertexBuffer& out) {
     const bool hasUv = mesh.uvs.size() == mesh.positions.size();
     for (std::size_t i = begin; i + 8 <= end; i += 8) {
         alignas(32) float in[8][8] = {}; // position xyz, normal xyz, uv
@@ -98,8 +102,9 @@ void runVertexStageAvx2(const Mesh& mesh, const VertexUniforms& u, std::size_t b
         const V4 world = mul(u.worldMat, position);
         const V4 clip = mul(u.projMat, mul(u.viewMat, world));
         const V3 normal = mul(u.normalMat, V3{_mm256_load_ps(in[3]), _mm256_load_ps(in[4]), _mm256_load_ps(in[5])});
-        const V3 view = normalize(V3{_mm256_sub_ps(splat(u.eyePos.x), world.x), _mm256_sub_ps(splat(u.eyePos.y), world.y),
-                                     _mm256_sub_ps(splat(u.eyePos.z), world.z)});
+        const V3 view =
+            normalize(V3{_mm256_sub_ps(splat(u.eyePos.x), world.x), _mm256_sub_ps(splat(u.eyePos.y), world.y),
+                         _mm256_sub_ps(splat(u.eyePos.z), world.z)});
         const __m256i mask = clipMask(clip);
         const __m256 inside = _mm256_castsi256_ps(_mm256_cmpeq_epi32(mask, _mm256_setzero_si256()));
         const V4 vp = viewport(clip, u.width, u.height);
@@ -107,11 +112,20 @@ void runVertexStageAvx2(const Mesh& mesh, const VertexUniforms& u, std::size_t b
         const V4 window{_mm256_and_ps(inside, vp.x), _mm256_and_ps(inside, vp.y), _mm256_and_ps(inside, vp.z),
                         _mm256_and_ps(inside, vp.w)};
 
+        // Back to one vertex at a time: gl_Position and window (8 floats), then the varyings
+        // in their order (v_worldPos, v_normal, v_view, v_texCoord).
         alignas(32) float o[19][8];
-        const __m256 lanes[19] = {clip.x,   clip.y,   clip.z,   clip.w,   window.x, window.y, window.z,
-                                  window.w, world.x,  world.y,  world.z,  normal.x, normal.y, normal.z,
-                                  view.x,   view.y,   view.z,   _mm256_load_ps(in[6]), _mm256_load_ps(in[7])};
-        for (int k = 0; k < 19; ++k) _mm256_store_ps(o[k], lanes[k]);
+        const V4* fours[2] = {&clip, &window};
+        for (int k = 0; k < 2; ++k) {
+            _mm256_store_ps(o[4 * k], fours[k]->x), _mm256_store_ps(o[4 * k + 1], fours[k]->y);
+            _mm256_store_ps(o[4 * k + 2], fours[k]->z), _mm256_store_ps(o[4 * k + 3], fours[k]->w);
+        }
+        const V3 threes[3] = {{world.x, world.y, world.z}, normal, view};
+        for (int k = 0; k < 3; ++k) {
+            _mm256_store_ps(o[8 + 3 * k], threes[k].x), _mm256_store_ps(o[9 + 3 * k], threes[k].y);
+            _mm256_store_ps(o[10 + 3 * k], threes[k].z);
+        }
+        _mm256_store_ps(o[17], _mm256_load_ps(in[6])), _mm256_store_ps(o[18], _mm256_load_ps(in[7]));
         alignas(32) std::uint32_t masks[8];
         _mm256_store_si256(reinterpret_cast<__m256i*>(masks), mask);
         for (int t = 0; t < 8; ++t) {

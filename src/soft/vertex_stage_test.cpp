@@ -1,10 +1,9 @@
 // The vertex stage's two builds — 8 vertices at a time with AVX2 + FMA, one at a time in
 // scalar float — must write the same gl_Position, window coordinates, clip masks and
 // varyings, bit for bit, whatever the vertices (NaN, huge, behind the eye) and matrices.
+#include "scene/assets.hpp"
 #include "soft/fragment_stage.hpp"
 #include "soft/vertex_stage.hpp"
-
-#include "scene/assets.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -27,9 +26,12 @@ Mesh randomMesh(std::mt19937& rng, int vertices) {
     for (int i = 0; i < vertices; ++i) {
         glm::vec3 p(coord(rng), coord(rng), coord(rng));
         const float odd = pick(rng);
-        if (odd < 0.01f) p.x = std::numeric_limits<float>::quiet_NaN();
-        else if (odd < 0.02f) p.y = 1e30f;
-        else if (odd < 0.03f) p.z = -std::numeric_limits<float>::infinity();
+        if (odd < 0.01f)
+            p.x = std::numeric_limits<float>::quiet_NaN();
+        else if (odd < 0.02f)
+            p.y = 1e30f;
+        else if (odd < 0.03f)
+            p.z = -std::numeric_limits<float>::infinity();
         m.positions.push_back(p);
         m.normals.push_back(glm::vec3(unit(rng), unit(rng), unit(rng)));
         m.uvs.push_back(glm::vec2(unit(rng), unit(rng)));
@@ -67,7 +69,8 @@ TEST(VertexStageAvx2, EightAtOnceWritesExactlyWhatTheScalarLoopWrites) {
             ASSERT_EQ(std::memcmp(&a.clip, &b.clip, sizeof a.clip), 0) << "round " << round << " vertex " << i;
             ASSERT_EQ(std::memcmp(&a.window, &b.window, sizeof a.window), 0) << "round " << round << " vertex " << i;
             ASSERT_EQ(a.clipMask, b.clipMask) << "round " << round << " vertex " << i;
-            ASSERT_EQ(std::memcmp(simd.varyingsOf(i), scalar.varyingsOf(i), sizeof(float) * std::size_t(simd.stride)), 0)
+            ASSERT_EQ(std::memcmp(simd.varyingsOf(i), scalar.varyingsOf(i), sizeof(float) * std::size_t(simd.stride)),
+                      0)
                 << "round " << round << " vertex " << i;
         }
     }
