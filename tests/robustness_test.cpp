@@ -218,7 +218,7 @@ TEST(Doctor, ReportsEverySectionAndExitsZero) {
     for (const char* section : {"[egl]", "[gl]", "[backend]", "[cpu]", "[libraries]"})
         EXPECT_TRUE(has(r.out, section)) << section << "\n" << r.out;
     for (const char* line : {"tried ", "GL_RENDERER: ", "GL_SHADING_LANGUAGE_VERSION: ", "EGL_VERSION: ",
-                             "auto chooses: ", "why: ", "sse2: ", "avx2: ", "avx512f: ", "libpng: ", "libjpeg-turbo: ",
+                             "auto chooses: ", "why: ", "sse2: ", "avx2: ", "avx512f: ", "soft uses: ", "libpng: ", "libjpeg-turbo: ",
                              "GLM: ", "compiler: "})
         EXPECT_TRUE(has(r.out, line)) << line << "\n" << r.out;
 }

@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "gl/egl_platform.hpp"
 #include "gl/probe.hpp"
+#include "soft/fragment_stage.hpp" // avx2Available
 
 #include <phong/renderer.hpp>
 
@@ -69,7 +70,7 @@ void backendSection(std::ostream& out, const gl::Probe& probe) {
     out << "[backend]\n";
     out << "  auto chooses: " << choice.backend << "\n";
     out << "  why: " << choice.why << "\n";
-    out << "  soft: " << makeSoftRenderer()->description() << "\n";
+    out << "  " << makeSoftRenderer()->description() << "\n";
 }
 
 void cpuSection(std::ostream& out) {
@@ -82,6 +83,12 @@ void cpuSection(std::ostream& out) {
     feature("avx2", __builtin_cpu_supports("avx2"));
     feature("fma", __builtin_cpu_supports("fma"));
     feature("avx512f", __builtin_cpu_supports("avx512f"));
+    // AVX-512 CPUs run the AVX2 builds: nothing of soft's is written for 512-bit vectors.
+    out << "  soft uses: "
+        << (soft::avx2Available() ? "avx2 + fma (vertex stage, setup, small-triangle rasterizer, sampler, fragment "
+                                    "shader), sse2 for the rest"
+                                  : "sse2 everywhere (no avx2 + fma on this cpu)")
+        << "\n";
 }
 
 void librarySection(std::ostream& out) {

@@ -74,6 +74,12 @@ struct EdgeFunction {
     std::int32_t dcdy = 0;
 };
 
+// As lp_rast_tri_tmp.h (RASTER_64) does, E − 1 and the steps drop their 8 zero low bits so
+// the per-pixel sums fit 32 bits: sign(E − 1 + n·dcdx) = sign(((E − 1) >> 8) + n·(dcdx >> 8)),
+// so E > 0 exactly where the reduced value is ≥ 0. Exact near small triangles. (Internal
+// linkage: the SSE2 and AVX2 translation units each keep their own copy.)
+static constexpr std::int32_t reducedEdge(std::int64_t e) { return std::int32_t((e - 1) >> kFixedOrder); }
+
 // a(x, y) = a0 + dadx·x + dady·y at the centre of pixel (x, y) (pixel centres are integers
 // after setup's half-pixel offset, as llvmpipe's a0 is).
 struct Plane {

@@ -41,9 +41,6 @@ Cover classify(const SetupTriangle& t, int x, int y, int size, EdgeAtBlock at[3]
     return partial ? Cover::Partial : Cover::Full;
 }
 
-// As lp_rast_tri_tmp.h (RASTER_64) does, E − 1 and the steps drop their 8 zero low bits so
-// the per-pixel sums fit 32 bits: sign(E − 1 + n·dcdx) = sign(((E − 1) >> 8) + n·(dcdx >> 8)).
-std::int32_t reducedEdge(std::int64_t e) { return std::int32_t((e - 1) >> kFixedOrder); }
 
 // Clears in `inside` (4 rows) the pixels where the reduced edge value is negative.
 void edgeMask4x4(std::int32_t base, std::int32_t sx, std::int32_t sy, __m128i inside[4]) {
@@ -161,7 +158,11 @@ std::uint32_t depthUnorm24(float z) {
 }
 
 void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b) {
-    if (t.small && avx2Available()) return rasterizeSmallTriangleAvx2(t, id, tileX, tileY, b);
+    rasterizeTriangle(t, id, tileX, tileY, b, avx2Available());
+}
+
+void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b, bool avx2) {
+    if (t.small && avx2) return rasterizeSmallTriangleAvx2(t, id, tileX, tileY, b);
     if (t.small) {
         int x0 = std::max(tileX, t.minX & ~3), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
         int y0 = std::max(tileY, t.minY & ~3), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));

@@ -33,6 +33,9 @@ std::uint32_t depthUnorm24(float z);
 // Depth-tests the triangle's pixels inside tile (tileX, tileY) (pixel origin), writing `id`
 // where it wins.
 void rasterizeTriangle(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers);
+// The same with the AVX2 decision made once by the caller (the tile loop), not per triangle.
+void rasterizeTriangle(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers,
+                       bool avx2);
 
 // The same for a triangle with `small` set, by rows with AVX2 (rasterizer_avx2.cpp): call only
 // where avx2Available(). Bit-identical to the SSE2 path.

@@ -34,7 +34,7 @@ void rasterizeSmallTriangleAvx2(const SetupTriangle& t, std::uint32_t id, int ti
     for (int i = 0; i < 3; ++i) {
         const std::int64_t e = t.edge[i].c - std::int64_t(t.edge[i].dcdx) * x0 + std::int64_t(t.edge[i].dcdy) * y0;
         const std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
-        edge[i] = _mm256_add_epi32(_mm256_set1_epi32(std::int32_t((e - 1) >> kFixedOrder)),
+        edge[i] = _mm256_add_epi32(_mm256_set1_epi32(reducedEdge(e)),
                                    _mm256_mullo_epi32(lane, _mm256_set1_epi32(sx)));
         stepGroup[i] = _mm256_set1_epi32(8 * sx);
         stepRow[i] = _mm256_set1_epi32(sy);

@@ -77,13 +77,13 @@ namespace phong::soft {
 
 namespace {
 
+using lod::isPowerOfTwo;
 using lod::truncToInt;
 using lod::wrapAdd;
 
 constexpr float kInv255 = static_cast<float>(1.0 / 255.0); // lp_build_unsigned_norm_to_float's scale
 constexpr float kMaxFract = 1.0f - 1.0f / 16777216.0f;     // clamp_fract in lp_bld_arit.c
 
-bool isPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
 // x86 cvtps2dq under the default MXCSR: round to nearest even; NaN and out-of-range → INT_MIN.
 std::int32_t roundToInt(float x) {

@@ -100,8 +100,6 @@ QuadColours toFloats(__m128i lo, __m128i hi) {
     return out;
 }
 
-bool isPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
-
 } // namespace
 
 QuadColours sampleQuadAvx2(const Texture& texture, const QuadCoords& q) {
@@ -117,8 +115,8 @@ QuadColours sampleQuadAvx2(const Texture& texture, const QuadCoords& q) {
     const __m256 s = _mm256_set_m128(s4, s4), t = _mm256_set_m128(t4, t4);
     const __m256i width = _mm256_set_m128i(_mm_set1_epi32(img1.width), _mm_set1_epi32(img0.width));
     const __m256i height = _mm256_set_m128i(_mm_set1_epi32(img1.height), _mm_set1_epi32(img0.height));
-    const Axis8 x = linearAxis(s, width, repeat, isPowerOfTwo(texture.width()));
-    const Axis8 y = linearAxis(t, height, repeat, isPowerOfTwo(texture.height()));
+    const Axis8 x = linearAxis(s, width, repeat, lod::isPowerOfTwo(texture.width()));
+    const Axis8 y = linearAxis(t, height, repeat, lod::isPowerOfTwo(texture.height()));
 
     // Texel offsets y·width + x (below 2^28 for any texture phong accepts).
     const __m256i row0 = _mm256_mullo_epi32(y.i0, width), row1 = _mm256_mullo_epi32(y.i1, width);

@@ -19,6 +19,9 @@ namespace phong::soft::lod {
 
 namespace {
 
+// Level 0's power-of-two sides choose llvmpipe's REPEAT path for every level (sampler.cpp).
+inline bool isPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
+
 // x86 cvttps2dq: truncation, NaN and out-of-range → INT_MIN.
 inline std::int32_t truncToInt(float x) {
     if (!(x >= -2147483648.0f && x < 2147483648.0f)) return INT32_MIN;

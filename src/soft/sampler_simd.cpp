@@ -102,8 +102,8 @@ void bilinear(const Texture& tex, int level, const __m128& s, const __m128& t, _
     const Image& img = tex.levels[std::size_t(level)];
     const bool repeat = tex.wrap == Wrap::Repeat;
     const int w0 = tex.width(), h0 = tex.height();
-    const AxisV x = linearAxis(s, {img.width, repeat, w0 > 0 && (w0 & (w0 - 1)) == 0});
-    const AxisV y = linearAxis(t, {img.height, repeat, h0 > 0 && (h0 & (h0 - 1)) == 0});
+    const AxisV x = linearAxis(s, {img.width, repeat, lod::isPowerOfTwo(w0)});
+    const AxisV y = linearAxis(t, {img.height, repeat, lod::isPowerOfTwo(h0)});
 
     alignas(16) std::int32_t x0[4], x1[4], y0[4], y1[4];
     _mm_store_si128(reinterpret_cast<__m128i*>(x0), x.i0);

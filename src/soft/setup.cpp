@@ -10,11 +10,6 @@ namespace phong::soft {
 
 namespace {
 
-// Snapped positions stay within [−64, 16448] px: the clipper keeps vertices inside the
-// viewport (≤ 16384 px), so edge deltas × 256 fit int32 as lp_rast_plane's dcdx does.
-constexpr float kMinCoord = -64.0f;
-constexpr float kMaxCoord = 16448.0f;
-
 struct FixedTriangle {
     std::int32_t x[3], y[3];
     std::int32_t minX, maxX, minY, maxY; // the snapped vertices' extent
@@ -145,7 +140,7 @@ bool coversAPixelCentre(const SetupTriangle& t) {
         const EdgeFunction& f = t.edge[i];
         const std::int64_t e = f.c - std::int64_t(f.dcdx) * t.minX + std::int64_t(f.dcdy) * t.minY;
         const std::int32_t sx = -(f.dcdx >> kFixedOrder), sy = f.dcdy >> kFixedOrder;
-        row[i] = _mm_add_epi32(_mm_set1_epi32(std::int32_t((e - 1) >> kFixedOrder)), _mm_setr_epi32(0, sx, 2 * sx, 3 * sx));
+        row[i] = _mm_add_epi32(_mm_set1_epi32(reducedEdge(e)), _mm_setr_epi32(0, sx, 2 * sx, 3 * sx));
         stepX[i] = _mm_set1_epi32(4 * sx);
         stepY[i] = _mm_set1_epi32(sy);
     }

@@ -14,6 +14,12 @@
 
 namespace phong::soft {
 
+// Snapped positions stay within [−64, 16448] px: the clipper keeps vertices inside the
+// viewport (≤ 16384 px), so edge deltas × 256 fit int32 as lp_rast_plane's dcdx does.
+// Setup drops a triangle with a vertex outside (or NaN).
+constexpr float kMinCoord = -64.0f;
+constexpr float kMaxCoord = 16448.0f;
+
 // Sets up `out.edge`, `out.z`, the bounds and `out.front`; `order` receives the vertex
 // permutation setup rasterizes with (llvmpipe turns clockwise triangles by swapping v0, v1).
 bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]);

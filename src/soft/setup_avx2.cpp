@@ -24,9 +24,6 @@ namespace phong::soft {
 
 namespace {
 
-constexpr float kMinCoord = -64.0f; // setup.cpp's snap range
-constexpr float kMaxCoord = 16448.0f;
-
 __m256 lane(const glm::vec4 (*window)[3], int vertex, int component) {
     alignas(32) float v[8];
     for (int t = 0; t < 8; ++t) v[t] = window[t][vertex][component];
