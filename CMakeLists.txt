@@ -32,6 +32,9 @@ endif()
 # macros make -O3 slow to compile and gain nothing at run time. Linked by every test target.
 add_library(phong_test_flags INTERFACE)
 target_compile_options(phong_test_flags INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+# Tests find the repository's own files (examples/, node_modules/) through PHONG_SOURCE_DIR;
+# the library and the program never see it (an installed phong has no source tree).
+target_compile_definitions(phong_test_flags INTERFACE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_library(phong_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false positives inside libstdc++ string concatenation at -O3 (GCC PR105651).
@@ -44,8 +47,7 @@ endif()
 add_library(phong_api INTERFACE)
 target_include_directories(phong_api INTERFACE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(phong_api INTERFACE glm::glm phong_warnings)
-target_compile_definitions(phong_api INTERFACE PHONG_VERSION="${PROJECT_VERSION}"
-                                                 PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(phong_api INTERFACE PHONG_VERSION="${PROJECT_VERSION}")
 
 # phong_folder(NAME DEPS...): a static library of src/NAME/*.cpp, and, with tests on, a test
 # executable of src/NAME/*_test.cpp that sits beside the code it tests.
