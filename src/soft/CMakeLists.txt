@@ -5,3 +5,13 @@ set_source_files_properties(fragment_stage_avx2.cpp PROPERTIES COMPILE_OPTIONS "
 set_source_files_properties(sampler_avx2.cpp rasterizer_avx2.cpp setup_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
 # The vertex shader 8 vertices at a time: FMA only where it writes one (the viewport).
 set_source_files_properties(vertex_stage_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+# AVX-512 (F, DQ, BW, VL): the fragment shader 4 quads wide, fused as the AVX2 build is; the
+# sampler for 4 quads (exact integer filtering, the LOD unfused as llvmpipe computes it).
+# GCC 12's avx512fintrin.h initialises _mm512_undefined_ps() from itself, which -Wuninitialized
+# reports at every inlined use (sqrt, conversions): off for these two files only.
+set(PHONG_AVX512_FLAGS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mavx2")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND PHONG_AVX512_FLAGS "-Wno-uninitialized;-Wno-maybe-uninitialized")
+endif()
+set_source_files_properties(fragment_stage_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PHONG_AVX512_FLAGS};-mfma;-ffp-contract=fast")
+set_source_files_properties(sampler_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PHONG_AVX512_FLAGS};-ffp-contract=off")

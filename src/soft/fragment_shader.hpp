@@ -1,10 +1,12 @@
 // The fragment shader (shaders/phong.frag's main()), written once for a vector of quads:
 // F4 holds one 2×2 quad (the SSE2 build, fragment_stage.cpp), F8 two (the AVX2 + FMA build,
-// fragment_stage_avx2.cpp). Each quad brings its own triangle's interpolants; all quads of
-// one call belong to one object, so they share its material, maps and lights.
+// fragment_stage_avx2.cpp), F16 four (the AVX-512 build, fragment_stage_avx512.cpp). Each quad
+// brings its own triangle's interpolants; all quads of one call belong to one object, so they
+// share its material, maps and lights.
 //
 // Consumes: per quad its Interpolants and pixel position (x, y even, GL window coordinates).
-// Produces: per quad the colours of its 4 pixels (QuadColour), unclamped.
+// Produces: per quad the colours of its 4 pixels (QuadColour, or the vectors themselves:
+//           shadeColour), unclamped.
 #pragma once
 
 #include "soft/fragment_stage.hpp"
@@ -92,6 +94,19 @@ template <class F> inline Vec3<F> texel(const MapShading& map, F s, F t) {
     return {load(r, F{}), load(g, F{}), load(bl, F{})};
 }
 
+#if defined(PHONG_SIMD_AVX512)
+// Four quads in one AVX-512 pass: 4 sampleQuadAvx2 calls' texels (sampler_avx512.cpp).
+inline Vec3<F16> texel(const MapShading& map, F16 s, F16 t) {
+    if (!map.texture) return lanes3<F16>(map.constant);
+    alignas(64) float ss[16], ts[16];
+    store(ss, s);
+    store(ts, t);
+    detail::QuadsRgb c;
+    detail::sampleQuadsAvx512(*map.texture, ss, ts, c);
+    return {load(c.r, F16{}), load(c.g, F16{}), load(c.b, F16{})};
+}
+#endif
+
 // ±1 per quad: −1 where twoSided flips a back face's normal toward the viewer.
 template <class F> inline F normalSign(const QuadBatch<F>& b, bool twoSided) {
     float sign[kQuads<F>];
@@ -106,8 +121,8 @@ template <class F> inline Vec3<F> flatNormalOf(const QuadBatch<F>& b) {
     return {lanesOf<F>(n[0]), lanesOf<F>(n[1]), lanesOf<F>(n[2])};
 }
 
-// phong.frag's main() for the batch's quads.
-template <class F> inline void shadeQuads(const FrameShading& frame, const QuadBatch<F>& b, QuadColour out[kQuads<F>]) {
+// phong.frag's main() for the batch's quads: the colour of every lane.
+template <class F> inline Vec3<F> shadeColour(const FrameShading& frame, const QuadBatch<F>& b) {
     const ObjectShading& o = frame.objects[b.in[0]->object];
     const Material& mat = o.material;
     const Pixels<F> p = pixelsOf(b);
@@ -117,7 +132,11 @@ template <class F> inline void shadeQuads(const FrameShading& frame, const QuadB
     if (frame.shading == Shading::Vertex) {
         Vec3<F> d = sideVec3At(b, p, frame.twoSided, varying::d, varying::dBack);
         Vec3<F> s = sideVec3At(b, p, frame.twoSided, varying::s, varying::sBack);
+#if defined(PHONG_SIMD_AVX512) // GCC fuses d·md + s here as it does in the AVX2 build only when told
+        colour = {_mm512_fmadd_ps(d.x, md.x, s.x), _mm512_fmadd_ps(d.y, md.y, s.y), _mm512_fmadd_ps(d.z, md.z, s.z)};
+#else
         colour = d * md + s; // vertexLitColour
+#endif
     } else if (frame.shading != Shading::None) {
         Vec3<F> n = frame.shading == Shading::Flat ? flatNormalOf(b) : normalize(vec3At(b, p, varying::normal));
         n = normalSign(b, frame.twoSided) * n;
@@ -128,6 +147,12 @@ template <class F> inline void shadeQuads(const FrameShading& frame, const QuadB
         quad::SurfaceColours<F> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
         colour = quad::phongTerms(n, v, vec3At(b, p, varying::worldPos), m, frame.lights).colour();
     }
+    return colour;
+}
+
+// The same, per quad.
+template <class F> inline void shadeQuads(const FrameShading& frame, const QuadBatch<F>& b, QuadColour out[kQuads<F>]) {
+    const Vec3<F> colour = shadeColour(frame, b);
     float r[4 * kQuads<F>], g[4 * kQuads<F>], bl[4 * kQuads<F>];
     store(r, colour.x);
     store(g, colour.y);
@@ -142,5 +167,14 @@ template <class F> inline void shadeQuads(const FrameShading& frame, const QuadB
 // where avx2Available().
 void shadeQuadPairAvx2(const FrameShading& frame, const FragmentStage::Interpolants* const in[2], const int x[2],
                        const int y[2], QuadColour out[2]);
+
+// fragment_stage_avx512.cpp: shadeQuads for four quads of one object with AVX-512. Call only
+// where avx512Available().
+void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::Interpolants* const in[4], const int x[4],
+                      const int y[4], QuadColour out[4]);
+// The 8×2 pixels from (x, y) (x, y even), all of them covered by `in`'s triangle: shaded as
+// 4 quads by shadeQuadsAvx512's code and stored straight into the framebuffer.
+void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
+                     const Framebuffer& fb);
 
 } // namespace phong::soft

@@ -1,6 +1,7 @@
 // Fragment stage: pass 2 of a tile — walk its 2×2 quads, build each visible triangle's
 // interpolants once, and run phong.frag (fragment_shader.hpp) on one quad at a time with
-// SSE2, or two at a time with AVX2 + FMA (fragment_stage_avx2.cpp) where the CPU has them.
+// SSE2, two at a time with AVX2 + FMA (fragment_stage_avx2.cpp), or four at a time and by
+// whole 8×2 spans with AVX-512 (fragment_stage_avx512.cpp), where the CPU has them.
 #include "soft/fragment_stage.hpp"
 
 #include "soft/fragment_shader.hpp"
@@ -120,7 +121,7 @@ QuadColour shadeQuad(const FrameShading& frame, const FragmentStage::Interpolant
 }
 
 namespace {
-std::atomic<bool> forcedSse2{false};
+std::atomic<bool> forcedSse2{false}, forcedAvx2{false};
 }
 
 bool avx2Available() {
@@ -129,6 +130,14 @@ bool avx2Available() {
 }
 
 void forceSse2ForTesting(bool force) { forcedSse2 = force; }
+
+bool avx512Available() {
+    static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                            __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+    return has && avx2Available() && !forcedAvx2.load(std::memory_order_relaxed);
+}
+
+void forceAvx2ForTesting(bool force) { forcedAvx2 = force; }
 
 const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShading& frame, const TileTriangle& t,
                                                                std::uint32_t index) {
@@ -149,48 +158,58 @@ const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShadin
     return in;
 }
 
-// With AVX2, quads wait in `pending_` for a partner of the same object and are shaded two at
-// a time; a quad left alone is paired with itself, so that every quad of the frame is shaded
-// by the same code and rounds the same way.
+// With AVX2 or AVX-512, quads wait in `pending_` for partners of the same object and are
+// shaded 2 or 4 at a time; a batch left short is filled with copies of its first quad, so
+// that every quad of the frame is shaded by the same code and rounds the same way.
 void FragmentStage::shade(const FrameShading& frame, const Framebuffer& fb, const QuadJob& job) {
-    if (!avx2_) {
+    if (batch_ == 1) {
         storeQuad(fb, job.x, job.y, job.lanes, shadeQuad(frame, *job.in, job.x, job.y));
         return;
     }
-    if (!pending_.in) {
-        pending_ = job;
-        return;
-    }
-    if (pending_.in->object != job.in->object) flushPending(frame, fb);
-    if (!pending_.in) {
-        pending_ = job;
-        return;
-    }
-    const Interpolants* in[2] = {pending_.in, job.in};
-    const int x[2] = {pending_.x, job.x}, y[2] = {pending_.y, job.y};
-    QuadColour c[2];
-    shadeQuadPairAvx2(frame, in, x, y, c);
-    storeQuad(fb, pending_.x, pending_.y, pending_.lanes, c[0]);
-    storeQuad(fb, job.x, job.y, job.lanes, c[1]);
-    pending_ = {};
+    if (pendingCount_ > 0 && pending_[0].in->object != job.in->object) flushPending(frame, fb);
+    pending_[pendingCount_++] = job;
+    if (pendingCount_ == batch_) flushPending(frame, fb);
 }
 
 void FragmentStage::flushPending(const FrameShading& frame, const Framebuffer& fb) {
-    if (!pending_.in) return;
-    const Interpolants* in[2] = {pending_.in, pending_.in};
-    const int x[2] = {pending_.x, pending_.x}, y[2] = {pending_.y, pending_.y};
-    QuadColour c[2];
-    shadeQuadPairAvx2(frame, in, x, y, c);
-    storeQuad(fb, pending_.x, pending_.y, pending_.lanes, c[0]);
-    pending_ = {};
+    if (pendingCount_ == 0) return;
+    const Interpolants* in[4];
+    int x[4], y[4];
+    for (int q = 0; q < 4; ++q) {
+        const QuadJob& job = pending_[q < pendingCount_ ? q : 0];
+        in[q] = job.in, x[q] = job.x, y[q] = job.y;
+    }
+    QuadColour c[4];
+    if (batch_ == 4) shadeQuadsAvx512(frame, in, x, y, c);
+    else shadeQuadPairAvx2(frame, in, x, y, c);
+    for (int q = 0; q < pendingCount_; ++q) storeQuad(fb, pending_[q].x, pending_[q].y, pending_[q].lanes, c[q]);
+    pendingCount_ = 0;
 }
 
-// The quads of one tile row pair [ly, ly + 2): one job per triangle present in each quad.
+std::uint32_t FragmentStage::spanId(const TileBuffers& buffers, int lx, int ly) {
+    const std::uint32_t* row0 = &buffers.id[ly * kTileSize + lx];
+    const std::uint32_t id = row0[0];
+    const __m128i v = _mm_set1_epi32(std::int32_t(id));
+    __m128i same = _mm_and_si128(_mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0)), v),
+                                 _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + 4)), v));
+    same = _mm_and_si128(same, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize)), v));
+    same = _mm_and_si128(same, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize + 4)), v));
+    return _mm_movemask_epi8(same) == 0xFFFF ? id : 0;
+}
+
+// The quads of one tile row pair [ly, ly + 2): one job per triangle present in each quad, or
+// one span where a triangle covers 8×2 pixels whole.
 void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
                                  const TileBuffers& buffers, int ly, int w, int tileX, int tileY, const Framebuffer& fb) {
     const std::uint32_t* row0 = &buffers.id[ly * kTileSize];
     const std::uint32_t* row1 = row0 + kTileSize;
     for (int lx = 0; lx < w; lx += 2) {
+        if (batch_ == 4 && lx + 8 <= w)
+            if (std::uint32_t id = spanId(buffers, lx, ly)) {
+                shadeSpanAvx512(frame, interpolants(frame, triangles[id - 1], id - 1), tileX + lx, tileY + ly, fb);
+                lx += 6;
+                continue;
+            }
         const std::uint32_t ids[4] = {row0[lx], row0[lx + 1], row1[lx], row1[lx + 1]};
         unsigned todo = (ids[0] ? 1u : 0u) | (ids[1] ? 2u : 0u) | (ids[2] ? 4u : 0u) | (ids[3] ? 8u : 0u);
         if (todo != 0xF) storeBackground(fb, tileX + lx, tileY + ly, ~todo & 0xF);
@@ -211,7 +230,7 @@ void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTri
     if (triangles.empty()) return fillBackground(fb, tileX, tileY, w, h);
     cache_.resize(std::max(cache_.size(), triangles.size()));
     ready_.assign(triangles.size(), 0);
-    avx2_ = avx2Available();
+    batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     for (int ly = 0; ly < h; ly += 2) {
         if (buffers.rowCovered[ly >> 1]) shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
         else fillBackground(fb, tileX, tileY + ly, w, 2);

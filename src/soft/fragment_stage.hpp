@@ -9,6 +9,9 @@
 // triangle present in a quad, its perspective-correct interpolants are evaluated at all 4
 // pixel centres (helper pixels included), the colour map is sampled once per quad (one LOD
 // from those 4 uvs), and the Phong model runs 4 pixels wide (simd.hpp), mirroring phong.hpp.
+// Quads are shaded in batches of one object: 1 (SSE2), 2 (AVX2) or 4 (AVX-512). With AVX-512,
+// 8×2 pixels that one triangle covers whole (most of a large triangle) are a span: shaded as
+// 4 quads and stored without per-quad masks.
 #pragma once
 
 #include "soft/pipeline.hpp"
@@ -90,14 +93,17 @@ private:
     };
     void shade(const FrameShading& frame, const Framebuffer& fb, const QuadJob& job);
     void flushPending(const FrameShading& frame, const Framebuffer& fb);
+    // The id of the triangle that covers all 8×2 pixels from tile-local (lx, ly), else 0.
+    static std::uint32_t spanId(const TileBuffers& buffers, int lx, int ly);
     void shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
                       int ly, int w, int tileX, int tileY, const Framebuffer& fb);
     const Interpolants& interpolants(const FrameShading& frame, const TileTriangle& t, std::uint32_t index);
 
     std::vector<Interpolants> cache_;
     std::vector<std::uint8_t> ready_;
-    QuadJob pending_;
-    bool avx2_ = false;
+    QuadJob pending_[4]; // quads of one object waiting for a full batch
+    int pendingCount_ = 0;
+    int batch_ = 1;      // quads per shader call: 1, 2 or 4
 };
 
 // The fragment shader for one quad of one triangle, SSE2 build (exposed for tests).
@@ -108,5 +114,10 @@ QuadColour shadeQuad(const FrameShading& frame, const FragmentStage::Interpolant
 bool avx2Available();
 // For tests that compare the two builds of the fragment shader: true forces SSE2.
 void forceSse2ForTesting(bool force);
+// Whether the fragment stage also uses the AVX-512 shader, sampler and span stores: the CPU has
+// AVX-512 F, DQ, BW and VL, avx2Available(), and no test has asked for AVX2 only.
+bool avx512Available();
+// For tests that compare the AVX-512 and AVX2 paths: true turns AVX-512 off.
+void forceAvx2ForTesting(bool force);
 
 } // namespace phong::soft

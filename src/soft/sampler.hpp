@@ -54,6 +54,13 @@ QuadColours sampleQuadSse2(const Texture& texture, const QuadCoords& coords);
 // Every filter, both mip levels of a quad in one 8-lane pass with AVX2 gathers
 // (sampler_avx2.cpp). Call only where avx2Available() (fragment_stage.hpp).
 QuadColours sampleQuadAvx2(const Texture& texture, const QuadCoords& coords);
+// Four quads at once (quad q in s[4q..4q+3], t[4q..4q+3]) with AVX-512 (sampler_avx512.cpp):
+// the red, green and blue of 4 sampleQuadAvx2 calls, bit for bit. Call only where
+// avx512Available() (fragment_stage.hpp).
+struct QuadsRgb {
+    float r[16], g[16], b[16];
+};
+void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out);
 // a + ((b − a)·w + 128) >> 8, llvmpipe's 8-bit lerp (pmulhrsw form), w in 0..255.
 inline int lerp8(int a, int b, int w) { return a + (((b - a) * w + 128) >> 8); }
 } // namespace detail

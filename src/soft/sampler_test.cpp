@@ -284,3 +284,54 @@ TEST(SamplerTest, SimdPathMatchesScalarPathBitForBit) {
 
 } // namespace
 } // namespace phong::soft
+
+namespace phong::soft {
+namespace {
+
+// Four quads in one AVX-512 pass equal four AVX2 calls, red, green and blue bit for bit:
+// quads on one mip level pair (the 16-lane path) and quads straddling a level step.
+TEST(SamplerTest, FourQuadAvx512PathMatchesTheAvx2PathBitForBit) {
+    if (!avx512Available()) GTEST_SKIP() << "this CPU has no AVX-512: the AVX2 sampler runs alone";
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<float> coord(-3.0f, 3.0f), jitter(0.9f, 1.1f);
+    std::uniform_real_distribution<float> logScale(-12.0f, 4.0f);
+    for (auto [w, h] : {std::pair{64, 64}, std::pair{37, 23}, std::pair{2, 1}, std::pair{16, 5}}) {
+        std::vector<Image> levels;
+        for (int s = w, t = h;; s = std::max(s / 2, 1), t = std::max(t / 2, 1)) {
+            Image img(s, t);
+            for (auto& b : img.pixels) b = std::uint8_t(rng());
+            levels.push_back(img);
+            if (s == 1 && t == 1) break;
+        }
+        for (Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge})
+            for (Filter filter : {Filter::Trilinear, Filter::Bilinear, Filter::Nearest}) {
+                const Texture tex = texture(levels, wrap, filter);
+                for (int i = 0; i < 2000; ++i) {
+                    // Neighbouring quads: one scale (mostly one level pair), a few percent apart.
+                    const float sx = std::exp2(logScale(rng)), sy = std::exp2(logScale(rng));
+                    const float s0 = coord(rng), t0 = coord(rng);
+                    const float d[4] = {sx * coord(rng), sy * coord(rng), sx * coord(rng), sy * coord(rng)};
+                    alignas(64) float s[16], t[16];
+                    QuadColours want[4];
+                    for (int q = 0; q < 4; ++q) {
+                        const float k = jitter(rng);
+                        const QuadCoords c = stepped(s0 + 2.0f * float(q) * d[0], t0 + 2.0f * float(q) * d[1], k * d[0],
+                                                     k * d[1], k * d[2], k * d[3]);
+                        std::memcpy(s + 4 * q, c.s, sizeof c.s);
+                        std::memcpy(t + 4 * q, c.t, sizeof c.t);
+                        want[q] = detail::sampleQuadAvx2(tex, c);
+                    }
+                    detail::QuadsRgb got;
+                    detail::sampleQuadsAvx512(tex, s, t, got);
+                    for (int q = 0; q < 4; ++q) {
+                        ASSERT_EQ(std::memcmp(got.r + 4 * q, want[q].r, sizeof want[q].r), 0) << w << "x" << h << " case " << i << " wrap " << int(wrap) << " filter " << int(filter) << " quad " << q << " " << got.r[4 * q] * 255 << " " << want[q].r[0] * 255 << " lod " << quadLod(tex, QuadCoords{{s[4 * q], s[4 * q + 1], s[4 * q + 2], s[4 * q + 3]}, {t[4 * q], t[4 * q + 1], t[4 * q + 2], t[4 * q + 3]}});
+                        ASSERT_EQ(std::memcmp(got.g + 4 * q, want[q].g, sizeof want[q].g), 0) << w << "x" << h << " case " << i;
+                        ASSERT_EQ(std::memcmp(got.b + 4 * q, want[q].b, sizeof want[q].b), 0) << w << "x" << h << " case " << i;
+                    }
+                }
+            }
+    }
+}
+
+} // namespace
+} // namespace phong::soft

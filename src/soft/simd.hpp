@@ -1,14 +1,17 @@
 // Float math for the fragment stage, one lane per pixel of a 2×2 quad, the way a GPU (and
 // llvmpipe) runs the fragment shader. F4 is SSE's __m128 (one quad); where this header is
-// compiled with AVX2 and FMA (fragment_stage_avx2.cpp), F8 is __m256 (two quads). GCC and
-// Clang let us write both with + − × ÷ as GLSL does; Vec3<F> is a vec3 of lanes.
+// compiled with AVX2 and FMA (fragment_stage_avx2.cpp), F8 is __m256 (two quads); where it is
+// compiled with AVX-512 (fragment_stage_avx512.cpp), F16 is __m512 (four quads). GCC and
+// Clang let us write all three with + − × ÷ as GLSL does; Vec3<F> is a vec3 of lanes.
 //
 // [SECTION] per-width primitives (one line each, F4 then F8)
 // [SECTION] the math written once, as templates over F: dot, normalize, log2, exp2, pow
 //
 // Every operation rounds as the scalar float code in phong.hpp does, in the same order, except
 // pow (see powPositive) — and, in the AVX2 build, a·b + c, which the compiler fuses (FMA):
-// identical across thread counts, not across ISAs; both stay within the gl tolerance.
+// identical across thread counts, not across ISAs; both stay within the gl tolerance. The
+// AVX-512 build fuses exactly where the AVX2 build does (the same expressions, contracted
+// before vector width matters), so F16 lanes equal F8 lanes bit for bit.
 //
 // The inline namespace is named after the ISA this header is compiled for, so the SSE2 and
 // the AVX2 translation units never share (and the linker never mixes) one of these functions.
@@ -18,7 +21,12 @@
 
 #include <glm/glm.hpp>
 
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__AVX512BW__) && defined(__AVX512VL__) && \
+    defined(__FMA__)
+#define PHONG_SIMD_AVX2 1
+#define PHONG_SIMD_AVX512 1
+#define PHONG_SIMD_ISA avx512
+#elif defined(__AVX2__) && defined(__FMA__)
 #define PHONG_SIMD_AVX2 1
 #define PHONG_SIMD_ISA avx2
 #else
@@ -34,6 +42,10 @@ typedef long long I4 __attribute__((vector_size(16)));
 #if defined(PHONG_SIMD_AVX2)
 typedef float F8 __attribute__((vector_size(32)));
 typedef long long I8 __attribute__((vector_size(32)));
+#endif
+#if defined(PHONG_SIMD_AVX512)
+typedef float F16 __attribute__((vector_size(64)));
+typedef long long I16 __attribute__((vector_size(64)));
 #endif
 
 inline namespace PHONG_SIMD_ISA {
@@ -89,9 +101,39 @@ inline I8 roundToInt(F8 a) { return _mm256_cvtps_epi32(a); }
 inline F8 perQuad(const float* v, F8) { return _mm256_setr_m128(_mm_set1_ps(v[0]), _mm_set1_ps(v[1])); }
 #endif
 
+#if defined(PHONG_SIMD_AVX512)
+// Masks as all-ones lanes, as F4 and F8 have them, so that the templates below stay one code.
+inline F16 maskOf(__mmask16 m) { return _mm512_castsi512_ps(_mm512_movm_epi32(m)); }
+inline __mmask16 maskBits(F16 m) { return _mm512_movepi32_mask(_mm512_castps_si512(m)); }
+inline F16 broadcast(float x, F16) { return _mm512_set1_ps(x); }
+inline F16 max(F16 a, F16 b) { return _mm512_max_ps(a, b); }
+inline F16 min(F16 a, F16 b) { return _mm512_min_ps(a, b); }
+inline F16 sqrt(F16 a) { return _mm512_sqrt_ps(a); }
+inline F16 greater(F16 a, F16 b) { return maskOf(_mm512_cmp_ps_mask(a, b, _CMP_GT_OQ)); }
+inline F16 maskAnd(F16 mask, F16 a) { return _mm512_and_ps(mask, a); }
+inline F16 select(F16 mask, F16 a, F16 b) { return _mm512_mask_blend_ps(maskBits(mask), b, a); }
+inline F16 load(const float* p, F16) { return _mm512_loadu_ps(p); }
+inline void store(float* p, F16 v) { _mm512_storeu_ps(p, v); }
+inline I16 bitsOf(F16 x) { return _mm512_castps_si512(x); }
+inline F16 floatOf(I16 x) { return _mm512_castsi512_ps(x); }
+inline I16 splatInt(int x, F16) { return _mm512_set1_epi32(x); }
+inline I16 add(I16 a, I16 b) { return _mm512_add_epi32(a, b); }
+inline I16 sub(I16 a, I16 b) { return _mm512_sub_epi32(a, b); }
+inline I16 bitAnd(I16 a, I16 b) { return _mm512_and_si512(a, b); }
+inline I16 bitOr(I16 a, I16 b) { return _mm512_or_si512(a, b); }
+inline I16 shiftRight(I16 a, int n) { return _mm512_srli_epi32(a, unsigned(n)); }
+inline I16 shiftLeft(I16 a, int n) { return _mm512_slli_epi32(a, unsigned(n)); }
+inline F16 toFloat(I16 a) { return _mm512_cvtepi32_ps(a); }
+inline I16 roundToInt(F16 a) { return _mm512_cvtps_epi32(a); }
+inline F16 perQuad(const float* v, F16) {
+    return _mm512_permutexvar_ps(_mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3),
+                                 _mm512_zextps128_ps512(_mm_loadu_ps(v)));
+}
+#endif
+
 // [SECTION] the math written once
 
-// Quads per vector: 1 for F4, 2 for F8.
+// Quads per vector: 1 for F4, 2 for F8, 4 for F16.
 template <class F> inline constexpr int kQuads = int(sizeof(F) / sizeof(F4));
 
 template <class F> inline F lanes(float x) { return broadcast(x, F{}); }

@@ -1,7 +1,8 @@
 // The soft back end end to end: depth order, determinism across thread counts, the exact
-// Phong value at a known pixel, odd image sizes, impossible requests, and the SSE2 and AVX2
-// fragment shaders side by side.
+// Phong value at a known pixel, odd image sizes, impossible requests, the SSE2 and AVX2
+// fragment shaders side by side, and the AVX-512 paths against the AVX2 ones.
 #include "shading/phong.hpp"
+#include "scene/assets.hpp"
 #include "soft/fragment_stage.hpp"
 
 #include <phong/error.hpp>
@@ -141,6 +142,38 @@ TEST(SoftRenderer, Sse2AndAvx2FragmentShadersAgree) {
         EXPECT_EQ(far, 0) << int(shading);
         EXPECT_LT(off, int(avx2.pixels.size() / 1000)) << int(shading);
     }
+}
+
+// The AVX-512 shader (4 quads, 8×2 spans) and sampler must give exactly the AVX2 build's
+// bytes: every shading mode, both specular models, two-sided back faces, a minified and a
+// magnified map, partial quads along the teapot's edges and whole spans across the plane.
+TEST(SoftRenderer, Avx512AndAvx2ImagesAreByteIdentical) {
+    if (!soft::avx512Available()) GTEST_SKIP() << "no AVX-512 on this CPU: the AVX2 paths run alone";
+    Scene scene = topDownScene();
+    scene.camera.eye = {4.0f, 14.0f, 9.0f};
+    Object teapot;
+    teapot.mesh = std::make_shared<Mesh>(makeTeapot(6));
+    teapot.material.diffuseMap = brickTexture(); // 512², minified on the teapot
+    teapot.material.specular = glm::vec3(0.6f);
+    teapot.material.shininess = 20.0f;
+    Object plane = planeObject(12.0f, -1.0f, {0.8f, 0.9f, 1.0f});
+    plane.material.diffuseMap = teapot.material.diffuseMap; // magnified near the eye
+    scene.objects = {plane, teapot};
+    scene.lights = {Light{}};
+    scene.lights[0].type = LightType::Point;
+    scene.lights[0].position = {2.0f, 6.0f, 3.0f};
+    for (Shading shading : {Shading::Fragment, Shading::Vertex, Shading::None, Shading::Flat})
+        for (bool blinn : {false, true}) {
+            RenderOptions options;
+            options.width = 256, options.height = 192, options.threads = 2, options.shading = shading;
+            options.specular = blinn ? SpecularModel::Blinn : SpecularModel::Phong;
+            options.twoSided = blinn;
+            Image avx512 = makeSoftRenderer()->render(scene, options);
+            soft::forceAvx2ForTesting(true);
+            Image avx2 = makeSoftRenderer()->render(scene, options);
+            soft::forceAvx2ForTesting(false);
+            EXPECT_EQ(avx512.pixels, avx2.pixels) << int(shading) << " blinn " << blinn;
+        }
 }
 
 } // namespace
