@@ -26,6 +26,7 @@ using Interpolants = FragmentStage::Interpolants;
 template <class F> struct QuadBatch {
     const Interpolants* in[kQuads<F>];
     int x[kQuads<F>], y[kQuads<F>];
+    bool oneTriangle = false; // every in[q] is in[0]: planes are broadcast, not gathered per quad
 };
 
 // The pixel centres of the batch's quads, and 1/(1/w) there.
@@ -35,6 +36,10 @@ template <class F> struct Pixels {
 
 // A plane per quad (get(interpolants) picks it), evaluated at that quad's 4 pixel centres.
 template <class F, class Get> inline F planeAt(const QuadBatch<F>& b, const Pixels<F>& p, Get get) {
+    if (b.oneTriangle) {
+        const Plane& plane = get(*b.in[0]);
+        return lanes<F>(plane.a0) + lanes<F>(plane.dadx) * p.xs + lanes<F>(plane.dady) * p.ys;
+    }
     float a0[kQuads<F>], dadx[kQuads<F>], dady[kQuads<F>];
     for (int q = 0; q < kQuads<F>; ++q) {
         const Plane& plane = get(*b.in[q]);

@@ -31,7 +31,7 @@ __m512i unorm8(simd::F16 c) { return _mm512_cvtps_epi32(simd::clamp(c, 0.0f, 1.0
 
 void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
                      const Framebuffer& fb) {
-    const fragment::QuadBatch<simd::F16> batch{{&in, &in, &in, &in}, {x, x + 2, x + 4, x + 6}, {y, y, y, y}};
+    const fragment::QuadBatch<simd::F16> batch{{&in, &in, &in, &in}, {x, x + 2, x + 4, x + 6}, {y, y, y, y}, true};
     const simd::Vec3<simd::F16> c = fragment::shadeColour(frame, batch);
     __m512i rgba = _mm512_or_si512(unorm8(c.x), _mm512_slli_epi32(unorm8(c.y), 8));
     rgba = _mm512_or_si512(rgba, _mm512_slli_epi32(unorm8(c.z), 16));

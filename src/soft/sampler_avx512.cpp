@@ -5,12 +5,15 @@
 //
 // Consumes: Texture levels and the (s, t) of 4 quads.
 // Produces: their red, green and blue exactly as 4 calls of sampleQuadAvx2 would (sampler_test.cpp
-//           compares them): each quad's LOD and mip pair come from sampler_lod.hpp as before,
-//           the filtering is sampler_avx2.cpp's integer arithmetic lane for lane. Where the 4
+//           compares them): each quad's LOD and mip pair as sampler_lod.hpp computes them
+//           (in vectors, the same operations), the filtering is sampler_avx2.cpp's integer
+//           arithmetic lane for lane. Where the 4
 //           quads do not share their mip levels (a LOD step crossing the batch), or the filter
 //           is Nearest, each quad goes through sampleQuadAvx2.
 #include "soft/sampler.hpp"
 #include "soft/sampler_lod.hpp"
+
+#include <algorithm>
 
 #if !defined(__AVX512F__) || !defined(__AVX512BW__)
 #error "sampler_avx512.cpp must be compiled with -mavx512f -mavx512bw"
@@ -108,36 +111,66 @@ void sampleEachQuad(const Texture& texture, const float* s, const float* t, Quad
     }
 }
 
+// lod::quadLod and lod::mipBlend (sampler_lod.hpp) for 4 quads, every lane of a quad
+// holding its quad's result: the same float operations, unfused, in the same order, so each
+// quad's level and weight are exactly the scalar ones. floor by roundps equals floorFast
+// (which only differs for −0, where the level and weight come out the same).
+struct MipLanes {
+    __m512i level0, weight;
+};
+
+MipLanes mipLanes(const Texture& texture, __m512 s, __m512 t) {
+    const __m512 w = _mm512_set1_ps(float(texture.width())), h = _mm512_set1_ps(float(texture.height()));
+    const __m512 s0 = _mm512_permute_ps(s, 0x00), s1 = _mm512_permute_ps(s, 0x55), s2 = _mm512_permute_ps(s, 0xAA);
+    const __m512 t0 = _mm512_permute_ps(t, 0x00), t1 = _mm512_permute_ps(t, 0x55), t2 = _mm512_permute_ps(t, 0xAA);
+    const __m512 sx = _mm512_mul_ps(w, _mm512_sub_ps(s1, s0)), sy = _mm512_mul_ps(w, _mm512_sub_ps(s2, s0));
+    const __m512 tx = _mm512_mul_ps(h, _mm512_sub_ps(t1, t0)), ty = _mm512_mul_ps(h, _mm512_sub_ps(t2, t0));
+    const __m512 rhoX = _mm512_add_ps(_mm512_mul_ps(sx, sx), _mm512_mul_ps(tx, tx));
+    const __m512 rhoY = _mm512_add_ps(_mm512_mul_ps(sy, sy), _mm512_mul_ps(ty, ty));
+    const __m512i bits = _mm512_castps_si512(_mm512_max_ps(rhoX, rhoY)); // rhoX > rhoY ? rhoX : rhoY
+    const __m512i exponent = _mm512_sub_epi32(_mm512_and_si512(_mm512_srli_epi32(bits, 23), _mm512_set1_epi32(0xff)),
+                                              _mm512_set1_epi32(128));
+    const __m512 mantissa = _mm512_castsi512_ps(
+        _mm512_or_si512(_mm512_and_si512(bits, _mm512_set1_epi32(0x007fffff)), _mm512_set1_epi32(0x3f800000)));
+    const __m512 lod = _mm512_mul_ps(_mm512_set1_ps(0.5f), _mm512_add_ps(_mm512_cvtepi32_ps(exponent), mantissa));
+    const __m512 floorLod = _mm512_roundscale_ps(lod, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const __m512 frac = _mm512_sub_ps(lod, floorLod);
+    const __m512i level0 = _mm512_cvttps_epi32(floorLod); // NaN, out of range → INT_MIN
+    const __m512i last = _mm512_set1_epi32(std::max(int(texture.levels.size()) - 1, 0));
+    // level0 < 0 or ≥ last: clamped, weight 0; otherwise trunc(frac · 256) clamped to 0..255.
+    const __mmask16 inside =
+        _mm512_cmpge_epi32_mask(level0, _mm512_setzero_si512()) & _mm512_cmplt_epi32_mask(level0, last);
+    const __m512i weight = _mm512_min_epi32(
+        _mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(frac, _mm512_set1_ps(256.0f))), _mm512_setzero_si512()),
+        _mm512_set1_epi32(255));
+    const __m512i clamped = _mm512_min_epi32(_mm512_max_epi32(level0, _mm512_setzero_si512()), last);
+    return {clamped, _mm512_maskz_mov_epi32(inside, weight)};
+}
+
 } // namespace
 
 void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out) {
     if (texture.filter == Filter::Nearest || texture.levels.empty() || texture.levels[0].empty())
         return sampleEachQuad(texture, s, t, out);
-    MipBlend mip[4];
-    if (texture.filter == Filter::Trilinear)
-        for (int q = 0; q < 4; ++q) {
-            QuadCoords coords;
-            std::memcpy(coords.s, s + 4 * q, sizeof coords.s);
-            std::memcpy(coords.t, t + 4 * q, sizeof coords.t);
-            mip[q] = lod::mipBlend(lod::quadLod(texture, coords), int(texture.levels.size()));
-        }
-    // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone (their
-    // level1 may be clamped to level0), so the 4 quads share their levels when level0 agrees.
-    if (mip[1].level0 != mip[0].level0 || mip[2].level0 != mip[0].level0 || mip[3].level0 != mip[0].level0)
-        return sampleEachQuad(texture, s, t, out);
-
     const __m512 s16 = _mm512_loadu_ps(s), t16 = _mm512_loadu_ps(t);
+    int level0 = 0;
+    __m512i weight = _mm512_setzero_si512();
+    if (texture.filter == Filter::Trilinear) {
+        const MipLanes mip = mipLanes(texture, s16, t16);
+        level0 = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
+        // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone, so
+        // the 4 quads share their levels where level0 agrees. Else each quad on its own.
+        if (_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(level0))) return sampleEachQuad(texture, s, t, out);
+        weight = mip.weight;
+    }
     __m512i lo, hi;
-    bilinear(texture, texture.levels[std::size_t(mip[0].level0)], s16, t16, lo, hi);
-    if (mip[0].weight | mip[1].weight | mip[2].weight | mip[3].weight) {
+    bilinear(texture, texture.levels[std::size_t(level0)], s16, t16, lo, hi);
+    if (_mm512_test_epi32_mask(weight, weight)) {
         // lp_build_sample_mipmap's level blend; a quad of weight 0 keeps its level-0 value
         // (a + ((b − a)·0 + 128) >> 8 = a), as the AVX2 sampler, which skips the blend then.
         __m512i lo1, hi1;
-        bilinear(texture, texture.levels[std::size_t(mip[0].level0 + 1)], s16, t16, lo1, hi1);
-        const __m512i w = _mm512_permutexvar_epi32(
-            _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3),
-            _mm512_castsi128_si512(_mm_setr_epi32(mip[0].weight, mip[1].weight, mip[2].weight, mip[3].weight)));
-        const __m512i w16 = _mm512_or_si512(w, _mm512_slli_epi32(w, 16));
+        bilinear(texture, texture.levels[std::size_t(level0 + 1)], s16, t16, lo1, hi1);
+        const __m512i w16 = _mm512_or_si512(weight, _mm512_slli_epi32(weight, 16));
         lo = lerp16(lo, lo1, w16);
         hi = lerp16(hi, hi1, w16);
     }
