@@ -1,6 +1,7 @@
 // Rasterizer: block descent with 64-bit trivial accept/reject per block and 32-bit SIMD edge
 // evaluation inside partially covered 4×4 blocks; small triangles by rows of 8 pixels with
-// AVX2 where the CPU has it (rasterizer_avx2.cpp), by 4×4 blocks with SSE2 elsewhere.
+// AVX2 where the CPU has it (rasterizer_avx2.cpp), by 4×4 blocks with SSE2 elsewhere; fully
+// covered 16×16 blocks by rows of 16 with AVX-512 (rasterizer_avx512.cpp).
 #include "soft/rasterizer.hpp"
 
 #include "soft/fragment_stage.hpp" // avx2Available
@@ -102,11 +103,15 @@ void block4(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, i
 }
 
 // The 4×4 blocks of a 16×16 block that lie in the triangle's bounds.
-void block16(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, int tileY, TileBuffers& b) {
+void block16(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, int tileY, TileBuffers& b,
+             bool avx512) {
     EdgeAtBlock at[3];
     unsigned partial;
     Cover c = classify(t, x, y, 16, at, partial);
     if (c == Cover::None) return;
+    if (c == Cover::Full && avx512)
+        return depthTestCoveredBlockAvx512(t, id, x, std::max(x, int(t.minX)), std::min(x + 15, int(t.maxX)),
+                                           std::max(y, int(t.minY)), std::min(y + 15, int(t.maxY)), tileX, tileY, b);
     int x0 = std::max(x, t.minX & ~3), x1 = std::min(x + 15, int(t.maxX));
     int y0 = std::max(y, t.minY & ~3), y1 = std::min(y + 15, int(t.maxY));
     for (int by = y0; by <= y1; by += 4)
@@ -161,7 +166,8 @@ void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int 
     rasterizeTriangle(t, id, tileX, tileY, b, avx2Available());
 }
 
-void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b, bool avx2) {
+void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b, bool avx2,
+                       bool avx512) {
     if (t.small && avx2) return rasterizeSmallTriangleAvx2(t, id, tileX, tileY, b);
     if (t.small) {
         int x0 = std::max(tileX, t.minX & ~3), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
@@ -171,7 +177,7 @@ void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int 
     int x0 = std::max(tileX, t.minX & ~15), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
     int y0 = std::max(tileY, t.minY & ~15), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
     for (int y = y0; y <= y1; y += 16)
-        for (int x = x0; x <= x1; x += 16) block16(t, id, x, y, tileX, tileY, b);
+        for (int x = x0; x <= x1; x += 16) block16(t, id, x, y, tileX, tileY, b, avx512);
 }
 
 } // namespace phong::soft

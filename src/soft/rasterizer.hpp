@@ -4,7 +4,8 @@
 // 4×4 coverage mask where an edge crosses. Instead of shading, each covered pixel takes
 // part in the depth test (LESS, against a 24-bit unorm depth as llvmpipe compares a
 // DEPTH_COMPONENT24 buffer) and the winner's id is kept. Pass 2 (fragment_stage) then
-// shades every pixel once, with the triangle that won.
+// shades every pixel once, with the triangle that won. With AVX-512, 16×16 blocks a triangle
+// covers whole are depth-tested 16 pixels per vector.
 //
 // Consumes: the tile's triangles in draw order (SetupTriangle: edges, z plane, bounds).
 // Produces: the tile's depth buffer and triangle-id buffer (0 = nothing drawn), and which
@@ -33,12 +34,19 @@ std::uint32_t depthUnorm24(float z);
 // Depth-tests the triangle's pixels inside tile (tileX, tileY) (pixel origin), writing `id`
 // where it wins.
 void rasterizeTriangle(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers);
-// The same with the AVX2 decision made once by the caller (the tile loop), not per triangle.
+// The same with the AVX2 (and AVX-512) decision made once by the caller (the tile loop), not
+// per triangle.
 void rasterizeTriangle(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers,
-                       bool avx2);
+                       bool avx2, bool avx512 = false);
 
 // The same for a triangle with `small` set, by rows with AVX2 (rasterizer_avx2.cpp): call only
 // where avx2Available(). Bit-identical to the SSE2 path.
 void rasterizeSmallTriangleAvx2(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers);
+
+// The depth test of columns x0..x1 and rows y0..y1 of the 16×16 block at column x (x0 ≥ x,
+// x1 ≤ x + 15), all inside the triangle, with AVX-512 (rasterizer_avx512.cpp): call only where
+// avx512Available(). Bit-identical to the SSE2 4×4 blocks.
+void depthTestCoveredBlockAvx512(const SetupTriangle& tri, std::uint32_t id, int x, int x0, int x1, int y0, int y1,
+                                 int tileX, int tileY, TileBuffers& buffers);
 
 } // namespace phong::soft

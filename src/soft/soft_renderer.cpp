@@ -211,7 +211,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
     if (threads_ > 1)
         std::stable_sort(tileOrder_.begin(), tileOrder_.end(),
                          [&](std::uint32_t a, std::uint32_t b) { return tileCount_[a] > tileCount_[b]; });
-    const bool avx2 = avx2Available();
+    const bool avx2 = avx2Available(), avx512 = avx512Available();
     pool_->parallelFor(tiles, [&](std::size_t job, int thread) {
         const std::size_t tile = tileOrder_[job];
         TileScratch& s = scratch_[std::size_t(thread)];
@@ -227,7 +227,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
         else clearCoveredRows(*s.buffers);
         s.fresh = false;
         for (std::size_t i = 0; i < s.triangles.size(); ++i)
-            rasterizeTriangle(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, *s.buffers, avx2);
+            rasterizeTriangle(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, *s.buffers, avx2, avx512);
         s.fragments.shadeTile(frame, s.triangles, *s.buffers, tileX, tileY, fb);
     });
 }

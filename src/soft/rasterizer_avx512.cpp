@@ -1,0 +1,43 @@
+// Rasterizer, AVX-512 part: the depth test of a block that a triangle covers whole (most of a
+// large triangle's pixels), one 16-pixel row per vector instead of four 4×4 SSE2 steps.
+// Compiled alone with the AVX-512 flags and no FMA contraction; rasterizer.cpp calls it only
+// where avx512Available().
+//
+// Consumes: a SetupTriangle and a 16×16 block of the tile it covers (columns x0..x1, rows
+//           y0..y1 of it, clipped to the triangle's bounds).
+// Produces: the same depth, ids and covered row pairs as rasterizer.cpp's depthTest4x4, bit
+//           for bit: z = (a0 + dadx·x) + dady·y in that order, clamped, × (2^24 − 1), rounded
+//           to nearest even, compared LESS.
+#include "soft/rasterizer.hpp"
+
+#if !defined(__AVX512F__)
+#error "rasterizer_avx512.cpp must be compiled with -mavx512f"
+#endif
+
+#include <immintrin.h>
+
+namespace phong::soft {
+
+void depthTestCoveredBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x, int x0, int x1, int y0, int y1,
+                                 int tileX, int tileY, TileBuffers& b) {
+    const __m512 xs =
+        _mm512_add_ps(_mm512_set1_ps(float(x)), _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+    const __m512 zx = _mm512_add_ps(_mm512_set1_ps(t.z.a0), _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), xs));
+    const __mmask16 columns = __mmask16(((1u << (x1 - x0 + 1)) - 1) << (x0 - x));
+    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), unorm24 = _mm512_set1_ps(16777215.0f);
+    const __m512i idv = _mm512_set1_epi32(std::int32_t(id));
+    for (int y = y0; y <= y1; ++y) {
+        const int ly = y - tileY;
+        b.rowCovered[ly >> 1] = 1;
+        __m512 z = _mm512_add_ps(zx, _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_set1_ps(float(y))));
+        z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
+        const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
+        const std::size_t at = std::size_t(ly * kTileSize + (x - tileX));
+        const __m512i d = _mm512_load_si512(&b.depth[at]);
+        const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(columns, zq, d);
+        _mm512_mask_store_epi32(&b.depth[at], pass, zq);
+        _mm512_mask_store_epi32(&b.id[at], pass, idv);
+    }
+}
+
+} // namespace phong::soft
