@@ -4,6 +4,7 @@
 #include <phong/image.hpp>
 #include <phong/scene.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -33,6 +34,17 @@ struct RenderOptions {
     int threads = 0;       // soft back end; 0 = all cores
 };
 
+// What the last frame did, counted by the back end as it rendered (`phong bench` prints them).
+// The soft back end fills every field; a back end that does not count (gl) returns zeros.
+struct RenderStats {
+    std::uint64_t trianglesIn = 0;         // Σ the objects' mesh triangles, as submitted
+    std::uint64_t trianglesRasterized = 0; // after culling and clipping: what setup handed the rasterizer
+    std::uint64_t tileTriangles = 0;       // (triangle, tile) pairs binned: the rasterizer's work items
+    // Pixels that ran the fragment shader. Soft shades each covered pixel once, with the
+    // triangle that won the depth test, so this is the number of covered pixels.
+    std::uint64_t fragmentsShaded = 0;
+};
+
 class Renderer {
 public:
     virtual ~Renderer() = default;
@@ -48,6 +60,8 @@ public:
     }
     // "gl: <GL_RENDERER string>" or "soft: <SIMD level>, N threads" — for bench and --verbose.
     virtual std::string description() const = 0;
+    // The counters of the last render() (zeros before the first, or where not counted).
+    virtual RenderStats lastStats() const { return {}; }
 };
 
 std::unique_ptr<Renderer> makeGlRenderer();   // throws phong::Error (exit 4) if EGL/GLES fail

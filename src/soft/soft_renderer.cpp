@@ -11,6 +11,7 @@
 // Every parallel step writes only its own chunk or tile, and tiles walk chunks in order,
 // so the image is byte-identical for any thread count.
 #include "soft/binner.hpp"
+#include "soft/frame_stats.hpp"
 #include "soft/fragment_stage.hpp"
 #include "soft/primitive_assembly.hpp"
 #include "soft/rasterizer.hpp"
@@ -97,6 +98,7 @@ struct TileScratch {
     std::vector<TileTriangle> triangles;
     FragmentStage fragments;
     bool fresh = true; // buffers never cleared yet; afterwards only covered rows need it
+    std::uint64_t fragmentsShaded = 0; // this frame's fragments shaded by this thread (frame_stats.hpp)
 };
 
 // Each frame returns a new Image (8 MB at 1920×1080). glibc serves an allocation that size
@@ -123,6 +125,8 @@ public:
         return std::string("soft: ") + (avx2Available() ? "avx2, " : "sse2, ") + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
     }
 
+    RenderStats lastStats() const override { return stats_; }
+
 private:
     void ensureThreads(int n);
     void runVertexStages(const Scene& scene, const RenderOptions& options, std::span<const Mesh* const> meshes);
@@ -138,6 +142,7 @@ private:
     std::vector<VertexBuffer> vertices_;
     std::vector<TriangleChunk> chunks_;
     std::vector<std::uint32_t> tileCount_, tileOrder_;
+    RenderStats stats_;
 };
 
 void SoftRenderer::ensureThreads(int n) {
@@ -229,6 +234,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
         for (std::size_t i = 0; i < s.triangles.size(); ++i)
             rasterizeTriangle(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, *s.buffers, avx2);
         s.fragments.shadeTile(frame, s.triangles, *s.buffers, tileX, tileY, fb);
+        s.fragmentsShaded += coveredPixels(*s.buffers);
     });
 }
 
@@ -246,7 +252,12 @@ void SoftRenderer::render(const Scene& scene, const RenderOptions& options, Imag
     runGeometry(options, meshes, grid, image);
     FrameShading frame = frameShading(scene, options, vertices_, meshes);
 
+    for (TileScratch& s : scratch_) s.fragmentsShaded = 0;
     runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background));
+    stats_ = {};
+    for (const Mesh* m : meshes) stats_.trianglesIn += m->triangleCount();
+    countTriangles(chunks_, stats_);
+    for (const TileScratch& s : scratch_) stats_.fragmentsShaded += s.fragmentsShaded;
 }
 
 } // namespace

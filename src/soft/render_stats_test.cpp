@@ -1,0 +1,73 @@
+// The soft back end's counters (RenderStats): fragments shaded equal the pixels triangles
+// cover — counted independently from the image, where the background's alpha is 0 and a
+// covered pixel's 255 — for any thread count, and the triangle counts of known meshes.
+#include <phong/renderer.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+namespace phong {
+namespace {
+
+std::uint64_t opaquePixels(const Image& image) {
+    std::uint64_t n = 0;
+    for (std::size_t i = 3; i < image.pixels.size(); i += 4) n += image.pixels[i] == 255 ? 1 : 0;
+    return n;
+}
+
+// The teapot over a transparent background, overlapping itself (spout, handle, lid).
+Scene teapotScene() {
+    Scene scene;
+    Object teapot;
+    teapot.mesh = std::make_shared<Mesh>(makeTeapot(6));
+    scene.objects = {teapot};
+    scene.background = {0.1f, 0.1f, 0.1f, 0.0f};
+    return scene;
+}
+
+RenderOptions optionsOf(int w, int h, int threads) {
+    RenderOptions options;
+    options.width = w;
+    options.height = h;
+    options.threads = threads;
+    return options;
+}
+
+TEST(RenderStats, FragmentsShadedEqualTheCoveredPixelsForAnyThreadCount) {
+    Scene scene = teapotScene();
+    auto renderer = makeSoftRenderer();
+    EXPECT_EQ(renderer->lastStats().fragmentsShaded, 0u) << "before the first frame";
+    for (int threads : {1, 3}) {
+        Image image = renderer->render(scene, optionsOf(203, 157, threads));
+        RenderStats stats = renderer->lastStats();
+        EXPECT_GT(stats.fragmentsShaded, 1000u);
+        EXPECT_EQ(stats.fragmentsShaded, opaquePixels(image)) << threads << " threads";
+        EXPECT_EQ(stats.trianglesIn, scene.objects[0].mesh->triangleCount());
+        // Nothing is clipped away (the teapot is inside the frustum) and nothing culled.
+        EXPECT_EQ(stats.trianglesRasterized, stats.trianglesIn);
+        EXPECT_GE(stats.tileTriangles, stats.trianglesRasterized);
+    }
+}
+
+TEST(RenderStats, AFullFramePlaneShadesEveryPixelOnceAndCullingCountsTrianglesOut) {
+    Scene scene; // the plane y = 0 from straight above, larger than the view
+    scene.camera.eye = {0.0f, 30.0f, 0.0f};
+    scene.camera.up = {0.0f, 0.0f, -1.0f};
+    Object plane;
+    plane.mesh = std::make_shared<Mesh>(makePlane(100.0f));
+    scene.objects = {plane, plane}; // twice: the second loses every depth test, shading nothing more
+    auto renderer = makeSoftRenderer();
+    RenderOptions options = optionsOf(130, 70, 2);
+    renderer->render(scene, options);
+    EXPECT_EQ(renderer->lastStats().fragmentsShaded, 130u * 70u);
+    EXPECT_EQ(renderer->lastStats().trianglesIn, 4u);
+    options.cull = Cull::Front; // the plane faces the eye: every triangle culled
+    renderer->render(scene, options);
+    EXPECT_EQ(renderer->lastStats().fragmentsShaded, 0u);
+    EXPECT_EQ(renderer->lastStats().trianglesIn, 4u);
+    EXPECT_EQ(renderer->lastStats().trianglesRasterized, 0u);
+    EXPECT_EQ(renderer->lastStats().tileTriangles, 0u);
+}
+
+} // namespace
+} // namespace phong
