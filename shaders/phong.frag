@@ -3,13 +3,16 @@
 // emissive maps and the LightBlock; produces the clamped colour — or, with PHONG_AOV and one
 // PHONG_AOV_<TERM> defined, that term unclamped as src/soft/aov.hpp defines it. One of
 // PHONG_SHADING_FRAGMENT | _VERTEX | _NONE | _FLAT is defined after the #version line
-// (src/gl/shader_variants.cpp), and phong_lighting.glsl is inserted at the #include.
+// (src/gl/shader_variants.cpp), with PHONG_COLOR_MAP, PHONG_SPECULAR_MAP, PHONG_EMISSIVE_MAP
+// (1 where the object has that map, else 0) and the light set (phong_lighting.glsl), and
+// phong_lighting.glsl is inserted at the #include.
 precision highp float;
 precision highp int;
 #include "phong_lighting.glsl"
 
 // highp: with lowp llvmpipe filters in half floats, and the soft back end would not match.
-// A material without a map gets a 1x1 white texture, so the factor alone remains.
+// A map the object lacks is not sampled: its texel reads 1 (what a white texel gives, so
+// the factor alone remains, exactly).
 uniform highp sampler2D colorMap;    // md = texel.rgb × matDiffuse
 uniform highp sampler2D specularMap; // ms = texel.r × matSpecular (a grey map)
 uniform highp sampler2D emissiveMap; // me = texel.rgb × matEmissive
@@ -30,6 +33,30 @@ in vec3 v_sBack;
 
 out vec4 fragColor;
 
+vec3 colorTexel() {
+#if PHONG_COLOR_MAP
+    return texture(colorMap, v_texCoord).rgb;
+#else
+    return vec3(1.0);
+#endif
+}
+
+float specularTexel() {
+#if PHONG_SPECULAR_MAP
+    return texture(specularMap, v_texCoord).r;
+#else
+    return 1.0;
+#endif
+}
+
+vec3 emissiveTexel() {
+#if PHONG_EMISSIVE_MAP
+    return texture(emissiveMap, v_texCoord).rgb;
+#else
+    return vec3(1.0);
+#endif
+}
+
 // n, re-normalized; flat shading's normal is already unit length (normalize(cross(...)) on
 // the CPU, as the soft back end computes it) and is used as it is.
 vec3 surfaceNormal() {
@@ -49,7 +76,7 @@ uniform float cameraFar;
 // ambient and emissive are constant over the triangle, the rest of s is the specular.
 Terms vertexTerms(VertexLighting lit, vec3 md) {
     vec3 ambient = vec3(0.0);
-    for (int i = 0; i < lightCount; ++i) ambient += lights[i].sa * matAmbient;
+    for (int i = 0; i < PHONG_LIGHT_COUNT; ++i) ambient += lights[i].sa * matAmbient;
     return Terms(lit.d * md, lit.s - ambient - matEmissive, ambient, matEmissive);
 }
 
@@ -74,8 +101,8 @@ vec3 aovValue(Terms t, vec3 n, vec3 v, bool lit) {
 #elif defined(PHONG_AOV_UV)
     return vec3(v_texCoord, 0.0);
 #else // reflect, ndotl, rdotv: of the first light
-    if (!lit || lightCount == 0) return vec3(0.0);
-    vec3 l = incidence(lights[0], v_worldPos).l;
+    if (!lit || PHONG_LIGHT_COUNT == 0) return vec3(0.0);
+    vec3 l = incidence(lights[0], kLightType[0], v_worldPos).l;
     vec3 r = reflectToLight(n, l);
 #if defined(PHONG_AOV_REFLECT)
     return r;
@@ -88,7 +115,7 @@ vec3 aovValue(Terms t, vec3 n, vec3 v, bool lit) {
 }
 
 void main() {
-    vec3 md = texture(colorMap, v_texCoord).rgb * matDiffuse;
+    vec3 md = colorTexel() * matDiffuse;
 #if defined(PHONG_SHADING_NONE)
     vec3 term = aovValue(Terms(md, vec3(0.0), vec3(0.0), vec3(0.0)), vec3(0.0), vec3(0.0), false);
 #else
@@ -98,8 +125,8 @@ void main() {
     bool back = twoSided && !gl_FrontFacing;
     Terms t = vertexTerms(back ? VertexLighting(v_dBack, v_sBack) : VertexLighting(v_d, v_s), md);
 #else
-    vec3 ms = texture(specularMap, v_texCoord).r * matSpecular;
-    vec3 me = texture(emissiveMap, v_texCoord).rgb * matEmissive;
+    vec3 ms = specularTexel() * matSpecular;
+    vec3 me = emissiveTexel() * matEmissive;
     Terms t = phongTerms(n, v, v_worldPos, SurfaceColours(md, ms, matAmbient, me, matShininess, blinn));
 #endif
     vec3 term = aovValue(t, n, v, true);
@@ -108,7 +135,7 @@ void main() {
 }
 #else
 void main() {
-    vec3 md = texture(colorMap, v_texCoord).rgb * matDiffuse;
+    vec3 md = colorTexel() * matDiffuse;
 #if defined(PHONG_SHADING_NONE)
     vec3 colour = md;
 #elif defined(PHONG_SHADING_VERTEX)
@@ -118,8 +145,8 @@ void main() {
 #else
     vec3 n = surfaceNormal();
     vec3 v = normalize(v_view);
-    vec3 ms = texture(specularMap, v_texCoord).r * matSpecular;
-    vec3 me = texture(emissiveMap, v_texCoord).rgb * matEmissive;
+    vec3 ms = specularTexel() * matSpecular;
+    vec3 me = emissiveTexel() * matEmissive;
     SurfaceColours m = SurfaceColours(md, ms, matAmbient, me, matShininess, blinn);
     vec3 colour = colourOf(phongTerms(n, v, v_worldPos, m));
 #endif

@@ -3,6 +3,12 @@
 // LightBlock uniform block (mirrored in C++ by src/shading/light_block.hpp) and the surface's
 // colours; produces the four terms. Inserted into phong.vert and phong.frag where they say
 // `#include "phong_lighting.glsl"`.
+//
+// The program is compiled for the scene (src/gl/shader_variants.cpp defines, after #version):
+// PHONG_LIGHT_COUNT lights of the types PHONG_LIGHT_TYPES ("kDirectional, kPoint,"), and
+// PHONG_BLINN and PHONG_TWO_SIDED as true or false, so that the loop over the lights has a
+// constant count and each light's type is a constant: the compiler unrolls the loop and keeps
+// only the code of the types present, as phong.hpp's loop does for the scene it is given.
 
 const int kDirectional = 0;
 const int kPoint = 1;
@@ -23,9 +29,13 @@ struct Light {
 };
 
 layout(std140) uniform LightBlock {
-    int lightCount;
+    int lightCount; // == PHONG_LIGHT_COUNT (kept for the block's layout)
     Light lights[kMaxLights];
 };
+
+// lights[i].type for i < PHONG_LIGHT_COUNT, compiled in; PHONG_LIGHT_TYPES ends in a comma,
+// and one entry more keeps the array non-empty without lights (GLSL has no empty arrays).
+const int kLightType[PHONG_LIGHT_COUNT + 1] = int[](PHONG_LIGHT_TYPES kDirectional);
 
 // The material at one fragment: md = colour map × matDiffuse; in Fragment and Flat shading
 // ms = specular map's red × matSpecular and me = emissive map × matEmissive (phong.frag).
@@ -55,12 +65,13 @@ struct Incidence {
     float attenuation;
 };
 
-Incidence incidence(Light light, vec3 worldPos) {
-    if (light.type == kDirectional) return Incidence(normalize(light.direction), 1.0);
+// `type` is light.type as a compile-time constant (kLightType[i]).
+Incidence incidence(Light light, int type, vec3 worldPos) {
+    if (type == kDirectional) return Incidence(normalize(light.direction), 1.0);
     vec3 toLight = light.position - worldPos;
     float d = length(toLight);
     Incidence inc = Incidence(toLight / d, 1.0 / (light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d));
-    if (light.type == kSpot)
+    if (type == kSpot)
         inc.attenuation *= smoothstep(light.cosOuter, light.cosInner, dot(-inc.l, normalize(light.spotDirection)));
     return inc;
 }
@@ -78,8 +89,8 @@ float blinnFactor(vec3 n, vec3 l, vec3 v, float sh) {
 }
 
 // One light's terms (emissive excluded: it belongs to the surface, not the light).
-Terms lightTerms(vec3 n, vec3 v, vec3 worldPos, SurfaceColours m, Light light) {
-    Incidence inc = incidence(light, worldPos);
+Terms lightTerms(vec3 n, vec3 v, vec3 worldPos, SurfaceColours m, Light light, int type) {
+    Incidence inc = incidence(light, type, worldPos);
     Terms t;
     t.diffuse = inc.attenuation * max(dot(n, inc.l), 0.0) * light.sd * m.md;
     float spec = m.blinn ? blinnFactor(n, inc.l, v, m.sh) : specularFactor(n, inc.l, v, m.sh);
@@ -92,8 +103,8 @@ Terms lightTerms(vec3 n, vec3 v, vec3 worldPos, SurfaceColours m, Light light) {
 // The chapter's fragment shader: n and v already re-normalized.
 Terms phongTerms(vec3 n, vec3 v, vec3 worldPos, SurfaceColours m) {
     Terms sum = Terms(vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0));
-    for (int i = 0; i < lightCount; ++i) {
-        Terms t = lightTerms(n, v, worldPos, m, lights[i]);
+    for (int i = 0; i < PHONG_LIGHT_COUNT; ++i) {
+        Terms t = lightTerms(n, v, worldPos, m, lights[i], kLightType[i]);
         sum.diffuse += t.diffuse;
         sum.specular += t.specular;
         sum.ambient += t.ambient;
@@ -128,7 +139,7 @@ uniform vec3 matEmissive;
 uniform float matShininess;
 
 // RenderOptions::specular == SpecularModel::Blinn, the same for every object of a frame.
-uniform bool blinn;
+const bool blinn = PHONG_BLINN;
 
 // Flip the normal toward the viewer on back faces (RenderOptions::twoSided).
-uniform bool twoSided;
+const bool twoSided = PHONG_TWO_SIDED;

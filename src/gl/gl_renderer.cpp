@@ -62,16 +62,10 @@ void GlRenderer::makeCurrent() {
     if (platform_) platform_->makeCurrent();
 }
 
-PhongProgram& GlRenderer::program(Shading shading, std::string_view aov) {
-    if (!aov.empty()) {
-        auto key = std::pair(shading, std::string(aov));
-        auto found = aovPrograms_.find(key);
-        if (found == aovPrograms_.end()) found = aovPrograms_.emplace(key, compilePhongProgram(shading, aov)).first;
-        return found->second;
-    }
-    std::optional<PhongProgram>& slot = programs_[std::size_t(shading)];
-    if (!slot) slot = compilePhongProgram(shading);
-    return *slot;
+PhongProgram& GlRenderer::program(const VariantKey& key) {
+    auto found = programs_.find(key);
+    if (found == programs_.end()) found = programs_.emplace(key, compilePhongProgram(key)).first;
+    return found->second;
 }
 
 void GlRenderer::beginFrame(const RenderOptions& options, const glm::vec4& clearColour) {
@@ -105,37 +99,36 @@ void GlRenderer::useProgram(const PhongProgram& p, const Scene& scene, const Ren
     glUniformMatrix4fv(p.projMat, 1, GL_FALSE, glm::value_ptr(projMat));
     glUniformMatrix4fv(p.viewMat, 1, GL_FALSE, glm::value_ptr(viewMat));
     glUniform3fv(p.eyePos, 1, glm::value_ptr(scene.camera.eye));
-    glUniform1i(p.twoSided, options.twoSided ? 1 : 0);
-    glUniform1i(p.blinn, options.specular == SpecularModel::Blinn ? 1 : 0);
     glUniform1f(p.cameraNear, scene.camera.near); // location -1 (ignored) but in per-term programs
     glUniform1f(p.cameraFar, scene.camera.far);
     checkGl("setting the frame's uniforms");
 }
 
-std::vector<GlRenderer::Draw> GlRenderer::drawList(const Scene& scene, Shading shading) const {
+std::vector<GlRenderer::Draw> GlRenderer::drawList(const Scene& scene, const VariantKey& frame) const {
     // Vertex shading lights with the material's factors and None reads no light: neither
     // samples the specular or emissive map, so those stay out of the set and are not bound.
-    bool readsMaps = shading == Shading::Fragment || shading == Shading::Flat;
-    auto orWhite = [](const std::shared_ptr<const Texture>& map) { return map ? map : whiteTexture(); };
+    bool readsMaps = frame.shading == Shading::Fragment || frame.shading == Shading::Flat;
     std::vector<Draw> draws;
     std::map<std::array<const Texture*, 3>, int> setIndex; // in order of first appearance
     for (const Object& object : scene.objects) {
         if (!object.mesh) continue;
         const Material& m = object.material;
-        Draw draw{std::size_t(shading), 0, &object, {orWhite(m.diffuseMap), nullptr, nullptr}};
+        Draw draw{frame, 0, &object, {m.diffuseMap, nullptr, nullptr}};
         if (readsMaps) {
-            draw.maps[1] = orWhite(m.specularMap);
-            draw.maps[2] = orWhite(m.emissiveMap);
+            draw.maps[1] = m.specularMap;
+            draw.maps[2] = m.emissiveMap;
         }
+        draw.key.colorMap = draw.maps[0] != nullptr;
+        draw.key.specularMap = draw.maps[1] != nullptr;
+        draw.key.emissiveMap = draw.maps[2] != nullptr;
         std::array<const Texture*, 3> key{draw.maps[0].get(), draw.maps[1].get(), draw.maps[2].get()};
         draw.textureSet = setIndex.emplace(key, int(setIndex.size())).first->second;
         draws.push_back(std::move(draw));
     }
-    // Stable: objects that share a program and maps keep their scene order, and the first
-    // object's set comes first, so the frame is the same from run to run.
-    std::stable_sort(draws.begin(), draws.end(), [](const Draw& a, const Draw& b) {
-        return std::pair(a.program, a.textureSet) < std::pair(b.program, b.textureSet);
-    });
+    // Stable: objects that share maps keep their scene order, and the first object's set
+    // comes first, so the frame is the same from run to run.
+    std::stable_sort(draws.begin(), draws.end(),
+                     [](const Draw& a, const Draw& b) { return a.textureSet < b.textureSet; });
     return draws;
 }
 
@@ -234,11 +227,11 @@ std::vector<FloatImage> GlRenderer::renderAovs(const Scene& scene, const RenderO
 
 void GlRenderer::drawScene(const Scene& scene, const RenderOptions& options, std::string_view aov) {
     uploadLights(scene);
-    std::vector<Draw> draws = drawList(scene, options.shading);
+    std::vector<Draw> draws = drawList(scene, VariantKey::forFrame(scene.lights, options, aov));
     const PhongProgram* bound = nullptr;
     const Draw* last = nullptr; // the previous draw with the bound program
     for (const Draw& draw : draws) {
-        const PhongProgram& p = program(Shading(draw.program), aov);
+        const PhongProgram& p = program(draw.key);
         if (&p != bound) {
             useProgram(p, scene, options);
             last = nullptr; // a program's material uniforms are its own

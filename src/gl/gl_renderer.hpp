@@ -1,6 +1,7 @@
 // The driver half of the gl back end: consumes a Scene and RenderOptions; produces the frame
 // as a phong::Image (or per-term FloatImages, `render --aov`), drawn with OpenGL ES 3.0 in an
-// EglPlatform's context, the objects batched by program and texture set. makeGlRenderer() of
+// EglPlatform's context, the objects batched by texture set, each drawn with the program
+// compiled for what the frame and its material use (VariantKey). makeGlRenderer() of
 // include/phong/renderer.hpp returns one of these.
 #pragma once
 
@@ -20,6 +21,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -59,11 +61,11 @@ class GlRenderer final : public Renderer {
         glm::mat4 world{1.0f};
     };
 
-    // One object's draw: its program (an index into programs_), its texture set (colour,
-    // specular, emissive map; null where the program reads none) numbered in order of first
-    // appearance, which is the sort key with the program.
+    // One object's draw: its program's key, its texture set (colour, specular, emissive map;
+    // null where the object has none or the program reads none) numbered in order of first
+    // appearance, which is the sort key (the set decides which maps the program samples).
     struct Draw {
-        std::size_t program = 0;
+        VariantKey key;
         int textureSet = 0;
         const Object* object = nullptr;
         std::array<std::shared_ptr<const Texture>, 3> maps;
@@ -71,25 +73,25 @@ class GlRenderer final : public Renderer {
 
     explicit GlRenderer(std::unique_ptr<EglPlatform> platform);
     void makeCurrent();
-    PhongProgram& program(Shading shading, std::string_view aov = {});
+    PhongProgram& program(const VariantKey& key); // compiled on first use, then cached
     void beginFrame(const RenderOptions& options, const glm::vec4& clearColour);
     // The frame's draws with the colour program, or the one writing the term `aov`.
     void drawScene(const Scene& scene, const RenderOptions& options, std::string_view aov);
     void uploadLights(const Scene& scene);
     void useProgram(const PhongProgram& p, const Scene& scene, const RenderOptions& options);
-    std::vector<Draw> drawList(const Scene& scene, Shading shading) const;
+    std::vector<Draw> drawList(const Scene& scene, const VariantKey& frame) const;
     void bindMaps(const Draw& draw);
     // `previous`: the material of the last draw with this program, whose factors are still set.
     void drawObject(const PhongProgram& p, const Object& object, const Material* previous, Shading shading);
     const GpuMesh& meshFor(const Object& object, Shading shading);
 
-    std::unique_ptr<EglPlatform> platform_; // first member: destroyed last, after every GL object; null when InCurrentContext
+    std::unique_ptr<EglPlatform>
+        platform_; // first member: destroyed last, after every GL object; null when InCurrentContext
     std::string description_;
     Framebuffer framebuffer_;
     Framebuffer aovFramebuffer_; // RGBA32F, for renderAovs
     GLuint lightBuffer_ = 0;
-    std::array<std::optional<PhongProgram>, 4> programs_; // one per Shading, compiled on first use
-    std::map<std::pair<Shading, std::string>, PhongProgram, std::less<>> aovPrograms_; // likewise, per term
+    std::unordered_map<VariantKey, PhongProgram, VariantKeyHash> programs_;
     GpuCache<Mesh, GpuMesh> meshes_;
     GpuCache<Mesh, FlatMesh> flatMeshes_;
     GpuCache<Texture, GpuTexture> textures_;

@@ -91,15 +91,13 @@ Program compileProgram(const std::string& vertexSource, const std::string& fragm
     return program;
 }
 
-PhongProgram compilePhongProgram(Shading shading, std::string_view aov) {
-    std::string what = "phong program (" + std::string(shadingDefine(shading)) +
-                       (aov.empty() ? std::string() : ", " + aovDefine(aov)) + ")";
+PhongProgram compilePhongProgram(const VariantKey& key) {
+    std::string what = "phong program (" + variantName(key) + ")";
     PhongProgram p;
-    p.program =
-        compileProgram(shaderVariant("phong.vert", shading, aov), shaderVariant("phong.frag", shading, aov), what);
+    p.program = compileProgram(shaderVariant("phong.vert", key), shaderVariant("phong.frag", key), what);
     const Program& prog = p.program;
     GLuint block = glGetUniformBlockIndex(prog.name(), "LightBlock");
-    // Shading::None reads no light, and a driver may then drop the block.
+    // Shading::None (or a scene without lights) reads no light, and a driver may then drop the block.
     if (block != GL_INVALID_INDEX) glUniformBlockBinding(prog.name(), block, kLightBlockBinding);
     glUseProgram(prog.name());
     // A sampler a mode does not read has location -1, which glUniform1i ignores.
@@ -117,12 +115,17 @@ PhongProgram compilePhongProgram(Shading shading, std::string_view aov) {
     p.matAmbient = prog.uniform("matAmbient");
     p.matEmissive = prog.uniform("matEmissive");
     p.matShininess = prog.uniform("matShininess");
-    p.twoSided = prog.uniform("twoSided");
-    p.blinn = prog.uniform("blinn");
     p.cameraNear = prog.uniform("cameraNear");
     p.cameraFar = prog.uniform("cameraFar");
     checkGl("binding the uniforms of " + what);
     return p;
+}
+
+PhongProgram compilePhongProgram(Shading shading, std::string_view aov) {
+    VariantKey key;
+    key.shading = shading;
+    key.aov = std::string(aov);
+    return compilePhongProgram(key);
 }
 
 } // namespace phong::gl

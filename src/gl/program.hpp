@@ -2,6 +2,8 @@
 // object, or a backendError that carries the compiler's or linker's log on one line.
 #pragma once
 
+#include "gl/shader_variants.hpp"
+
 #include <phong/renderer.hpp>
 
 #include <GLES3/gl3.h>
@@ -33,23 +35,24 @@ class Program {
 // Throws backendError("gl: compiling WHAT (fragment shader) failed: <log>").
 Program compileProgram(const std::string& vertexSource, const std::string& fragmentSource, const std::string& what);
 
-// The phong program of shaders/phong.vert + phong.frag for one shading mode, with its
+// The phong program of shaders/phong.vert + phong.frag for one VariantKey, with its
 // LightBlock bound to uniform buffer binding kLightBlockBinding, its maps to the texture units
-// below, and the locations of its uniforms (-1 where a mode does not use one).
+// below, and the locations of its uniforms (-1 where a variant does not use one).
 inline constexpr GLuint kLightBlockBinding = 0;
 inline constexpr GLuint kColorMapUnit = 0;    // md
-inline constexpr GLuint kSpecularMapUnit = 1; // ms (Fragment and Flat shading only)
-inline constexpr GLuint kEmissiveMapUnit = 2; // me (Fragment and Flat shading only)
+inline constexpr GLuint kSpecularMapUnit = 1; // ms (Fragment and Flat shading, where the object has the map)
+inline constexpr GLuint kEmissiveMapUnit = 2; // me (likewise)
 
 struct PhongProgram {
     Program program;
     GLint worldMat = -1, viewMat = -1, projMat = -1, normalMat = -1, eyePos = -1;
     GLint matDiffuse = -1, matSpecular = -1, matAmbient = -1, matEmissive = -1, matShininess = -1;
-    GLint twoSided = -1, blinn = -1;
     GLint cameraNear = -1, cameraFar = -1; // per-term images only
 };
 
-// `aov` not empty: the variant that writes that term (shaderVariant) instead of the colour.
+PhongProgram compilePhongProgram(const VariantKey& key);
+// The chapter's scene (VariantKey's defaults) in `shading`; `aov` not empty: the variant that
+// writes that term instead of the colour.
 PhongProgram compilePhongProgram(Shading shading, std::string_view aov = {});
 
 } // namespace phong::gl

@@ -1,11 +1,14 @@
-// Assembles shader variants from the embedded shaders/ files (see shader_variants.hpp).
+// Assembles shader variants from the embedded shaders/ files (see shader_variants.hpp): the
+// key's #defines, then the text with its #includes expanded.
 #include "gl/shader_variants.hpp"
 
 #include "gl/shader_source.hpp"
 
 #include <phong/error.hpp>
 
+#include <algorithm>
 #include <cctype>
+#include <functional>
 
 namespace phong::gl {
 
@@ -63,16 +66,92 @@ std::string aovDefine(std::string_view aov) {
     return define;
 }
 
-std::string shaderVariant(std::string_view file, Shading shading, std::string_view aov) {
+VariantKey VariantKey::forFrame(std::span<const Light> lights, const RenderOptions& options, std::string_view aov) {
+    VariantKey key;
+    key.shading = options.shading;
+    key.aov = std::string(aov);
+    // More lights than the block holds is makeLightBlock's error, raised before any draw.
+    key.lightCount = int(std::min(lights.size(), key.lightTypes.size()));
+    for (int i = 0; i < key.lightCount; ++i) key.lightTypes[std::size_t(i)] = lights[std::size_t(i)].type;
+    key.blinn = options.specular == SpecularModel::Blinn;
+    key.twoSided = options.twoSided;
+    return key;
+}
+
+std::size_t VariantKeyHash::operator()(const VariantKey& key) const {
+    std::size_t h = std::hash<std::string>()(key.aov);
+    auto mix = [&h](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+    mix(std::size_t(key.shading));
+    mix(std::size_t(key.lightCount));
+    for (int i = 0; i < key.lightCount; ++i) mix(std::size_t(key.lightTypes[std::size_t(i)]));
+    mix(std::size_t(key.blinn) | std::size_t(key.twoSided) << 1 | std::size_t(key.colorMap) << 2 |
+        std::size_t(key.specularMap) << 3 | std::size_t(key.emissiveMap) << 4);
+    return h;
+}
+
+namespace {
+
+const char* lightTypeName(LightType type) {
+    switch (type) {
+    case LightType::Directional:
+        return "kDirectional";
+    case LightType::Point:
+        return "kPoint";
+    case LightType::Spot:
+        return "kSpot";
+    }
+    return "kDirectional";
+}
+
+std::string define(std::string_view name, std::string_view value) {
+    return "#define " + std::string(name) + " " + std::string(value) + "\n";
+}
+
+} // namespace
+
+std::string variantDefines(const VariantKey& key) {
+    std::string out = define(shadingDefine(key.shading), "1");
+    if (!key.aov.empty()) out += define("PHONG_AOV", "1") + define(aovDefine(key.aov), "1");
+    std::string types;
+    for (int i = 0; i < key.lightCount; ++i) types += std::string(lightTypeName(key.lightTypes[std::size_t(i)])) + ", ";
+    out += define("PHONG_LIGHT_COUNT", std::to_string(key.lightCount));
+    out += define("PHONG_LIGHT_TYPES", types.empty() ? "" : types.substr(0, types.size() - 1));
+    out += define("PHONG_BLINN", key.blinn ? "true" : "false");
+    out += define("PHONG_TWO_SIDED", key.twoSided ? "true" : "false");
+    out += define("PHONG_COLOR_MAP", key.colorMap ? "1" : "0");
+    out += define("PHONG_SPECULAR_MAP", key.specularMap ? "1" : "0");
+    out += define("PHONG_EMISSIVE_MAP", key.emissiveMap ? "1" : "0");
+    return out;
+}
+
+std::string variantName(const VariantKey& key) {
+    std::string name = std::string(shadingDefine(key.shading));
+    if (!key.aov.empty()) name += ", " + aovDefine(key.aov);
+    name += ", " + std::to_string(key.lightCount) + " light" + (key.lightCount == 1 ? "" : "s");
+    for (int i = 0; i < key.lightCount; ++i)
+        name += std::string(i ? " " : " (") + std::string(lightTypeName(key.lightTypes[std::size_t(i)])).substr(1);
+    if (key.lightCount > 0) name += ")";
+    if (key.blinn) name += ", Blinn";
+    if (key.twoSided) name += ", two-sided";
+    name += std::string(", maps:") + (key.colorMap ? " colour" : "") + (key.specularMap ? " specular" : "") +
+            (key.emissiveMap ? " emissive" : "");
+    return name;
+}
+
+std::string shaderVariant(std::string_view file, const VariantKey& key) {
     std::string text = expandIncludes(embedded(file), file);
-    // GLSL ES requires #version to be the first line; the mode's #define goes right after.
+    // GLSL ES requires #version to be the first line; the key's #defines go right after.
     if (!text.starts_with("#version"))
         throw backendError("gl: shader " + std::string(file) + " does not start with #version");
-    std::size_t eol = text.find('\n');
-    std::string defines = "#define " + std::string(shadingDefine(shading)) + " 1\n";
-    if (!aov.empty()) defines += "#define PHONG_AOV 1\n#define " + aovDefine(aov) + " 1\n";
-    text.insert(eol + 1, defines);
+    text.insert(text.find('\n') + 1, variantDefines(key));
     return text;
+}
+
+std::string shaderVariant(std::string_view file, Shading shading, std::string_view aov) {
+    VariantKey key;
+    key.shading = shading;
+    key.aov = std::string(aov);
+    return shaderVariant(file, key);
 }
 
 } // namespace phong::gl
