@@ -75,6 +75,7 @@ add_subdirectory(src/scene)
 add_subdirectory(src/shading)
 add_subdirectory(src/gl)
 add_subdirectory(src/soft)
+add_subdirectory(bench/baseline) # the minimal GLES program `phong bench` compares with
 add_subdirectory(src/cli)
 add_subdirectory(src/viewer)
 if(PHONG_TESTS)

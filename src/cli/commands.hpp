@@ -36,7 +36,10 @@ private:
     int frames_ = 20;
     int warmup_ = 3;
     std::string backends_ = "gl,soft";
+    std::string suite_; // --suite's scene names; empty: all
     bool json_ = false;
+    CLI::Option *framesOption_ = nullptr, *warmupOption_ = nullptr, *backendsOption_ = nullptr,
+                *suiteOption_ = nullptr;
 };
 
 class ViewCommand {

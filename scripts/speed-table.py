@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""Prints the README's speed table (markdown) from `phong bench --suite --json`.
+
+    build/release/phong bench --suite --threads 2 --json > suite.json
+    scripts/speed-table.py suite.json          # or: ... --json | scripts/speed-table.py
+
+Columns: median ms per back end, each back end's frame rate as a multiple of the baseline's
+(the minimal GLES program of bench/baseline: > 1 is faster), and soft's ns and cycles per
+shaded fragment per thread (cycles at the nominal clock below: the machine has no cycle
+counters to read)."""
+
+import json
+import math
+import sys
+
+CLOCK_GHZ = 2.1  # AMD EPYC, nominal
+
+
+def cell_ms(row):
+    return f"{row['median_ms']:.1f}" if row and "median_ms" in row else "—"
+
+
+def cell_ratio(row):
+    if not row or row.get("baseline_ratio") is None:
+        return "—"
+    return f"{row['baseline_ratio']:.2f}×"
+
+
+def main():
+    rows = json.load(open(sys.argv[1]) if len(sys.argv) > 1 else sys.stdin)
+    scenes = {}
+    for row in rows:
+        scenes.setdefault(row["scene"], {})[row["backend"]] = row
+    print("| scene | triangles | fragments | baseline ms | gl ms | soft ms | gl ÷ baseline time | "
+          "soft: × baseline | soft: × gl | soft ns (cycles) / fragment / thread |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    logs = {"gl": [], "soft": []}
+    soft_vs_gl = []
+    for name, by in scenes.items():
+        any_row = next(r for r in by.values() if "median_ms" in r)
+        base, gl, soft = by.get("baseline"), by.get("gl"), by.get("soft")
+        gl_time = "—"
+        if gl and base and "median_ms" in base:
+            gl_time = f"{gl['median_ms'] / base['median_ms']:.2f}"
+        vs_gl = "—"
+        if gl and soft and "median_ms" in gl and "median_ms" in soft:
+            vs_gl = f"{gl['median_ms'] / soft['median_ms']:.2f}×"
+            soft_vs_gl.append(gl["median_ms"] / soft["median_ms"])
+        ns = "—"
+        if soft and "median_ms" in soft:
+            n = soft["ns_per_fragment_per_thread"]
+            ns = f"{n:.1f} ({n * CLOCK_GHZ:.0f})"
+        for key, row in (("gl", gl), ("soft", soft)):
+            if row and row.get("baseline_ratio") is not None:
+                logs[key].append(math.log(row["baseline_ratio"]))
+        print(f"| {name} | {any_row['triangles']:,} | {any_row['fragments_shaded']:,} | {cell_ms(base)} | "
+              f"{cell_ms(gl)} | {cell_ms(soft)} | {gl_time} | {cell_ratio(soft)} | {vs_gl} | {ns} |")
+    notes = []
+    for key in ("gl", "soft"):
+        if logs[key]:
+            notes.append(f"{key} × baseline, geometric mean over {len(logs[key])} scenes: "
+                         f"{math.exp(sum(logs[key]) / len(logs[key])):.2f}×")
+    if soft_vs_gl:
+        g = math.exp(sum(map(math.log, soft_vs_gl)) / len(soft_vs_gl))
+        notes.append(f"soft × gl over all {len(soft_vs_gl)} scenes: {g:.2f}×")
+    first = next(r for r in rows if "median_ms" in r)
+    print()
+    print(f"{first['width']}×{first['height']}, {first['threads']} threads, median of {first['frames']} frames; "
+          + "; ".join(notes) + ".")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,52 @@
+// Timing frames for `phong bench`: consumes a back end's name (baseline, gl, soft), a scene
+// and options; produces the medians and the renderer's counters of the last frame. Shared by
+// the single-scene table and the suite (bench_report.cpp).
+#pragma once
+
+#include <phong/image.hpp>
+#include <phong/renderer.hpp>
+#include <phong/scene.hpp>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phong::cli {
+
+struct Timing {
+    std::string backend, renderer;
+    int width = 0, height = 0, threads = 0, frames = 0;
+    std::size_t triangles = 0;
+    double medianMs = 0, minMs = 0, maxMs = 0;
+    RenderStats stats; // the back end's own counters (zeros for gl and baseline)
+    Image last;
+};
+
+// "baseline,gl,soft" → the names, each checked (usageError naming --backends).
+std::vector<std::string> splitBackends(const std::string& list);
+
+// The back ends of one bench run, each made once (gl and baseline on llvmpipe with
+// LP_NUM_THREADS = threads, set before their context exists) and kept for every scene.
+class BenchRenderers {
+  public:
+    explicit BenchRenderers(int threads) : threads_(threads) {}
+    Renderer& get(const std::string& name);
+
+  private:
+    int threads_;
+    std::map<std::string, std::unique_ptr<Renderer>> renderers_;
+};
+
+// Why `backend` cannot draw the scene (only the baseline has limits), or nothing.
+std::optional<std::string> cannotDraw(const std::string& backend, const Scene& scene, const RenderOptions& options);
+
+// `warmup` untimed frames, then `frames` timed ones, each from the start of render() until
+// the RGBA8 pixels are in host memory, into the same Image (as a frame loop would).
+Timing measure(const std::string& name, Renderer& renderer, const Scene& scene, const RenderOptions& options,
+               int warmup, int frames);
+
+std::size_t triangleCount(const Scene& scene);
+
+} // namespace phong::cli
