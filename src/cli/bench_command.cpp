@@ -1,9 +1,9 @@
 // `phong bench [MESH] [render options] --frames N [--backends baseline,gl,soft] [--threads T] [--json]`
 // `phong bench --suite [NAME,NAME...]`
 // Times, per back end in this one process, frame start until the RGBA8 pixels are in host
-// memory (glReadPixels included for gl and the baseline), after warm-up frames; prints medians
-// side by side. With --suite, the repository's scenes (bench_suite.hpp) instead of one
-// (bench_report.hpp prints them).
+// memory (glReadPixels included for gl and the baseline), after warm-up frames, the back ends
+// taking turns frame by frame; prints medians side by side. With --suite, the repository's scenes (bench_suite.hpp)
+// instead of one (bench_report.hpp prints them).
 #include "cli/backend.hpp"
 #include "cli/bench_measure.hpp"
 #include "cli/bench_report.hpp"
@@ -88,14 +88,14 @@ int BenchCommand::run() {
     RenderOptions options = buildRenderOptions(scene_);
     options.threads = resolveThreads(options.threads);
     BenchRenderers renderers(options.threads);
-    std::vector<Timing> timings;
+    std::vector<Contender> contenders;
     for (const std::string& name : names) {
-        if (std::optional<std::string> why = cannotDraw(name, scene, options)) {
+        if (std::optional<std::string> why = cannotDraw(name, scene, options))
             (json_ ? std::cerr : std::cout) << name << ": skipped: " << *why << "\n";
-            continue;
-        }
-        timings.push_back(measure(name, renderers.get(name), scene, options, warmup_, frames_));
+        else
+            contenders.push_back({name, &renderers.get(name)});
     }
+    std::vector<Timing> timings = measure(contenders, scene, options, warmup_, frames_);
     json_ ? printJson(timings) : printTable(timings);
     return 0;
 }

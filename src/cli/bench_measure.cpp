@@ -45,31 +45,52 @@ std::size_t triangleCount(const Scene& scene) {
     return n;
 }
 
-Timing measure(const std::string& name, Renderer& renderer, const Scene& scene, const RenderOptions& options,
-               int warmup, int frames) {
-    Timing t{name, "", options.width, options.height, options.threads, frames, triangleCount(scene)};
-    // The baseline is timed as the minimal program is written: clear + draw + glReadPixels,
-    // its rows left as GL reads them (they are flipped after the frames, for the comparison).
-    auto* baseline = name == "baseline" ? dynamic_cast<baseline::Baseline*>(&renderer) : nullptr;
-    auto frame = [&] { baseline ? baseline->frame(scene, options, t.last) : renderer.render(scene, options, t.last); };
-    // Every frame renders into the same Image: no back end's time includes allocating (and
-    // page-faulting) a new 8 MB picture.
-    for (int i = 0; i < warmup; ++i) frame();
-    std::vector<double> ms;
-    for (int i = 0; i < frames; ++i) {
-        auto start = std::chrono::steady_clock::now();
-        frame();
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    }
-    if (baseline) baseline::flipRows(t.last);
-    t.renderer = renderer.description(); // after the frames: soft names the threads it used
-    t.stats = renderer.lastStats();
+namespace {
+
+// One frame of `c` into its Timing's Image. The baseline is timed as the minimal program is
+// written — clear + draw + glReadPixels — its rows left as GL reads them (flipped after the
+// frames, for the comparison).
+void frame(const Contender& c, const Scene& scene, const RenderOptions& options, Image& target) {
+    if (auto* baseline = c.name == "baseline" ? dynamic_cast<baseline::Baseline*>(c.renderer) : nullptr)
+        baseline->frame(scene, options, target);
+    else
+        c.renderer->render(scene, options, target);
+}
+
+void summarize(std::vector<double> ms, Timing& t) {
     std::sort(ms.begin(), ms.end());
     std::size_t n = ms.size();
     t.medianMs = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
     t.minMs = ms.front();
     t.maxMs = ms.back();
-    return t;
+}
+
+} // namespace
+
+std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& scene, const RenderOptions& options,
+                            int warmup, int frames) {
+    std::vector<Timing> timings;
+    for (const Contender& c : contenders)
+        timings.push_back({c.name, "", options.width, options.height, options.threads, frames, triangleCount(scene)});
+    std::vector<std::vector<double>> ms(contenders.size());
+    // Round-robin: on a shared machine the load drifts over seconds, and each round gives
+    // every back end the same share of it. Every frame of a back end renders into the same
+    // Image, so no time includes allocating (and page-faulting) a new 8 MB picture.
+    for (int round = 0; round < warmup + frames; ++round)
+        for (std::size_t i = 0; i < contenders.size(); ++i) {
+            auto start = std::chrono::steady_clock::now();
+            frame(contenders[i], scene, options, timings[i].last);
+            auto end = std::chrono::steady_clock::now();
+            if (round >= warmup) ms[i].push_back(std::chrono::duration<double, std::milli>(end - start).count());
+        }
+    for (std::size_t i = 0; i < contenders.size(); ++i) {
+        Timing& t = timings[i];
+        if (contenders[i].name == "baseline") baseline::flipRows(t.last);
+        t.renderer = contenders[i].renderer->description(); // after the frames: soft names its threads
+        t.stats = contenders[i].renderer->lastStats();
+        summarize(std::move(ms[i]), t);
+    }
+    return timings;
 }
 
 } // namespace phong::cli

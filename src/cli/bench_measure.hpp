@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,10 +43,17 @@ class BenchRenderers {
 // Why `backend` cannot draw the scene (only the baseline has limits), or nothing.
 std::optional<std::string> cannotDraw(const std::string& backend, const Scene& scene, const RenderOptions& options);
 
-// `warmup` untimed frames, then `frames` timed ones, each from the start of render() until
-// the RGBA8 pixels are in host memory, into the same Image (as a frame loop would).
-Timing measure(const std::string& name, Renderer& renderer, const Scene& scene, const RenderOptions& options,
-               int warmup, int frames);
+// A back end to time: its name (baseline, gl, soft) and renderer.
+struct Contender {
+    std::string name;
+    Renderer* renderer = nullptr;
+};
+
+// `warmup` untimed rounds, then `frames` timed ones; in each round every contender renders
+// one frame, timed from the start of render() until the RGBA8 pixels are in host memory.
+// One Timing per contender, in their order.
+std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& scene, const RenderOptions& options,
+                            int warmup, int frames);
 
 std::size_t triangleCount(const Scene& scene);
 

@@ -42,12 +42,16 @@ double trianglesPerSecond(const Row& r) { return double(r.t.triangles) / (r.t.me
 // The scene's rows: each back end timed, then the counts, ratios and agreement filled in.
 std::vector<Row> runScene(const SuiteRun& run, const SuiteScene& s, BenchRenderers& renderers) {
     std::vector<Row> rows;
+    std::vector<Contender> contenders;
     for (const std::string& backend : run.backends) {
         Row r{s.name, backend};
         r.skipped = cannotDraw(backend, s.scene, s.options);
-        if (!r.skipped) r.t = measure(backend, renderers.get(backend), s.scene, s.options, run.warmup, run.frames);
+        if (!r.skipped) contenders.push_back({backend, &renderers.get(backend)});
         rows.push_back(std::move(r));
     }
+    std::vector<Timing> timings = measure(contenders, s.scene, s.options, run.warmup, run.frames);
+    for (std::size_t i = 0, k = 0; i < rows.size(); ++i)
+        if (!rows[i].skipped) rows[i].t = std::move(timings[k++]);
     const Row* soft = nullptr;
     const Row* baseline = nullptr;
     const Row* gl = nullptr;
