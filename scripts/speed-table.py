@@ -31,17 +31,14 @@ def main():
     scenes = {}
     for row in rows:
         scenes.setdefault(row["scene"], {})[row["backend"]] = row
-    print("| scene | triangles | fragments | baseline ms | gl ms | soft ms | gl ÷ baseline time | "
-          "soft: × baseline | soft: × gl | soft ns (cycles) / fragment / thread |")
+    print("| scene | triangles | fragments | baseline ms | gl ms | soft ms | gl × baseline | "
+          "soft × baseline | soft × gl | soft ns (cycles) / fragment / thread |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     logs = {"gl": [], "soft": []}
     soft_vs_gl = []
     for name, by in scenes.items():
         any_row = next(r for r in by.values() if "median_ms" in r)
         base, gl, soft = by.get("baseline"), by.get("gl"), by.get("soft")
-        gl_time = "—"
-        if gl and base and "median_ms" in base:
-            gl_time = f"{gl['median_ms'] / base['median_ms']:.2f}"
         vs_gl = "—"
         if gl and soft and "median_ms" in gl and "median_ms" in soft:
             vs_gl = f"{gl['median_ms'] / soft['median_ms']:.2f}×"
@@ -54,7 +51,7 @@ def main():
             if row and row.get("baseline_ratio") is not None:
                 logs[key].append(math.log(row["baseline_ratio"]))
         print(f"| {name} | {any_row['triangles']:,} | {any_row['fragments_shaded']:,} | {cell_ms(base)} | "
-              f"{cell_ms(gl)} | {cell_ms(soft)} | {gl_time} | {cell_ratio(soft)} | {vs_gl} | {ns} |")
+              f"{cell_ms(gl)} | {cell_ms(soft)} | {cell_ratio(gl)} | {cell_ratio(soft)} | {vs_gl} | {ns} |")
     notes = []
     for key in ("gl", "soft"):
         if logs[key]:

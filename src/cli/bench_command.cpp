@@ -24,17 +24,7 @@ namespace {
 
 void printJson(const std::vector<Timing>& timings) {
     nlohmann::json out = nlohmann::json::array();
-    for (const Timing& t : timings)
-        out.push_back({{"backend", t.backend},
-                       {"renderer", t.renderer},
-                       {"width", t.width},
-                       {"height", t.height},
-                       {"triangles", t.triangles},
-                       {"threads", t.threads},
-                       {"frames", t.frames},
-                       {"median_ms", t.medianMs},
-                       {"min_ms", t.minMs},
-                       {"max_ms", t.maxMs}});
+    for (const Timing& t : timings) out.push_back(jsonOf(t));
     std::cout << out.dump(2) << "\n";
 }
 

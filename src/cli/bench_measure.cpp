@@ -45,6 +45,12 @@ std::size_t triangleCount(const Scene& scene) {
     return n;
 }
 
+nlohmann::json jsonOf(const Timing& t) {
+    return {{"backend", t.backend},     {"renderer", t.renderer}, {"width", t.width},   {"height", t.height},
+            {"triangles", t.triangles}, {"threads", t.threads},   {"frames", t.frames}, {"median_ms", t.medianMs},
+            {"min_ms", t.minMs},        {"max_ms", t.maxMs}};
+}
+
 namespace {
 
 // One frame of `c` into its Timing's Image. The baseline is timed as the minimal program is

@@ -7,6 +7,8 @@
 #include <phong/renderer.hpp>
 #include <phong/scene.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <map>
 #include <memory>
 #include <optional>
@@ -56,5 +58,9 @@ std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& 
                             int warmup, int frames);
 
 std::size_t triangleCount(const Scene& scene);
+
+// The keys of DESIGN.md §3: backend, renderer, width, height, triangles, threads, frames,
+// median_ms, min_ms, max_ms.
+nlohmann::json jsonOf(const Timing& t);
 
 } // namespace phong::cli

@@ -125,25 +125,18 @@ void printSummary(const std::vector<Row>& all, const std::vector<std::string>& b
     }
 }
 
+// jsonOf(Timing)'s keys and scene, fragments_shaded, ns_per_fragment_per_thread,
+// triangles_per_s, baseline_ratio and within_1lsb_of_gl (null where there is no baseline or
+// gl row); a skipped row has scene, backend and skipped (the reason) only.
 nlohmann::json jsonOf(const Row& r) {
     if (r.skipped) return {{"scene", r.scene}, {"backend", r.backend}, {"skipped", *r.skipped}};
-    const Timing& t = r.t;
-    nlohmann::json row = {{"scene", r.scene},
-                          {"backend", r.backend},
-                          {"renderer", t.renderer},
-                          {"width", t.width},
-                          {"height", t.height},
-                          {"triangles", t.triangles},
-                          {"threads", t.threads},
-                          {"frames", t.frames},
-                          {"median_ms", t.medianMs},
-                          {"min_ms", t.minMs},
-                          {"max_ms", t.maxMs},
-                          {"fragments_shaded", r.fragments},
-                          {"ns_per_fragment_per_thread", nsPerFragmentPerThread(r)},
-                          {"triangles_per_s", trianglesPerSecond(r)},
-                          {"baseline_ratio", nullptr},
-                          {"within_1lsb_of_gl", nullptr}};
+    nlohmann::json row = jsonOf(r.t);
+    row["scene"] = r.scene;
+    row["fragments_shaded"] = r.fragments;
+    row["ns_per_fragment_per_thread"] = nsPerFragmentPerThread(r);
+    row["triangles_per_s"] = trianglesPerSecond(r);
+    row["baseline_ratio"] = nullptr;
+    row["within_1lsb_of_gl"] = nullptr;
     if (r.baselineRatio) row["baseline_ratio"] = *r.baselineRatio;
     if (r.vsGl) row["within_1lsb_of_gl"] = r.vsGl->fractionWithin(1);
     return row;

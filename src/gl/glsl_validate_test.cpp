@@ -1,5 +1,6 @@
 // The shaders as glslangValidator (Khronos' reference front end, Debian's glslang-tools)
-// sees them: every stage in every shading mode, exactly as shader_variants.cpp assembles it.
+// sees them: every stage in every shading mode, exactly as shader_variants.cpp assembles it,
+// for the chapter's scene and for specialized variants; and VariantKey's defines and hash.
 // A second compiler catches GLSL that llvmpipe happens to accept but the spec does not.
 #include "gl/shader_variants.hpp"
 #include "support/image_expect.hpp"
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace phong::gl {
 namespace {
@@ -48,8 +50,8 @@ TEST_P(GlslVariant, EveryPerTermFragmentShaderPassesGlslangValidator) {
         GTEST_SKIP() << "glslangValidator (Debian package glslang-tools) is not installed";
     std::string mode(shadingDefine(GetParam()));
     std::filesystem::path dir = phong::testing::freshTempDir("glsl-aov-" + mode);
-    for (const char* aov : {"diffuse", "specular", "ambient", "emissive", "normal", "view", "reflect", "ndotl", "rdotv",
-                            "depth", "uv"}) {
+    for (const char* aov :
+         {"diffuse", "specular", "ambient", "emissive", "normal", "view", "reflect", "ndotl", "rdotv", "depth", "uv"}) {
         std::filesystem::path source = dir / (std::string(aov) + ".frag");
         std::filesystem::path log = dir / (std::string(aov) + ".log");
         std::string text = shaderVariant("phong.frag", GetParam(), aov);
@@ -67,6 +69,61 @@ TEST_P(GlslVariant, DefinesTheModeRightAfterVersionAndExpandsIncludes) {
         EXPECT_EQ(text.rfind(expectedStart, 0), 0u) << file;
         EXPECT_EQ(text.find("\n#include"), std::string::npos) << file;
         EXPECT_NE(text.find("Terms phongTerms("), std::string::npos) << file << " lacks phong_lighting.glsl";
+    }
+}
+
+// Specialized variants beyond the chapter's scene: every light type at once, none at all,
+// Blinn, two-sided, every map, and no map — both stages, through glslangValidator.
+TEST(GlslSpecializedVariant, EveryLightTypeMapAndOptionPassesGlslangValidator) {
+    if (std::system("command -v glslangValidator > /dev/null 2>&1") != 0)
+        GTEST_SKIP() << "glslangValidator (Debian package glslang-tools) is not installed";
+    VariantKey all;
+    all.lightCount = 3;
+    all.lightTypes = {LightType::Directional, LightType::Point, LightType::Spot};
+    all.blinn = all.twoSided = all.specularMap = all.emissiveMap = true;
+    VariantKey none;
+    none.lightCount = 0;
+    none.colorMap = false;
+    std::filesystem::path dir = phong::testing::freshTempDir("glsl-specialized");
+    int n = 0;
+    for (VariantKey key : {all, none})
+        for (Shading shading : {Shading::Fragment, Shading::Vertex, Shading::None, Shading::Flat})
+            for (std::string aov : {"", "ndotl"})
+                for (Variant v : {Variant{"phong.vert", "vert"}, Variant{"phong.frag", "frag"}}) {
+                    key.shading = shading;
+                    key.aov = aov;
+                    std::filesystem::path source = dir / (std::to_string(++n) + "." + v.stage);
+                    std::filesystem::path log = dir / (std::to_string(n) + ".log");
+                    std::ofstream(source) << shaderVariant(v.file, key);
+                    std::string command = std::string("glslangValidator -S ") + v.stage + " '" + source.string() +
+                                          "' > '" + log.string() + "' 2>&1";
+                    EXPECT_EQ(std::system(command.c_str()), 0) << variantName(key) << ":\n" << readAll(log);
+                }
+}
+
+TEST(GlslSpecializedVariant, TheKeyBecomesDefinesAndEveryFieldChangesTheKey) {
+    std::vector<Light> lights(2);
+    lights[1].type = LightType::Spot;
+    RenderOptions options;
+    options.specular = SpecularModel::Blinn;
+    VariantKey key = VariantKey::forFrame(lights, options, {});
+    std::string defines = variantDefines(key);
+    for (const char* line : {"#define PHONG_LIGHT_COUNT 2\n", "#define PHONG_LIGHT_TYPES kDirectional, kSpot,\n",
+                             "#define PHONG_BLINN true\n", "#define PHONG_TWO_SIDED false\n",
+                             "#define PHONG_COLOR_MAP 1\n", "#define PHONG_SPECULAR_MAP 0\n"})
+        EXPECT_NE(defines.find(line), std::string::npos) << line << " in\n" << defines;
+    VariantKeyHash hash;
+    std::vector<VariantKey> changed(7, key);
+    changed[0].shading = Shading::Flat;
+    changed[1].lightTypes[1] = LightType::Point;
+    changed[2].lightCount = 1;
+    changed[3].twoSided = true;
+    changed[4].emissiveMap = true;
+    changed[5].aov = "uv";
+    changed[6].colorMap = false;
+    for (const VariantKey& other : changed) {
+        EXPECT_FALSE(other == key) << variantName(other);
+        EXPECT_NE(hash(other), hash(key)) << variantName(other);
     }
 }
 
