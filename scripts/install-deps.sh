@@ -13,6 +13,7 @@ packages=(
   libfreetype-dev fonts-dejavu-core libgif-dev libopenexr-dev
   libglfw3-dev libimgui-dev
 )
+packages+=(python3-distributed python3-dask python3-pytest) # phong.dask and its tests (src/python, python/phong)
 packages+=(clang libclang-rt-14-dev llvm) # make fuzz (libFuzzer), llvm-symbolizer for sanitizer reports
 if [[ "${1:-}" == "--web" ]]; then
   packages+=(emscripten nodejs chromium xvfb xauth)

@@ -107,4 +107,20 @@ private:
 // Frame `frame` of the turntable: `camera` turned by 60°·frame/fps about its up axis through `at`.
 Camera turntableCamera(const Camera& camera, int frame, double fps);
 
+// `phong batch JOBS.jsonl`: many jobs over worker threads (batch_command.cpp, src/batch/).
+class BatchCommand {
+public:
+    explicit BatchCommand(CLI::App& app);
+    bool chosen() const { return command_->parsed(); }
+    int run();
+
+private:
+    CLI::App* command_;
+    std::string jobs_;
+    int workers_ = 0;
+    bool resume_ = false;
+    bool failFast_ = false;
+    bool allowAnyPath_ = false;
+};
+
 } // namespace phong::cli

@@ -24,10 +24,11 @@ int main(int argc, char** argv) {
     phong::cli::CompareCommand compare(app);
     phong::cli::ProbeCommand probe(app);
     phong::cli::TurntableCommand turntable(app);
+    phong::cli::BatchCommand batch(app);
     std::string first = argc > 1 ? argv[1] : "";
     if (!first.empty() && first[0] != '-' && first != "render" && first != "bench" && first != "view" && first != "doctor" &&
-        first != "compare" && first != "probe" && first != "turntable") {
-        std::cerr << "phong: unknown command '" << argv[1] << "' (accepted: render, bench, view, doctor, compare, probe, turntable; see phong --help)\n";
+        first != "compare" && first != "probe" && first != "turntable" && first != "batch") {
+        std::cerr << "phong: unknown command '" << argv[1] << "' (accepted: render, bench, view, doctor, compare, probe, turntable, batch; see phong --help)\n";
         return int(phong::ExitCode::Usage);
     }
     try {
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
         if (compare.chosen()) return compare.run();
         if (probe.chosen()) return probe.run();
         if (turntable.chosen()) return turntable.run();
+        if (batch.chosen()) return batch.run();
     } catch (const phong::Error& e) {
         std::cerr << "phong: " << e.what() << "\n";
         return int(e.code());

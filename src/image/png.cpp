@@ -22,6 +22,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <new>
 #include <random>
 #include <sstream>
 #include <unistd.h>
@@ -137,6 +138,19 @@ std::string writeAndClose(const Image& image, std::FILE* file) {
     return reason;
 }
 
+void appendToBytes(png_structp png, png_bytep data, std::size_t length) {
+    auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+    bool grown = true;
+    try {
+        out->insert(out->end(), data, data + length);
+    } catch (const std::bad_alloc&) { // no C++ exception may cross libpng's C frames
+        grown = false;
+    }
+    if (!grown) png_error(png, "out of memory");
+}
+
+void noFlush(png_structp) {}
+
 // `<target>.tmp.<pid>.<random>`: in the target's folder so that rename() cannot cross file systems.
 std::string temporaryPathFor(const std::string& path) {
     std::ostringstream name;
@@ -222,6 +236,26 @@ void writePng(const Image& image, const std::string& path) {
         throw failed(reason);
     }
     syncParentFolder(path);
+}
+
+std::vector<std::uint8_t> encodePng(const Image& image) {
+    if (image.empty() || image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
+        throw backendError("cannot encode PNG: the image is empty or its pixel buffer does not match its size");
+    std::vector<std::uint8_t> bytes;
+    PngFailure failure;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, onPngError, onPngWarning);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    bool ok = info != nullptr;
+    if (ok) {
+        // libpng only reads through the row pointers when it writes; the cast drops const for its C API.
+        std::vector<png_bytep> rows =
+            rowPointers(const_cast<std::uint8_t*>(image.pixels.data()), image.width, image.height);
+        png_set_write_fn(png, &bytes, appendToBytes, noFlush);
+        ok = encode(png, info, rows.data(), image);
+    }
+    png_destroy_write_struct(&png, &info);
+    if (!ok) throw backendError("cannot encode PNG: " + (info ? failure.message : std::string("out of memory")));
+    return bytes;
 }
 
 Image readImage(const std::string& path) {

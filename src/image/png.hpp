@@ -4,7 +4,9 @@
 
 #include <phong/image.hpp>
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace phong {
 
@@ -23,5 +25,7 @@ Image readImage(const std::string& path);
 // the old file, untouched, or the complete new one. Throws backendError (exit 4) with the
 // reason (unwritable folder, full disk, read-only target) and leaves no temporary behind.
 void writePng(const Image& image, const std::string& path);
+// The bytes writePng writes, in memory (batch jobs gathered to a client; atomic_file.hpp writes them).
+std::vector<std::uint8_t> encodePng(const Image& image);
 
 } // namespace phong

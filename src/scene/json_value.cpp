@@ -52,15 +52,15 @@ std::string formatNumber(double x) {
 
 } // namespace
 
-nlohmann::json parse(const std::string& file, std::string_view text) {
+nlohmann::json parse(const std::string& file, std::string_view text, int line) {
     if (tooDeep(text))
-        throw inputError(file, 0, "invalid JSON: nested deeper than " + std::to_string(kMaxDepth) + " levels");
+        throw inputError(file, line, "invalid JSON: nested deeper than " + std::to_string(kMaxDepth) + " levels");
     try {
         return nlohmann::json::parse(text.begin(), text.end());
     } catch (const nlohmann::json::parse_error& e) {
-        throw inputError(file, lineOf(text, e.byte == 0 ? 0 : e.byte - 1), "invalid JSON: " + reasonOf(e));
+        throw inputError(file, line > 0 ? line : lineOf(text, e.byte == 0 ? 0 : e.byte - 1), "invalid JSON: " + reasonOf(e));
     } catch (const nlohmann::json::out_of_range&) { // 406: a number too large for a double (1e412)
-        throw inputError(file, 0, "invalid JSON: a number is out of range");
+        throw inputError(file, line, "invalid JSON: a number is out of range");
     }
 }
 

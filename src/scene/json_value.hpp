@@ -18,7 +18,8 @@ namespace phong::json {
 
 // Parses `text` (the contents of `file`). Malformed JSON → `FILE:LINE: invalid JSON: why`;
 // nesting deeper than kMaxDepth is refused before parsing (nlohmann's parser recurses).
-nlohmann::json parse(const std::string& file, std::string_view text);
+// `line` > 0: `text` is that one line of `file` (JSON Lines), and every error names it.
+nlohmann::json parse(const std::string& file, std::string_view text, int line = 0);
 inline constexpr int kMaxDepth = 128;
 
 // A value inside a parsed document. Cheap to copy: a reference and a pointer string.

@@ -15,9 +15,10 @@
 
 #include "scene/scene_file.hpp"
 
-#include "image/png.hpp"
+#include "scene/asset_cache.hpp"
 #include "scene/json_value.hpp"
 #include "scene/obj_parse.hpp"
+#include "scene/scene_document.hpp"
 
 #include <phong/limits.hpp>
 
@@ -26,14 +27,14 @@
 
 #include <charconv>
 #include <filesystem>
-#include <map>
 
-namespace phong {
-namespace {
+namespace phong::scene_document {
 
 using json::Value;
 
+namespace {
 constexpr int kMaxSide = 16384; // the command line's --size limit
+} // namespace
 
 glm::ivec2 sizeOf(const Value& v) {
     std::string text = v.string();
@@ -66,15 +67,18 @@ glm::vec4 backgroundOf(const Value& v) {
     return c;
 }
 
+namespace {
+
 glm::vec3 nonZero(const Value& v) {
     glm::vec3 d = v.vec3();
     if (glm::length(d) == 0.0f) throw v.error("must not be the zero vector");
     return d;
 }
 
-Camera cameraOf(const Value& v) {
+} // namespace
+
+Camera cameraOf(const Value& v, Camera c) {
     v.onlyKeys({"eye", "at", "up", "fovy", "near", "far"});
-    Camera c;
     if (auto x = v.find("eye")) c.eye = x->vec3();
     if (auto x = v.find("at")) c.at = x->vec3();
     if (auto x = v.find("up")) c.up = nonZero(*x);
@@ -90,6 +94,8 @@ Camera cameraOf(const Value& v) {
         throw v.error("up must not be parallel to the view direction (at minus eye)");
     return c;
 }
+
+namespace {
 
 glm::vec3 attenuationOf(const Value& v) {
     glm::vec3 k = v.vec3();
@@ -158,74 +164,36 @@ glm::mat4 transformOf(const Value& object) {
     return glm::translate(glm::mat4(1.0f), t) * r * glm::scale(glm::mat4(1.0f), s);
 }
 
-class SceneReader {
-  public:
-    SceneReader(const std::string& path, const LoadOptions& options)
-        : path_(path), folder_(std::filesystem::path(path).parent_path()), options_(options) {}
-    SceneFile read();
-
-  private:
-    void object(const Value& v, std::vector<Object>& objects, std::vector<Light>& lights);
-    void material(const Value& v, Material& m);
-    std::shared_ptr<const Texture> texture(const Value& v);
-    std::string relative(const std::string& name) const { return (folder_ / name).string(); }
-
-    std::string path_;
-    std::filesystem::path folder_;
-    LoadOptions options_;
-    nlohmann::json document_;
-    std::map<std::string, LoadedAsset> assets_;                       // by mesh spec: one load each
-    std::map<std::string, std::shared_ptr<const Texture>> textures_; // by path
-};
-
-SceneFile SceneReader::read() {
-    std::string text, reason;
-    if (!obj::readWholeFile(path_, text, reason)) throw inputError(path_, 0, "cannot open: " + reason);
-    document_ = json::parse(path_, text);
-    Value root(path_, document_);
-    root.onlyKeys({"$schema", "size", "background", "camera", "lights", "objects"});
-    SceneFile out;
-    if (auto v = root.find("size")) out.size = sizeOf(*v);
-    if (auto v = root.find("background")) out.scene.background = backgroundOf(*v), out.hasBackground = true;
-    if (auto v = root.find("camera")) out.scene.camera = cameraOf(*v), out.hasCamera = true;
-    if (auto v = root.find("lights")) {
-        out.scene.lights.clear();
-        for (std::size_t i = 0; i < v->size(); ++i) out.scene.lights.push_back(lightOf((*v)[i].expectObject()));
-        out.hasLights = true;
-    }
-    Value objects = root.get("objects");
-    if (objects.size() == 0) throw objects.error("expected at least one object");
-    std::vector<Light> assetLights;
-    for (std::size_t i = 0; i < objects.size(); ++i) object(objects[i].expectObject(), out.scene.objects, assetLights);
-    // glTF lights come with their objects; they replace the default sun, not the file's lights.
-    if (!assetLights.empty() && !out.hasLights) out.scene.lights.clear();
-    out.scene.lights.insert(out.scene.lights.end(), assetLights.begin(), assetLights.end());
-    return out;
+std::string relativeTo(const std::string& folder, const std::string& name) {
+    return (std::filesystem::path(folder) / name).string();
 }
 
-void SceneReader::object(const Value& v, std::vector<Object>& objects, std::vector<Light>& lights) {
+std::shared_ptr<const Texture> textureOf(const Value& v, const std::string& folder, AssetCache& assets) {
+    try {
+        return assets.texture(relativeTo(folder, v.string()));
+    } catch (const Error& e) {
+        throw v.error(e.what());
+    }
+}
+
+// One element of "objects": its mesh's objects placed by its transform, wearing its material;
+// the lights a glTF mesh brings, placed too.
+void readObject(const Value& v, const std::string& folder, AssetCache& assets, SceneFile& out,
+                std::vector<Light>& lights) {
     v.onlyKeys({"mesh", "transform", "matrix", "material"});
-    Value meshValue = v.get("mesh");
-    std::string spec = meshValue.string();
-    if (spec.rfind("builtin:", 0) != 0) spec = relative(spec);
+    const LoadedAsset& asset = meshOf(v.get("mesh"), folder, assets);
     glm::mat4 world = transformOf(v);
-    auto it = assets_.find(spec);
-    if (it == assets_.end()) {
-        try {
-            it = assets_.emplace(spec, loadAsset(spec, options_)).first;
-        } catch (const Error& e) {
-            if (e.code() != ExitCode::Usage) throw; // a mesh file's own error names that file
-            std::string what = e.what();
-            if (what.rfind("MESH: ", 0) == 0) what = what.substr(6);
-            throw meshValue.error(what);
-        }
+    std::optional<Value> material = v.find("material");
+    if (material && assets.validateOnly()) { // no objects to wear it: checked on its own
+        Material unused;
+        applyMaterial(*material, unused, folder, assets);
     }
-    for (Object object : it->second.objects) {
+    for (Object object : asset.objects) {
         object.world = world * object.world;
-        if (auto m = v.find("material")) material(*m, object.material);
-        objects.push_back(std::move(object));
+        if (material) applyMaterial(*material, object.material, folder, assets);
+        out.scene.objects.push_back(std::move(object));
     }
-    for (const Light& light : it->second.lights) {
+    for (const Light& light : asset.lights) {
         Light placed = light;
         placed.position = glm::vec3(world * glm::vec4(light.position, 1.0f));
         placed.direction = glm::normalize(glm::mat3(world) * light.direction);
@@ -234,44 +202,79 @@ void SceneReader::object(const Value& v, std::vector<Object>& objects, std::vect
     }
 }
 
-void SceneReader::material(const Value& v, Material& m) {
+} // namespace
+
+std::vector<Light> lightsOf(const Value& v) {
+    std::vector<Light> lights;
+    for (std::size_t i = 0; i < v.size(); ++i) lights.push_back(lightOf(v[i].expectObject()));
+    return lights;
+}
+
+void applyMaterial(const Value& v, Material& m, const std::string& folder, AssetCache& assets) {
     v.onlyKeys({"diffuse", "specular", "ambient", "emissive", "shininess", "texture", "specularMap", "emissiveMap"});
     if (auto x = v.find("diffuse")) m.diffuse = x->colour();
     if (auto x = v.find("specular")) m.specular = x->colour();
     if (auto x = v.find("ambient")) m.ambient = x->colour();
     if (auto x = v.find("emissive")) m.emissive = x->colour();
     if (auto x = v.find("shininess")) m.shininess = float(x->positive());
-    if (auto x = v.find("texture")) m.diffuseMap = texture(*x);
-    if (auto x = v.find("specularMap")) m.specularMap = texture(*x);
-    if (auto x = v.find("emissiveMap")) m.emissiveMap = texture(*x);
+    if (auto x = v.find("texture")) m.diffuseMap = textureOf(*x, folder, assets);
+    if (auto x = v.find("specularMap")) m.specularMap = textureOf(*x, folder, assets);
+    if (auto x = v.find("emissiveMap")) m.emissiveMap = textureOf(*x, folder, assets);
 }
 
-std::shared_ptr<const Texture> SceneReader::texture(const Value& v) {
-    std::string path = relative(v.string());
-    auto [it, added] = textures_.try_emplace(path);
-    if (added) {
-        try {
-            it->second = std::make_shared<const Texture>(Texture::fromImage(readImage(path), path));
-        } catch (const Error& e) {
-            textures_.erase(it);
-            throw v.error(e.what());
-        }
+const LoadedAsset& meshOf(const Value& v, const std::string& folder, AssetCache& assets) {
+    std::string spec = v.string();
+    if (spec.rfind("builtin:", 0) != 0) spec = relativeTo(folder, spec);
+    try {
+        return assets.mesh(spec);
+    } catch (const Error& e) {
+        if (e.code() != ExitCode::Usage) throw; // a mesh file's own error names that file
+        std::string what = e.what();
+        if (what.rfind("MESH: ", 0) == 0) what = what.substr(6);
+        throw v.error(what);
     }
-    return it->second;
 }
 
-} // namespace
+SceneFile readSceneRoot(const Value& root, const std::string& folder, AssetCache& assets) {
+    SceneFile out;
+    if (auto v = root.find("size")) out.size = sizeOf(*v);
+    if (auto v = root.find("background")) out.scene.background = backgroundOf(*v), out.hasBackground = true;
+    if (auto v = root.find("camera")) out.scene.camera = cameraOf(*v), out.hasCamera = true;
+    if (auto v = root.find("lights")) out.scene.lights = lightsOf(*v), out.hasLights = true;
+    Value objects = root.get("objects");
+    if (objects.size() == 0) throw objects.error("expected at least one object");
+    std::vector<Light> assetLights;
+    for (std::size_t i = 0; i < objects.size(); ++i) readObject(objects[i].expectObject(), folder, assets, out, assetLights);
+    // glTF lights come with their objects; they replace the default sun, not the file's lights.
+    if (!assetLights.empty() && !out.hasLights) out.scene.lights.clear();
+    out.scene.lights.insert(out.scene.lights.end(), assetLights.begin(), assetLights.end());
+    return out;
+}
+
+} // namespace phong::scene_document
+
+namespace phong {
+
+SceneFile readSceneFile(const std::string& path, AssetCache& assets) {
+    std::string text, reason;
+    if (!obj::readWholeFile(path, text, reason)) throw inputError(path, 0, "cannot open: " + reason);
+    nlohmann::json document = json::parse(path, text);
+    json::Value root(path, document);
+    root.onlyKeys({"$schema", "size", "background", "camera", "lights", "objects"});
+    return scene_document::readSceneRoot(root, std::filesystem::path(path).parent_path().string(), assets);
+}
 
 SceneFile loadSceneFile(const std::string& path, const LoadOptions& options) {
-    return SceneReader(path, options).read();
+    AssetCache assets(options); // one load per distinct mesh and texture in the file
+    return readSceneFile(path, assets);
 }
 
 std::optional<glm::ivec2> sceneFileSize(const std::string& path) {
     std::string text, reason;
     if (!obj::readWholeFile(path, text, reason)) throw inputError(path, 0, "cannot open: " + reason);
     nlohmann::json document = json::parse(path, text);
-    Value root(path, document);
-    if (auto v = root.find("size")) return sizeOf(*v);
+    json::Value root(path, document);
+    if (auto v = root.find("size")) return scene_document::sizeOf(*v);
     return std::nullopt;
 }
 

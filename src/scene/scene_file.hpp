@@ -14,6 +14,8 @@
 
 namespace phong {
 
+class AssetCache;
+
 struct SceneFile {
     Scene scene;
     std::optional<glm::ivec2> size; // "size": "WxH"
@@ -28,6 +30,9 @@ struct SceneFile {
 // pointer (`FILE: /objects/2/material/shininess: expected a number > 0`, exit 3). Mesh and
 // texture paths are relative to the scene file's folder.
 SceneFile loadSceneFile(const std::string& path, const LoadOptions& options = {});
+// The same with meshes and textures from `assets` (a batch worker's cache, or a validating
+// one that loads none of them: scene_document.hpp).
+SceneFile readSceneFile(const std::string& path, AssetCache& assets);
 
 // Only the file's "size", for the image size when --size is not given (no meshes are read).
 std::optional<glm::ivec2> sceneFileSize(const std::string& path);
