@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(phong VERSION 0.1.0 LANGUAGES C CXX)
+project(phong VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -9,6 +9,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PHONG_WERROR "Treat warnings as errors" ON)
 option(PHONG_TESTS "Build the tests" ON)
 option(PHONG_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+# The Python module. The asan preset turns it OFF: Debian's uninstrumented /usr/bin/python3
+# cannot load a sanitized extension (the ASan runtime must be the first library of the process),
+# so neither the module nor its tests could run there.
+option(PHONG_PYTHON "Build the Python module (import phong; src/python, python/phong)" ON)
 
 find_package(glm REQUIRED)
 find_package(PNG REQUIRED)
@@ -75,8 +79,14 @@ add_subdirectory(src/scene)
 add_subdirectory(src/shading)
 add_subdirectory(src/gl)
 add_subdirectory(src/soft)
+add_subdirectory(src/library)
 add_subdirectory(src/cli)
 add_subdirectory(src/viewer)
+# libphong.so, phong::phong, phong.pc, the man page and `cmake --install` (cmake/package.cmake).
+include(cmake/package.cmake)
+if(PHONG_PYTHON)
+  add_subdirectory(src/python)
+endif()
 if(PHONG_TESTS)
   add_subdirectory(tests)
 endif()

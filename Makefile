@@ -5,7 +5,7 @@ PRESET ?= release
 BUILD  := build/$(PRESET)
 JOBS   ?= 2
 
-.PHONY: all deps build demo test bench golden docs format clean fuzz asan-test viewer-deps web serve
+.PHONY: all deps build demo test bench golden docs format clean fuzz asan-test viewer-deps web serve install
 
 all: build
 
@@ -24,6 +24,12 @@ demo: build
 
 test: viewer-deps build
 	ctest --test-dir $(BUILD) -j$(JOBS) --output-on-failure --timeout 600
+
+# The library, headers, CMake package, phong.pc, the program, its man page and the Python
+# package (into PREFIX's lib/python3.X/dist-packages): `make install PREFIX=$$HOME/.local`.
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 bench: build
 	$(BUILD)/phong bench builtin:teapot --size 1920x1080 --frames 20 --threads 2

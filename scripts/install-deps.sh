@@ -13,6 +13,8 @@ packages=(
   libfreetype-dev fonts-dejavu-core libgif-dev libopenexr-dev
   libglfw3-dev libimgui-dev
 )
+# The Python module (PHONG_PYTHON), its tests and examples; help2man writes the man page.
+packages+=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib help2man)
 packages+=(clang libclang-rt-14-dev llvm) # make fuzz (libFuzzer), llvm-symbolizer for sanitizer reports
 if [[ "${1:-}" == "--web" ]]; then
   packages+=(emscripten nodejs chromium xvfb xauth)

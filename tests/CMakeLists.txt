@@ -15,3 +15,10 @@ if(tests)
   gtest_discover_tests(phong_integration_test WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
                        PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 endif()
+
+# The library as users get it: the package installed into a temporary prefix, the examples and
+# the Python module.
+add_subdirectory(install)
+if(PHONG_PYTHON)
+  add_subdirectory(python)
+endif()

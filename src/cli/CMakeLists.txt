@@ -1,4 +1,4 @@
-phong_folder(cli phong_gl phong_soft phong_scene phong_image CLI11::CLI11)
+phong_folder(cli phong_library phong_gl phong_soft phong_scene phong_image CLI11::CLI11)
 add_executable(phong ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(phong_cli PUBLIC nlohmann_json::nlohmann_json)
 target_link_libraries(phong PRIVATE phong_cli)

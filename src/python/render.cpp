@@ -1,0 +1,142 @@
+// phong.Renderer (a back end kept across frames), phong.probe and the image files. Frames come
+// back as numpy arrays over phong's own Image (no copy). The GIL is released while a frame is
+// drawn, so Python threads render in parallel on separate Renderers; one Renderer used by
+// several threads draws their frames one at a time (a GL context is current on one thread).
+#include "bindings.hpp"
+
+#include <phong/aov.hpp>
+#include <phong/backend.hpp>
+#include <phong/error.hpp>
+#include <phong/load.hpp>
+
+#include <mutex>
+
+namespace phong::python {
+
+namespace {
+
+struct PyRenderer {
+    std::unique_ptr<Renderer> renderer;
+    std::string backend;
+    int threads = 0;
+    std::mutex drawing; // held (without the GIL) while a frame is drawn
+
+    Renderer& get() {
+        if (!renderer) throw usageError("Renderer: closed");
+        return *renderer;
+    }
+};
+
+// The options every drawing call takes, in one place (render, aovs, probe).
+#define PHONG_RENDER_ARGS                                                                                             \
+    py::arg("width") = 800, py::arg("height") = 600, py::kw_only(), py::arg("shading") = "fragment",                 \
+        py::arg("specular") = "phong", py::arg("cull") = "none", py::arg("two_sided") = false
+
+py::array render(PyRenderer& self, const Scene& scene, int width, int height, const std::string& shading,
+                 const std::string& specular, const std::string& cull, bool twoSided) {
+    RenderOptions options = renderOptions(width, height, shading, specular, cull, twoSided, self.threads);
+    Renderer& renderer = self.get();
+    Scene frame = scene; // other Python threads may change `scene` while this frame is drawn
+    auto image = std::make_unique<Image>();
+    {
+        py::gil_scoped_release released;
+        std::lock_guard<std::mutex> lock(self.drawing);
+        renderer.render(frame, options, *image);
+    }
+    return imageArray(std::move(image));
+}
+
+py::dict aovs(PyRenderer& self, const Scene& scene, const std::vector<std::string>& names, int width, int height,
+              const std::string& shading, const std::string& specular, const std::string& cull, bool twoSided) {
+    RenderOptions options = renderOptions(width, height, shading, specular, cull, twoSided, self.threads);
+    Renderer& renderer = self.get();
+    Scene frame = scene;
+    std::vector<FloatImage> images;
+    {
+        py::gil_scoped_release released;
+        std::lock_guard<std::mutex> lock(self.drawing);
+        images = renderAovs(renderer, frame, options, names);
+    }
+    py::dict out;
+    for (std::size_t i = 0; i < images.size(); ++i)
+        out[py::str(names[i])] = floatImageArray(std::make_unique<FloatImage>(std::move(images[i])));
+    return out;
+}
+
+const char* kRenderDoc = R"(Draw one frame of `scene`; returns an (height, width, 4) uint8 RGBA array,
+top row first, that owns the frame's memory (phong's pixels, not a copy).
+
+shading: fragment (the chapter's per-fragment lighting) | vertex | none | flat
+specular: phong (max(r.v, 0)^sh) | blinn (max(n.h, 0)^sh)
+cull: none | back | front;  two_sided: flip back faces' normals toward the viewer.
+The same scene and options give the bytes `phong render` writes. The GIL is released while
+drawing. Raises phong.UsageError for bad options or a bad camera, phong.BackendError when the
+back end fails.)";
+
+const char* kAovsDoc = R"(The per-term images of `phong render --aov`: a dict name -> (height, width, 4)
+float32 array (alpha 1 where a triangle covers the pixel). names: any of phong.aov_names():
+diffuse specular ambient emissive (summed over the lights), normal view reflect (unit vectors),
+ndotl rdotv (in every channel), depth ((w - near) / (far - near)), uv. Drawn by this renderer's
+back end, so that diffuse + specular + ambient + emissive recombine into its colour.)";
+
+void bindRenderer(py::module_& m) {
+    py::class_<PyRenderer>(m, "Renderer", R"(A back end, kept across frames: its threads, GL context,
+compiled programs and uploaded meshes and textures are reused, so a loop of frames allocates
+only the images it returns.
+
+Renderer(backend="auto", threads=0): backend soft | gl | auto (gl on a hardware GPU, else the
+soft CPU pipeline, which beats llvmpipe); threads: the soft back end's threads, 0 = every core.
+Raises phong.BackendError when "gl" cannot be had. Use it as a context manager, or call
+close(), to free the GL context early.)")
+        .def(py::init([](const std::string& backend, int threads) {
+                 if (threads < 0 || threads > 1024) throw usageError("threads: expected 0 (all cores) to 1024");
+                 auto r = std::make_unique<PyRenderer>();
+                 r->renderer = makeRenderer(backend);
+                 r->backend = r->renderer->description().rfind("gl", 0) == 0 ? "gl" : "soft";
+                 r->threads = threads;
+                 return r;
+             }),
+             py::arg("backend") = "auto", py::arg("threads") = 0)
+        .def("render", &render, py::arg("scene"), PHONG_RENDER_ARGS, kRenderDoc)
+        .def("aovs", &aovs, py::arg("scene"), py::arg("names"), PHONG_RENDER_ARGS, kAovsDoc)
+        .def_property_readonly("backend", [](const PyRenderer& r) { return r.backend; }, "gl or soft: what auto chose")
+        .def_property_readonly("threads", [](const PyRenderer& r) { return r.threads; })
+        .def_property_readonly("description", [](PyRenderer& r) { return r.get().description(); },
+                               "\"gl: <GL_RENDERER>\" or \"soft: <SIMD>, N threads\"")
+        .def("close", [](PyRenderer& r) {
+            py::gil_scoped_release released;
+            std::lock_guard<std::mutex> lock(r.drawing);
+            r.renderer.reset();
+        }, "Free the back end now (its GL context, threads); the Renderer cannot draw afterwards.")
+        .def("__enter__", [](py::object self) { return self; })
+        .def("__exit__", [](PyRenderer& r, py::args) { r.renderer.reset(); })
+        .def("__repr__", [](PyRenderer& r) { return "<phong.Renderer " + (r.renderer ? r.renderer->description() : std::string("closed")) + ">"; });
+}
+
+} // namespace
+
+void bindRender(py::module_& m) {
+    bindRenderer(m);
+    m.def(
+        "_probe_json",
+        [](const Scene& scene, int x, int y, int width, int height, const std::string& shading, const std::string& specular,
+           const std::string& cull, bool twoSided) {
+            RenderOptions options = renderOptions(width, height, shading, specular, cull, twoSided, 1);
+            Scene frame = scene;
+            py::gil_scoped_release released;
+            return probeJson(frame, options, x, y);
+        },
+        py::arg("scene"), py::arg("x"), py::arg("y"), PHONG_RENDER_ARGS, "phong.probe's JSON text (use phong.probe).");
+    m.def("aov_names", &aovNames, "The names renderer.aovs() accepts.");
+    m.def("read_image", [](const std::string& path) { return imageArray(std::make_unique<Image>(readImage(path))); },
+          py::arg("path"), "A PNG or JPEG file as an (H, W, 4) uint8 array (phong.InputError for a bad file).");
+    m.def("write_png", [](const py::handle& array, const std::string& path) {
+              Image image = imageFromArray("write_png: array", array);
+              py::gil_scoped_release released;
+              writePng(image, path);
+          },
+          py::arg("array"), py::arg("path"),
+          "Write an (H, W, 3|4) uint8 array as a PNG, atomically (temporary file + rename), as `phong render` does.");
+}
+
+} // namespace phong::python
