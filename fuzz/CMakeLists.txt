@@ -19,6 +19,8 @@ endfunction()
 phong_fuzzer(obj phong_scene)
 phong_fuzzer(image phong_scene phong_image)
 phong_fuzzer(gltf phong_scene)
+phong_fuzzer(ply phong_scene)
+phong_fuzzer(stl phong_scene)
 phong_fuzzer(scene phong_scene)
 phong_fuzzer(soft phong_soft)
 # The --light grammar without the rest of the CLI (its library pulls in the viewer and GL).

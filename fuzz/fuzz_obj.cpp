@@ -2,7 +2,6 @@
 // `#---mtl` splits it, and what follows is written beside it as `m.mtl` (which the OBJ can
 // name with `mtllib m.mtl`). `t.png`, a valid 2×2 texture, is there for map_Kd to find.
 #include "fuzz_support.hpp"
-
 #include "image/png.hpp"
 #include "scene/assets.hpp"
 
@@ -23,7 +22,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     phong::fuzz::writeFile(dir / "m.obj", text.substr(0, split));
     phong::fuzz::writeFile(dir / "m.mtl", split == std::string_view::npos ? "" : text.substr(split));
     try {
-        std::vector<phong::Object> objects = phong::loadObj((dir / "m.obj").string());
+        phong::LoadOptions options; // lenient or strict by the first byte's parity; warnings discarded
+        options.strict = size > 0 && (data[0] & 1);
+        options.onWarning = [](const std::string&) {};
+        std::vector<phong::Object> objects = phong::loadObj((dir / "m.obj").string(), options);
         // What the loader promises (DESIGN.md §2): whole triangles, indices in range, a normal
         // and a uv per position.
         for (const phong::Object& object : objects) {

@@ -9,7 +9,7 @@ seconds=${1:-60}
 shift || true
 names=("$@")
 build=build/asan/fuzz # the executables, and the scratch corpora, artifacts and logs
-if [[ ${#names[@]} -eq 0 ]]; then names=(obj image light gltf scene soft); fi
+if [[ ${#names[@]} -eq 0 ]]; then names=(obj image light gltf scene soft ply stl); fi
 mkdir -p "$build/artifacts"
 for name in "${names[@]}"; do
   mkdir -p "$build/corpus/$name"

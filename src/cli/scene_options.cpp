@@ -20,6 +20,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
         ->capture_default_str();
     app.add_option("--scene", o.scene, "JSON scene file (docs/scene.schema.json); options given override it");
     app.add_flag("--allow-any-path", o.allowAnyPath, "let glTF files read buffers and images outside their folder");
+    app.add_flag("--strict", o.strict, "refuse what loaders would skip or replace with a warning (exit 3)");
     app.add_option("--size", o.size, "image size WxH [the scene file's, else 800x600]")
         ->each([&o](const std::string&) { o.sizeGiven = true; });
     app.add_option("--backend", o.backend, "auto|gl|soft (auto: gl on a hardware GPU, else soft)")
@@ -37,6 +38,8 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     camera("--fovy", o.fovy, "vertical field of view, degrees [60]");
     camera("--near", o.near, "near plane distance [5]");
     camera("--far", o.far, "far plane distance [300]");
+    app.add_option("--camera", o.camera, "N: the glTF file's cameras[N] (other camera options override it)")
+        ->group("Camera (chapter's defaults)");
     auto light = inGroup("Lights (the sun unless --light)");
     light("--light-dir", o.lightDir, "direction to the light X,Y,Z [1,1,1]");
     light("--light-diffuse", o.lightDiffuse, "sd R,G,B [0.9,0.9,0.9]");
@@ -89,6 +92,30 @@ Camera cameraFromOptions(const SceneOptions& o, Camera c = Camera{}) {
     if (glm::length(glm::cross(glm::normalize(forward), c.up)) < 1e-6f)
         throw usageError("--up: must not be zero or parallel to the view direction (--at minus --eye)");
     return c;
+}
+
+// The camera options given, for framing a loaded mesh (what is not given is derived).
+CameraRequest cameraRequest(const SceneOptions& o, CameraRequest r = {}) {
+    if (o.eye) r.eye = parseVector("--eye", *o.eye);
+    if (o.at) r.at = parseVector("--at", *o.at);
+    if (o.up) r.up = parseVector("--up", *o.up);
+    if (o.fovy) r.fovy = parseNumber("--fovy", *o.fovy);
+    if (o.near) r.near = parseNumber("--near", *o.near);
+    if (o.far) r.far = parseNumber("--far", *o.far);
+    return r;
+}
+
+// --camera N: the file's camera, as the request the given options are laid over.
+CameraRequest fileCamera(const SceneOptions& o, const LoadedAsset& asset) {
+    if (!o.camera) return {};
+    std::size_t n = asset.cameras.size();
+    if (*o.camera < 0 || std::size_t(*o.camera) >= n)
+        throw usageError("--camera: expected 0.." + std::to_string(int(n) - 1) + " (" + o.mesh + " has " +
+                         std::to_string(n) + " cameras)");
+    if (!asset.cameras[std::size_t(*o.camera)])
+        throw usageError("--camera: camera " + std::to_string(*o.camera) + " of " + o.mesh +
+                         " is orthographic or placed by no node");
+    return *asset.cameras[std::size_t(*o.camera)];
 }
 
 bool anySunOption(const SceneOptions& o) { return o.lightDir || o.lightDiffuse || o.lightSpecular || o.lightAmbient; }
@@ -151,18 +178,24 @@ std::shared_ptr<const Texture> textureOption(const SceneOptions& o) {
     return std::make_shared<const Texture>(Texture::fromImage(readImage(*o.texture), *o.texture));
 }
 
-// MESH: the chapter's camera for built-ins, automatic framing for a loaded file; the lights
-// a glTF brings replace the sun unless a light option is given.
+// MESH: the chapter's camera and sun for built-ins; for a loaded file, framing from the camera
+// options given (and --camera's), and a sun placed for that eye. The lights a glTF brings
+// replace the sun unless a light option is given.
 Scene sceneFromMesh(const SceneOptions& o, const LoadOptions& load) {
     Scene scene;
     scene.background = parseRgba("--background", o.background);
     scene.lights = buildLights(o);
+    bool builtin = o.mesh.rfind("builtin:", 0) == 0;
+    if (builtin && o.camera) throw usageError("--camera: the built-in meshes have no cameras");
     LoadedAsset asset = loadAsset(o.mesh, load);
     scene.objects = std::move(asset.objects);
-    if (!asset.lights.empty() && o.lights.empty() && !anySunOption(o)) scene.lights = asset.lights;
-    bool builtin = o.mesh.rfind("builtin:", 0) == 0;
-    scene.camera = (builtin || anyCameraOption(o)) ? cameraFromOptions(o)
-                                                   : frameBounds(bounds(scene.objects), 60.0f, aspectOf(o));
+    bool lightGiven = !o.lights.empty() || anySunOption(o);
+    if (builtin) {
+        scene.camera = cameraFromOptions(o);
+        return scene;
+    }
+    scene.camera = frameObjects(scene.objects, cameraRequest(o, fileCamera(o, asset)), aspectOf(o));
+    if (!lightGiven) scene.lights = asset.lights.empty() ? std::vector<Light>{framedSun(scene.camera)} : asset.lights;
     return scene;
 }
 
@@ -173,7 +206,7 @@ Scene sceneFromFile(const SceneOptions& o, const LoadOptions& load) {
     if (anyCameraOption(o) || file.hasCamera)
         scene.camera = cameraFromOptions(o, file.hasCamera ? scene.camera : Camera{});
     else
-        scene.camera = frameBounds(bounds(scene.objects), 60.0f, aspectOf(o));
+        scene.camera = frameObjects(scene.objects, {}, aspectOf(o));
     if (!o.lights.empty() || anySunOption(o)) scene.lights = buildLights(o);
     if (o.backgroundGiven) scene.background = parseRgba("--background", o.background);
     return scene;
@@ -184,7 +217,7 @@ Scene sceneFromFile(const SceneOptions& o, const LoadOptions& load) {
 Scene buildScene(const SceneOptions& o) {
     parseChoice("--backend", o.backend, {"auto", "gl", "soft"});
     buildRenderOptions(o); // usage errors before any file is read
-    LoadOptions load{o.allowAnyPath};
+    LoadOptions load{o.allowAnyPath, o.strict, {}};
     Scene scene = o.scene ? sceneFromFile(o, load) : sceneFromMesh(o, load);
     if (scene.lights.size() > std::size_t(shading::kMaxLights)) {
         std::string what = "the scene has " + std::to_string(scene.lights.size()) + " lights; at most " +

@@ -17,10 +17,12 @@ struct SceneOptions {
     std::string mesh = "builtin:teapot";
     std::optional<std::string> scene; // --scene FILE.json: what it gives, options given override
     bool allowAnyPath = false;        // glTF: buffers and images outside the asset's folder
+    bool strict = false;              // --strict: a loader's warnings are errors (exit 3)
     std::string size = "800x600";
     bool sizeGiven = false;           // --size given: it overrides the scene file's size
     std::string backend = "auto";
     std::optional<std::string> eye, at, up, fovy, near, far;
+    std::optional<int> camera; // --camera N: the glTF file's cameras[N]
     std::optional<std::string> lightDir, lightDiffuse, lightSpecular, lightAmbient;
     std::vector<std::string> lights; // --light, repeatable: light_spec.hpp's grammar
     std::optional<std::string> texture;

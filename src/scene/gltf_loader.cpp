@@ -11,20 +11,23 @@
 // - Primitives whose mode is not TRIANGLES (4) are skipped with a warning: a file with a few
 //   helper lines still shows its surfaces. A file with no triangles at all is an error.
 // - No NORMAL: flat normals, as the glTF spec requires (each triangle gets its own vertices).
+// - Morph targets at the mesh's default weights; cameras placed by their first node, for
+//   --camera (gltf_cameras.hpp).
 // - uv as is: glTF's (0,0) is the image's top-left, phong's internal convention.
 // - Lights: sd = ss = color × intensity, sa = 0 (glTF lights have no ambient part); point and
 //   spot fall off as 1/d² (kq = 1), glTF's physical law; `range` is ignored.
 
 #include "scene/assets.hpp"
 #include "scene/gltf_accessors.hpp"
+#include "scene/gltf_cameras.hpp"
 #include "scene/gltf_materials.hpp"
+#include "scene/load_warnings.hpp"
 
 #include <phong/limits.hpp>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include <iostream>
 #include <map>
 
 namespace phong {
@@ -57,7 +60,32 @@ Mesh flatShaded(const Mesh& indexed) {
     return flat;
 }
 
-Mesh readPrimitive(GltfDocument& doc, const Value& primitive, std::string name) {
+// Morph targets at the mesh's default `weights` (glTF 2.0 §3.7.2.2): POSITION and NORMAL
+// displaced by Σ weight·delta. Every target accessor is read (and so validated), weight 0 too.
+void applyMorphTargets(GltfDocument& doc, const Value& primitive, const Value& meshValue, Mesh& mesh,
+                       std::vector<glm::vec3>& normals) {
+    std::optional<Value> targets = primitive.find("targets");
+    if (!targets) return;
+    std::vector<float> weights(targets->size(), 0.0f);
+    if (std::optional<Value> w = meshValue.find("weights"); w && targets->size() > 0)
+        weights = w->numbers(targets->size());
+    for (std::size_t t = 0; t < targets->size(); ++t) {
+        Value target = (*targets)[t].expectObject();
+        auto displace = [&](const char* name, std::vector<glm::vec3>& base) {
+            std::optional<Value> ref = target.find(name);
+            if (!ref) return;
+            std::vector<glm::vec3> delta = gltf::readVec3(doc, *ref);
+            if (delta.size() != mesh.positions.size())
+                throw ref->error("has " + std::to_string(delta.size()) + " elements, POSITION has " +
+                                 std::to_string(mesh.positions.size()));
+            for (std::size_t i = 0; i < base.size() && weights[t] != 0.0f; ++i) base[i] += weights[t] * delta[i];
+        };
+        displace("POSITION", mesh.positions);
+        displace("NORMAL", normals);
+    }
+}
+
+Mesh readPrimitive(GltfDocument& doc, const Value& primitive, const Value& meshValue, std::string name) {
     Value attributes = primitive.get("attributes").expectObject();
     Mesh mesh;
     mesh.name = std::move(name);
@@ -78,14 +106,20 @@ Mesh readPrimitive(GltfDocument& doc, const Value& primitive, std::string name) 
     if (mesh.indices.size() % 3 != 0)
         throw primitive.error(std::to_string(mesh.indices.size()) + " vertices do not make whole triangles");
     std::optional<Value> normal = attributes.find("NORMAL");
+    if (normal) {
+        mesh.normals = gltf::readVec3(doc, *normal);
+        sameCount(*normal, mesh.normals.size());
+    }
+    applyMorphTargets(doc, primitive, meshValue, mesh, mesh.normals);
+    for (const glm::vec3& p : mesh.positions)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            throw primitive.error("morph targets move a position past float's range");
     if (!normal) return flatShaded(mesh);
-    mesh.normals = gltf::readVec3(doc, *normal);
-    sameCount(*normal, mesh.normals.size());
     for (glm::vec3& v : mesh.normals) v = glm::length(v) > 0.0f ? glm::normalize(v) : glm::vec3(0.0f, 1.0f, 0.0f);
     return mesh;
 }
 
-Primitives readMesh(GltfDocument& doc, gltf::MaterialReader& materials, std::size_t index) {
+Primitives readMesh(GltfDocument& doc, gltf::MaterialReader& materials, std::size_t index, LoadWarnings& warnings) {
     Value mesh = doc.item("meshes", index);
     Value list = mesh.get("primitives");
     if (list.size() == 0) throw list.error("expected at least one primitive");
@@ -94,14 +128,16 @@ Primitives readMesh(GltfDocument& doc, gltf::MaterialReader& materials, std::siz
     for (std::size_t p = 0; p < list.size(); ++p) {
         Value primitive = list[p].expectObject();
         if (std::optional<Value> mode = primitive.find("mode"); mode && mode->index() != kTriangles) {
-            std::cerr << doc.path() << ": warning: " << primitive.pointer() << ": mode " << mode->index()
-                      << " skipped (only TRIANGLES, mode 4, is drawn)\n";
+            warnings.warn(doc.path(), 0, "mode " + std::to_string(mode->index()),
+                          primitive.pointer() + ": mode " + std::to_string(mode->index()) +
+                              " skipped (only TRIANGLES, mode 4, is drawn)");
             continue;
         }
         std::optional<std::size_t> materialIndex;
-        if (std::optional<Value> m = primitive.find("material")) materialIndex = m->indexBelow(doc.count("materials"), "materials");
+        if (std::optional<Value> m = primitive.find("material"))
+            materialIndex = m->indexBelow(doc.count("materials"), "materials");
         Object object;
-        object.mesh = std::make_shared<const Mesh>(readPrimitive(doc, primitive, name));
+        object.mesh = std::make_shared<const Mesh>(readPrimitive(doc, primitive, mesh, name));
         object.material = materials.material(materialIndex);
         out.push_back(std::move(object));
     }
@@ -156,8 +192,10 @@ std::vector<Light> readLights(GltfDocument& doc) {
             light.type = LightType::Spot;
             std::optional<Value> spot = l.find("spot");
             double inner = 0.0, outer = glm::pi<double>() / 4.0;
-            if (spot && spot->find("innerConeAngle")) inner = spot->get("innerConeAngle").inRange(0.0, glm::pi<double>() / 2);
-            if (spot && spot->find("outerConeAngle")) outer = spot->get("outerConeAngle").inRange(0.0, glm::pi<double>() / 2);
+            if (spot && spot->find("innerConeAngle"))
+                inner = spot->get("innerConeAngle").inRange(0.0, glm::pi<double>() / 2);
+            if (spot && spot->find("outerConeAngle"))
+                outer = spot->get("outerConeAngle").inRange(0.0, glm::pi<double>() / 2);
             if (!(inner < outer)) throw l.error("spot innerConeAngle must be less than outerConeAngle");
             light.cosInner = float(std::cos(inner));
             light.cosOuter = float(std::cos(outer));
@@ -192,7 +230,8 @@ std::vector<std::size_t> rootNodes(GltfDocument& doc) {
     std::vector<bool> isChild(nodes, false);
     for (std::size_t i = 0; i < nodes; ++i)
         if (std::optional<Value> children = doc.item("nodes", i).find("children"))
-            for (std::size_t c = 0; c < children->size(); ++c) isChild[(*children)[c].indexBelow(nodes, "nodes")] = true;
+            for (std::size_t c = 0; c < children->size(); ++c)
+                isChild[(*children)[c].indexBelow(nodes, "nodes")] = true;
     std::vector<std::size_t> roots;
     for (std::size_t i = 0; i < nodes; ++i)
         if (!isChild[i]) roots.push_back(i);
@@ -203,10 +242,13 @@ std::vector<std::size_t> rootNodes(GltfDocument& doc) {
 
 LoadedAsset loadGltf(const std::string& path, const LoadOptions& options) {
     GltfDocument doc(path, options.allowAnyPath);
-    gltf::MaterialReader materials(doc);
+    LoadWarnings warnings(options);
+    gltf::MaterialReader materials(doc, warnings);
     std::vector<Light> lightTypes = readLights(doc);
     std::map<std::size_t, Primitives> meshes;
     LoadedAsset asset;
+    asset.cameras.resize(doc.count("cameras"));
+    std::vector<bool> cameraPlaced(asset.cameras.size(), false);
     std::size_t nodeCount = doc.count("nodes");
     std::vector<bool> visited(nodeCount, false);
     std::size_t triangles = 0;
@@ -223,7 +265,7 @@ LoadedAsset loadGltf(const std::string& path, const LoadOptions& options) {
         glm::mat4 world = parent * localMatrix(node);
         if (std::optional<Value> mesh = node.find("mesh")) {
             std::size_t m = mesh->indexBelow(doc.count("meshes"), "meshes");
-            if (!meshes.count(m)) meshes[m] = readMesh(doc, materials, m);
+            if (!meshes.count(m)) meshes[m] = readMesh(doc, materials, m, warnings);
             for (Object object : meshes[m]) {
                 triangles += object.mesh->triangleCount(); // instances count: each node draws its mesh again
                 if (triangles > kMaxTriangles)
@@ -233,11 +275,18 @@ LoadedAsset loadGltf(const std::string& path, const LoadOptions& options) {
                 asset.objects.push_back(std::move(object));
             }
         }
+        if (std::optional<Value> camera = node.find("camera")) {
+            std::size_t c = camera->indexBelow(asset.cameras.size(), "cameras");
+            if (!cameraPlaced[c]) asset.cameras[c] = gltf::readCamera(doc, c, world);
+            cameraPlaced[c] = true;
+        }
         std::optional<Value> extensions = node.find("extensions");
         if (std::optional<Value> light = extensions ? extensions->find("KHR_lights_punctual") : std::nullopt)
-            asset.lights.push_back(placed(lightTypes.at(light->get("light").indexBelow(lightTypes.size(), "lights")), world));
+            asset.lights.push_back(
+                placed(lightTypes.at(light->get("light").indexBelow(lightTypes.size(), "lights")), world));
         if (std::optional<Value> children = node.find("children"))
-            for (std::size_t c = children->size(); c-- > 0;) stack.emplace_back((*children)[c].indexBelow(nodeCount, "nodes"), world);
+            for (std::size_t c = children->size(); c-- > 0;)
+                stack.emplace_back((*children)[c].indexBelow(nodeCount, "nodes"), world);
     }
     if (asset.objects.empty()) throw doc.error("contains no triangles to draw");
     return asset;

@@ -147,21 +147,27 @@ TEST(LoadGltf, NonTriangleModesAreSkippedWithAWarning) {
 
 TEST(LoadGltf, MaterialsMapToPhongTerms) {
     GltfBuilder b = triangleGltf();
-    b.json["materials"] = {{{"pbrMetallicRoughness",
-                             {{"baseColorFactor", {0.5, 0.25, 1.0, 0.75}}, {"metallicFactor", 0.5}, {"roughnessFactor", 0.5}}},
-                            {"emissiveFactor", {0.1, 0.2, 0.3}},
-                            {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2.0}}}}}}};
+    b.json["materials"] = {
+        {{"pbrMetallicRoughness",
+          {{"baseColorFactor", {0.5, 0.25, 1.0, 0.75}}, {"metallicFactor", 0.5}, {"roughnessFactor", 0.5}}},
+         {"emissiveFactor", {0.1, 0.2, 0.3}},
+         {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2.0}}}}}}};
     b.json["meshes"][0]["primitives"][0]["material"] = 0;
     Material m = load(b, "gltf-material").objects.at(0).material;
-    expectNear(m.diffuse, {0.5f, 0.25f, 1.0f});
-    expectNear(m.specular, {0.27f, 0.145f, 0.52f}); // mix(0.04, base, 0.5)
-    EXPECT_FLOAT_EQ(m.shininess, 30.0f);             // 2 / 0.5⁴ − 2
-    expectNear(m.ambient, {0.1f, 0.05f, 0.2f});      // 0.2 × base
-    expectNear(m.emissive, {0.2f, 0.4f, 0.6f});      // × emissiveStrength
+    // F0 = mix(0.04, base, 0.5) = (0.27, 0.145, 0.52); g = (1 − 0.5)² = 0.25.
+    expectNear(m.diffuse, {0.4525f, 0.23375f, 0.89f});        // base × 0.5 + F0 × 0.75
+    expectNear(m.specular, {0.320625f, 0.1721875f, 0.6175f}); // F0 × 0.25 × (30 + 8) / 8
+    EXPECT_FLOAT_EQ(m.shininess, 30.0f);                      // 2 / 0.5⁴ − 2
+    expectNear(m.ambient, {0.0905f, 0.04675f, 0.178f});       // 0.2 × md
+    expectNear(m.emissive, {0.2f, 0.4f, 0.6f});               // × emissiveStrength
     EXPECT_FLOAT_EQ(m.opacity, 0.75f);
     EXPECT_EQ(m.diffuseMap, nullptr);
     EXPECT_FLOAT_EQ(gltf::shininessFromRoughness(1.0f), 1.0f);    // 2 − 2 = 0, clamped up
     EXPECT_FLOAT_EQ(gltf::shininessFromRoughness(0.0f), 1000.0f); // a mirror, clamped down
+    // glTF's default material (metallic 1, roughness 1): white diffuse, no highlight.
+    gltf::PhongTerms byDefault = gltf::phongFromMetallicRoughness(glm::vec3(1.0f), 1.0f, 1.0f);
+    expectNear(byDefault.md, glm::vec3(1.0f));
+    expectNear(byDefault.ms, glm::vec3(0.0f));
 }
 
 TEST(LoadGltf, TexturesFromDataUrisAndBufferViewsAreSharedAndKeepTheirWrap) {
@@ -174,9 +180,9 @@ TEST(LoadGltf, TexturesFromDataUrisAndBufferViewsAreSharedAndKeepTheirWrap) {
                         {{"bufferView", view}, {"mimeType", "image/png"}}};
     b.json["samplers"] = {{{"wrapS", 33071}, {"wrapT", 33071}}};
     b.json["textures"] = {{{"source", 0}}, {{"source", 1}, {"sampler", 0}}};
-    b.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
-                            {"emissiveTexture", {{"index", 1}}}},
-                           {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    b.json["materials"] = {
+        {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}, {"emissiveTexture", {{"index", 1}}}},
+        {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
     b.json["meshes"][0]["primitives"][0]["material"] = 0;
     b.json["meshes"][0]["primitives"].push_back(b.json["meshes"][0]["primitives"][0]);
     b.json["meshes"][0]["primitives"][1]["material"] = 1;
@@ -203,7 +209,8 @@ TEST(LoadGltf, PunctualLightsArePlacedByTheirNodes) {
     float s = std::sqrt(0.5f);
     b.node({{"rotation", {-s, 0, 0, s}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
     b.node({{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
-    b.node({{"translation", {0, 5, 0}}, {"rotation", {-s, 0, 0, s}},
+    b.node({{"translation", {0, 5, 0}},
+            {"rotation", {-s, 0, 0, s}},
             {"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}});
     LoadedAsset asset = load(b, "gltf-lights");
     ASSERT_EQ(asset.lights.size(), 3u);

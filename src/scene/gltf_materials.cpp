@@ -1,9 +1,14 @@
 // glTF materials (see gltf_materials.hpp and docs/design-notes.md).
 //
-//   md factor = baseColorFactor.rgb        md map = baseColorTexture
-//   ms        = mix(0.04, baseColorFactor.rgb, metallicFactor)
-//   sh        = 2 / roughnessFactor⁴ − 2, clamped to [1, 1000]
-//   ma        = 0.2 × baseColorFactor.rgb  (the chapter's 0.2, tinted like the surface)
+//   F0 = mix(0.04, base, metallic)   g = (1 − roughness)²   (base = baseColorFactor.rgb)
+//   md factor = base × (1 − metallic) + F0 × (1 − g)      md map = baseColorTexture
+//   ms        = min(F0 × g × (sh + 8) / 8, 1)
+//   sh        = 2 / roughness⁴ − 2, clamped to [1, 1000]
+//   ma        = 0.2 × md factor  (the chapter's 0.2, tinted like the surface)
+// Why (docs/design-notes.md, "glTF materials in Phong terms"): the rough part of the specular
+// lobe spreads its energy like diffuse light, so it is counted as diffuse, and the glossy
+// part gets the normalized lobe's peak; glTF's default material is then a white diffuse
+// surface, not a broad white highlight over everything.
 //   me        = emissiveFactor × KHR_materials_emissive_strength   me map = emissiveTexture
 //   opacity   = baseColorFactor.a
 // metallicRoughnessTexture, normalTexture and occlusionTexture have no term in the chapter's
@@ -13,6 +18,7 @@
 
 #include "image/png.hpp"
 #include "scene/gltf_accessors.hpp"
+#include "scene/load_warnings.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -20,7 +26,6 @@
 #include <cstdio>
 #include <fcntl.h>
 #include <filesystem>
-#include <iostream>
 #include <unistd.h>
 
 namespace phong::gltf {
@@ -61,12 +66,13 @@ Image decodeEmbedded(const Bytes& bytes, const json::Value& where) {
     } catch (const Error& e) {
         std::string what = e.what();
         std::string prefix = file.path() + ": ";
-        if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size()); // the temporary's name means nothing to a user
+        if (what.rfind(prefix, 0) == 0)
+            what = what.substr(prefix.size()); // the temporary's name means nothing to a user
         throw where.error(what);
     }
 }
 
-Wrap wrapOf(GltfDocument& doc, const json::Value& texture) {
+Wrap wrapOf(GltfDocument& doc, const json::Value& texture, LoadWarnings& warnings) {
     std::optional<json::Value> samplerRef = texture.find("sampler");
     if (!samplerRef) return Wrap::Repeat;
     json::Value sampler = doc.item("samplers", samplerRef->indexBelow(doc.count("samplers"), "samplers"));
@@ -78,13 +84,25 @@ Wrap wrapOf(GltfDocument& doc, const json::Value& texture) {
             if (wrap[i] != kRepeat && wrap[i] != kClampToEdge && wrap[i] != kMirroredRepeat)
                 throw w->error("unknown wrap mode " + std::to_string(wrap[i]));
             if (wrap[i] == kMirroredRepeat)
-                std::cerr << doc.path() << ": warning: " << w->pointer() << ": MIRRORED_REPEAT is drawn as REPEAT\n";
+                warnings.warn(doc.path(), 0, "MIRRORED_REPEAT", w->pointer() + ": MIRRORED_REPEAT is drawn as REPEAT");
         }
     // One wrap mode per texture in phong: clamped only when both directions are.
     return wrap[0] == kClampToEdge && wrap[1] == kClampToEdge ? Wrap::ClampToEdge : Wrap::Repeat;
 }
 
 } // namespace
+
+PhongTerms phongFromMetallicRoughness(glm::vec3 base, float metallic, float roughness) {
+    glm::vec3 f0 = specularFromMetallic(base, metallic);
+    float glossy = (1.0f - roughness) * (1.0f - roughness);
+    PhongTerms t;
+    t.sh = shininessFromRoughness(roughness);
+    t.md = base * (1.0f - metallic) + f0 * (1.0f - glossy);
+    // (sh + 8) / 8: the peak of the energy-normalized Blinn-Phong lobe, with the chapter's
+    // diffuse term's missing 1/π folded in (Akenine-Möller et al., Real-Time Rendering §9.8).
+    t.ms = glm::min(f0 * glossy * ((t.sh + 8.0f) / 8.0f), glm::vec3(1.0f));
+    return t;
+}
 
 float shininessFromRoughness(float roughness) {
     // Blinn-Phong's exponent for the same highlight width as GGX with α = roughness²:
@@ -119,11 +137,12 @@ std::shared_ptr<const Texture> MaterialReader::texture(const json::Value& textur
     textureInfo.expectObject();
     if (std::optional<json::Value> set = textureInfo.find("texCoord"); set && set->index() != 0)
         throw set->error("only TEXCOORD_0 is supported");
-    json::Value texture = doc_.item("textures", textureInfo.get("index").indexBelow(doc_.count("textures"), "textures"));
+    json::Value texture =
+        doc_.item("textures", textureInfo.get("index").indexBelow(doc_.count("textures"), "textures"));
     std::optional<json::Value> source = texture.find("source");
     if (!source) throw texture.error("has no source image (image extensions are not supported)");
     std::size_t imageIndex = source->indexBelow(doc_.count("images"), "images");
-    Wrap wrap = wrapOf(doc_, texture);
+    Wrap wrap = wrapOf(doc_, texture, warnings_);
     auto [it, added] = textures_.try_emplace({imageIndex, wrap});
     if (added) {
         try {
@@ -156,16 +175,18 @@ Material MaterialReader::material(std::optional<std::size_t> index) {
         if (std::optional<json::Value> f = pbr->find("roughnessFactor")) roughness = float(f->inRange(0.0, 1.0));
         if (std::optional<json::Value> t = pbr->find("baseColorTexture")) m.diffuseMap = texture(*t);
     }
-    m.diffuse = glm::vec3(base);
+    PhongTerms terms = phongFromMetallicRoughness(glm::vec3(base), metallic, roughness);
+    m.diffuse = terms.md;
     m.opacity = base.a;
-    m.specular = specularFromMetallic(glm::vec3(base), metallic);
-    m.shininess = shininessFromRoughness(roughness);
-    m.ambient = 0.2f * glm::vec3(base);
+    m.specular = terms.ms;
+    m.shininess = terms.sh;
+    m.ambient = 0.2f * terms.md;
     if (!value) return m;
     if (std::optional<json::Value> f = value->find("emissiveFactor")) m.emissive = f->colour();
     if (std::optional<json::Value> t = value->find("emissiveTexture")) m.emissiveMap = texture(*t);
     std::optional<json::Value> extensions = value->find("extensions");
-    if (std::optional<json::Value> strength = extensions ? extensions->find("KHR_materials_emissive_strength") : std::nullopt)
+    if (std::optional<json::Value> strength =
+            extensions ? extensions->find("KHR_materials_emissive_strength") : std::nullopt)
         if (std::optional<json::Value> s = strength->find("emissiveStrength")) {
             double k = s->number();
             if (k < 0.0) throw s->error("expected a number ≥ 0");

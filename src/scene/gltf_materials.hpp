@@ -12,11 +12,15 @@
 #include <memory>
 #include <utility>
 
+namespace phong {
+class LoadWarnings;
+}
+
 namespace phong::gltf {
 
 class MaterialReader {
   public:
-    explicit MaterialReader(GltfDocument& doc) : doc_(doc) {}
+    MaterialReader(GltfDocument& doc, LoadWarnings& warnings) : doc_(doc), warnings_(warnings) {}
     // materials[index], or glTF's default material for a primitive that names none.
     Material material(std::optional<std::size_t> index);
 
@@ -25,11 +29,17 @@ class MaterialReader {
     Image image(std::size_t index);
 
     GltfDocument& doc_;
+    LoadWarnings& warnings_;
     std::map<std::pair<std::size_t, Wrap>, std::shared_ptr<const Texture>> textures_; // by image and wrap
 };
 
-// The metallic-roughness → Blinn-Phong rule, shared with its test.
-float shininessFromRoughness(float roughness); // sh = 2/roughness⁴ − 2, clamped to [1, 1000]
+// The metallic-roughness → Phong rule (gltf_materials.cpp says why), shared with its test.
+struct PhongTerms {
+    glm::vec3 md{1.0f}, ms{0.0f};
+    float sh = 1.0f;
+};
+PhongTerms phongFromMetallicRoughness(glm::vec3 base, float metallic, float roughness);
+float shininessFromRoughness(float roughness);                        // sh = 2/roughness⁴ − 2, clamped to [1, 1000]
 glm::vec3 specularFromMetallic(glm::vec3 baseColour, float metallic); // mix(0.04, base, metallic)
 
 } // namespace phong::gltf

@@ -9,12 +9,13 @@
 //           (and glTF files their lights).
 
 #include "scene/assets.hpp"
+#include "scene/mesh_formats.hpp"
 
 #include <phong/error.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <string_view>
 
 namespace phong {
@@ -68,10 +69,12 @@ bool endsWithNoCase(std::string_view text, std::string_view suffix) {
 } // namespace
 
 LoadedAsset loadAsset(const std::string& spec, const LoadOptions& options) {
-    if (spec.starts_with(kBuiltinPrefix)) return {builtin(spec), {}};
-    if (endsWithNoCase(spec, ".obj")) return {loadObj(spec), {}};
+    if (spec.starts_with(kBuiltinPrefix)) return {builtin(spec), {}, {}};
+    if (endsWithNoCase(spec, ".obj")) return {loadObj(spec, options), {}, {}};
     if (endsWithNoCase(spec, ".gltf") || endsWithNoCase(spec, ".glb")) return loadGltf(spec, options);
-    throw inputError(spec, 0, "unknown mesh format (accepted: .obj, .gltf, .glb, builtin:...)");
+    if (endsWithNoCase(spec, ".ply")) return {loadPly(spec, options), {}, {}};
+    if (endsWithNoCase(spec, ".stl")) return {loadStl(spec, options), {}, {}};
+    throw inputError(spec, 0, "unknown mesh format (accepted: .obj, .gltf, .glb, .ply, .stl, builtin:...)");
 }
 
 std::vector<Object> loadMesh(const std::string& spec, const LoadOptions& options) {

@@ -48,8 +48,8 @@ TEST(LoadMesh, GltfGoesToTheGltfReaderAndUnknownFormatsAreInputErrors) {
               "no-such-scene.gltf: cannot open: No such file or directory");
     EXPECT_EQ(errorMessage([] { loadMesh("no-such-scene.GLB"); }, ExitCode::BadInput),
               "no-such-scene.GLB: cannot open: No such file or directory");
-    EXPECT_EQ(errorMessage([] { loadMesh("bunny.ply"); }, ExitCode::BadInput),
-              "bunny.ply: unknown mesh format (accepted: .obj, .gltf, .glb, builtin:...)");
+    EXPECT_EQ(errorMessage([] { loadMesh("bunny.fbx"); }, ExitCode::BadInput),
+              "bunny.fbx: unknown mesh format (accepted: .obj, .gltf, .glb, .ply, .stl, builtin:...)");
 }
 
 } // namespace
@@ -65,8 +65,8 @@ TEST(MeshLoaderLevels, BuiltinLevelSetsTheTessellation) {
 }
 
 TEST(MeshLoaderLevels, BadLevelIsAUsageError) {
-    for (const char* spec : {"builtin:teapot:0", "builtin:teapot:x", "builtin:sphere:", "builtin:cube:3",
-                             "builtin:sphere:99999"}) {
+    for (const char* spec :
+         {"builtin:teapot:0", "builtin:teapot:x", "builtin:sphere:", "builtin:cube:3", "builtin:sphere:99999"}) {
         try {
             loadMesh(spec);
             ADD_FAILURE() << spec << " was accepted";

@@ -18,12 +18,13 @@
 #include "scene/mtl_loader.hpp"
 
 #include "image/png.hpp"
+#include "scene/load_warnings.hpp"
 #include "scene/obj_parse.hpp"
+#include "scene/texture_path.hpp"
 
 #include <array>
 #include <charconv>
 #include <filesystem>
-#include <iostream>
 
 namespace phong::obj {
 namespace {
@@ -31,18 +32,26 @@ namespace {
 constexpr float kShininessForNs0 = 1.0f;
 
 constexpr std::array<std::string_view, 24> kIgnored{
-    "illum",  "Ni",    "Tf",    "map_Ka", "map_Ns", "map_d", "map_Bump", "map_bump", "bump",   "disp",   "decal",  "refl",
-    "norm",   "Pr",    "Pm",    "Ps",     "Pc",     "Pcr",   "aniso",    "anisor",   "map_Pr", "map_Pm", "map_Ps", "map_Tr"};
+    "illum", "Ni", "Tf", "map_Ka", "map_Ns", "map_d", "map_Bump", "map_bump", "bump",   "disp",   "decal",  "refl",
+    "norm",  "Pr", "Pm", "Ps",     "Pc",     "Pcr",   "aniso",    "anisor",   "map_Pr", "map_Pm", "map_Ps", "map_Tr"};
 
 // The map options of the MTL spec and how many arguments each takes (−s, −o, −t: 1 to 3).
 struct MapOption {
     std::string_view name;
     std::size_t minArgs, maxArgs;
 };
-constexpr std::array<MapOption, 13> kMapOptions{{{"-s", 1, 3},      {"-o", 1, 3},     {"-clamp", 1, 1},
-                                                 {"-blendu", 1, 1}, {"-blendv", 1, 1}, {"-bm", 1, 1},
-                                                 {"-boost", 1, 1},  {"-cc", 1, 1},     {"-imfchan", 1, 1},
-                                                 {"-mm", 2, 2},     {"-t", 1, 3},      {"-texres", 1, 1},
+constexpr std::array<MapOption, 13> kMapOptions{{{"-s", 1, 3},
+                                                 {"-o", 1, 3},
+                                                 {"-clamp", 1, 1},
+                                                 {"-blendu", 1, 1},
+                                                 {"-blendv", 1, 1},
+                                                 {"-bm", 1, 1},
+                                                 {"-boost", 1, 1},
+                                                 {"-cc", 1, 1},
+                                                 {"-imfchan", 1, 1},
+                                                 {"-mm", 2, 2},
+                                                 {"-t", 1, 3},
+                                                 {"-texres", 1, 1},
                                                  {"-type", 1, 1}}};
 
 bool ignored(std::string_view keyword) {
@@ -76,11 +85,11 @@ float shininess(const StatementReader& in, const Statement& s) {
 }
 
 // `d [-halo] F` or `Tr F`, F in [0, 1] → opacity.
-float opacity(const StatementReader& in, const Statement& s) {
+float opacity(const StatementReader& in, const Statement& s, LoadWarnings& warnings) {
     std::string keyword(s.keyword);
     std::vector<std::string_view> args = s.args;
     if (!args.empty() && keyword == "d" && args[0] == "-halo") {
-        std::cerr << in.path() << ":" << s.line << ": warning: 'd' option '-halo' ignored\n";
+        warnings.warn(in.path(), s.line, "d -halo", "'d' option '-halo' ignored");
         args.erase(args.begin());
     }
     if (args.size() != 1) throw in.error(s, "'" + keyword + "' needs 1 number, got " + std::to_string(args.size()));
@@ -90,7 +99,7 @@ float opacity(const StatementReader& in, const Statement& s) {
 }
 
 // map_Kd / map_Ks / map_Ke: options, then the file name (which may contain spaces).
-void textureMap(const StatementReader& in, const Statement& s, MtlEntry& entry, MapRef& map) {
+void textureMap(const StatementReader& in, const Statement& s, MtlEntry& entry, MapRef& map, LoadWarnings& warnings) {
     std::string keyword(s.keyword);
     std::size_t i = 0;
     glm::vec2 scale{1.0f}, offset{0.0f};
@@ -111,37 +120,41 @@ void textureMap(const StatementReader& in, const Statement& s, MtlEntry& entry, 
         if (name == "-s" || name == "-o") {
             glm::vec2& target = name == "-s" ? scale : offset;
             target.x = in.number(s, s.args[first]);
-            if (i - first >= 2) target.y = in.number(s, s.args[first + 1]);
-            else if (name == "-s") target.y = target.x; // one number: a uniform scale
+            if (i - first >= 2)
+                target.y = in.number(s, s.args[first + 1]);
+            else if (name == "-s")
+                target.y = target.x; // one number: a uniform scale
             transformed = true;
         } else if (name == "-clamp") {
             if (s.args[first] != "on" && s.args[first] != "off")
                 throw in.error(s, "'" + keyword + "' option '-clamp' needs on or off");
             map.clamp = s.args[first] == "on";
         } else {
-            std::cerr << in.path() << ":" << s.line << ": warning: '" << keyword << "' option '" << name << "' ignored\n";
+            std::string what = "'" + keyword + "' option '" + std::string(name) + "' ignored";
+            warnings.warn(in.path(), s.line, what, what);
         }
     }
     if (i >= s.args.size()) throw in.error(s, "'" + keyword + "' needs a file name");
     if (transformed && entry.uvTransform && (scale != entry.uvScale || offset != entry.uvOffset))
-        std::cerr << in.path() << ":" << s.line << ": warning: '" << keyword
-                  << "' -s/-o differ from an earlier map's; the first are used (one uv set per material)\n";
+        warnings.warn(in.path(), s.line, "map -s/-o",
+                      "'" + keyword +
+                          "' -s/-o differ from an earlier map's; the first are used (one uv set per material)");
     else if (transformed) {
         entry.uvScale = scale;
         entry.uvOffset = offset;
         entry.uvTransform = true;
     }
     std::string_view rest = s.rest.substr(std::size_t(s.args[i].data() - s.rest.data()));
-    std::filesystem::path file(rest);
-    map.path = (file.is_absolute() ? file : std::filesystem::path(in.path()).parent_path() / file).string();
+    map.path = std::string(rest);
     map.line = s.line;
     entry.mtlPath = in.path();
 }
 
 } // namespace
 
-void parseMtl(const std::string& path, std::string text, MaterialLibrary& library) {
+void parseMtl(const std::string& path, std::string text, MaterialLibrary& library, LoadWarnings& warnings) {
     StatementReader in(path, std::move(text));
+    if (in.hadByteOrderMark()) warnings.warn(path, 1, "BOM", "UTF-8 byte-order mark ignored");
     MtlEntry* current = nullptr;
     Statement s;
     while (in.next(s)) {
@@ -170,26 +183,33 @@ void parseMtl(const std::string& path, std::string text, MaterialLibrary& librar
         else if (s.keyword == "Ns")
             m.shininess = shininess(in, s);
         else if (s.keyword == "d" || s.keyword == "Tr")
-            m.opacity = opacity(in, s);
+            m.opacity = opacity(in, s, warnings);
         else if (s.keyword == "map_Kd")
-            textureMap(in, s, *current, current->diffuseMap);
+            textureMap(in, s, *current, current->diffuseMap, warnings);
         else if (s.keyword == "map_Ks")
-            textureMap(in, s, *current, current->specularMap);
+            textureMap(in, s, *current, current->specularMap, warnings);
         else
-            textureMap(in, s, *current, current->emissiveMap);
+            textureMap(in, s, *current, current->emissiveMap, warnings);
     }
 }
 
 namespace {
 
 std::shared_ptr<const Texture> readMap(const MtlEntry& entry, const MapRef& map, const char* keyword,
-                                       TextureCache& cache) {
+                                       TextureCache& cache, LoadWarnings& warnings) {
     if (map.path.empty()) return nullptr;
-    std::string key = std::filesystem::path(map.path).lexically_normal().string();
+    TextureFile file = findTextureFile(std::filesystem::path(entry.mtlPath).parent_path().string(), map.path);
+    std::string named = std::string(keyword) + " '" + map.path + "'";
+    if (file.path.empty()) {
+        warnings.warn(entry.mtlPath, map.line, "missing texture", named + ": no such file; drawn without it");
+        return nullptr;
+    }
+    if (!file.replaced.empty()) warnings.warn(entry.mtlPath, map.line, "texture name", named + ": " + file.replaced);
+    std::string key = std::filesystem::path(file.path).lexically_normal().string();
     auto [it, added] = cache.try_emplace({key, map.clamp});
     if (added) {
         try {
-            Texture texture = Texture::fromImage(readImage(map.path), map.path);
+            Texture texture = Texture::fromImage(readImage(file.path), file.path);
             texture.wrap = map.clamp ? Wrap::ClampToEdge : Wrap::Repeat;
             it->second = std::make_shared<const Texture>(std::move(texture));
         } catch (const Error& e) {
@@ -203,11 +223,11 @@ std::shared_ptr<const Texture> readMap(const MtlEntry& entry, const MapRef& map,
 
 } // namespace
 
-Material resolveMaterial(const MtlEntry& entry, TextureCache& cache) {
+Material resolveMaterial(const MtlEntry& entry, TextureCache& cache, LoadWarnings& warnings) {
     Material material = entry.material;
-    material.diffuseMap = readMap(entry, entry.diffuseMap, "map_Kd", cache);
-    material.specularMap = readMap(entry, entry.specularMap, "map_Ks", cache);
-    material.emissiveMap = readMap(entry, entry.emissiveMap, "map_Ke", cache);
+    material.diffuseMap = readMap(entry, entry.diffuseMap, "map_Kd", cache, warnings);
+    material.specularMap = readMap(entry, entry.specularMap, "map_Ks", cache, warnings);
+    material.emissiveMap = readMap(entry, entry.emissiveMap, "map_Ke", cache, warnings);
     return material;
 }
 

@@ -13,11 +13,15 @@
 #include <string>
 #include <utility>
 
+namespace phong {
+class LoadWarnings;
+}
+
 namespace phong::obj {
 
 // A texture map statement: the file (resolved against the .mtl's folder; empty = none).
 struct MapRef {
-    std::string path;
+    std::string path;   // as written (the file name may use `\`, another machine's path, other case)
     int line = 0;       // where it was written, for errors
     bool clamp = false; // -clamp on: ClampToEdge instead of REPEAT
 };
@@ -37,13 +41,16 @@ struct MtlEntry {
 using MaterialLibrary = std::map<std::string, MtlEntry, std::less<>>;
 
 // Adds the materials of the .mtl file holding `text` to `library`. A name defined twice (in
-// this file or an earlier one) is an error: which one an OBJ meant would be a guess.
-void parseMtl(const std::string& path, std::string text, MaterialLibrary& library);
+// this file or an earlier one) is an error: which one an OBJ meant would be a guess. Options
+// phong has no use for, and a UTF-8 byte-order mark, are warnings.
+void parseMtl(const std::string& path, std::string text, MaterialLibrary& library, LoadWarnings& warnings);
 
 // Maps by path and wrap, so that materials sharing a texture share one mip chain.
 using TextureCache = std::map<std::pair<std::string, bool>, std::shared_ptr<const Texture>>;
 
-// The entry's Material with its maps read (readImage, then Texture::fromImage).
-Material resolveMaterial(const MtlEntry& entry, TextureCache& cache);
+// The entry's Material with its maps read (readImage, then Texture::fromImage). A map whose
+// file cannot be found (texture_path.hpp) is left out with a warning; one that is found
+// under another name is a warning too; a damaged image is an error.
+Material resolveMaterial(const MtlEntry& entry, TextureCache& cache, LoadWarnings& warnings);
 
 } // namespace phong::obj

@@ -126,8 +126,10 @@ TEST(LoadMtlErrors, UnreadableColourMapNamesTheMtlLineAndTheImagesProblem) {
                                                               {"a.mtl", "newmtl m\nKd 1 1 1\nmap_Kd nope.png\n"},
                                                               {"text.png", "not an image"}});
     std::string mtl = (dir / "a.mtl").string();
-    EXPECT_EQ(errorMessage([&] { loadObj((dir / "a.obj").string()); }, ExitCode::BadInput),
-              mtl + ":3: map_Kd: " + (dir / "nope.png").string() + ": cannot open: No such file or directory");
+    LoadOptions strict; // a missing map is a warning (obj_lenient_test.cpp); strict, an error
+    strict.strict = true;
+    EXPECT_EQ(errorMessage([&] { loadObj((dir / "a.obj").string(), strict); }, ExitCode::BadInput),
+              mtl + ":3: map_Kd 'nope.png': no such file; drawn without it");
     testing::writeText(dir / "a.mtl", "newmtl m\nmap_Kd text.png\n");
     EXPECT_EQ(errorMessage([&] { loadObj((dir / "a.obj").string()); }, ExitCode::BadInput),
               mtl + ":2: map_Kd: " + (dir / "text.png").string() + ": not a PNG or JPEG image");

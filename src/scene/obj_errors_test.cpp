@@ -41,17 +41,12 @@ const BadLine kBadLines[] = {
     {"f 1/2/3/4 2 3", "bad face vertex '1/2/3/4' (accepted: v, v/vt, v//vn, v/vt/vn)"},
     {"f 1// 2// 3//", "bad face vertex '1//' (accepted: v, v/vt, v//vn, v/vt/vn)"},
     {"f 1/ 2/ 3/", "bad face vertex '1/' (accepted: v, v/vt, v//vn, v/vt/vn)"},
-    {"f 1/1/ 2/1/ 3/1/", "bad face vertex '1/1/' (accepted: v, v/vt, v//vn, v/vt/vn)"},
     {"f /1 2 3", "bad face vertex '/1' (accepted: v, v/vt, v//vn, v/vt/vn)"},
     {"f 1x 2 3", "bad index '1x' in face vertex '1x'"},
     {"f 1.0 2 3", "bad index '1.0' in face vertex '1.0'"},
     {"f 1/1 2 3", "face mixes vertex forms 'v/vt' and 'v'"},
     {"usemtl", "'usemtl' needs a material name"},
-    {"usemtl nothing", "unknown material 'nothing' (not in any mtllib read so far)"},
     {"mtllib", "'mtllib' needs a file name"},
-    {"mtllib missing.mtl", "cannot open material library 'missing.mtl': No such file or directory"},
-    {"curv 0 1 1 2", "unsupported statement 'curv'"},
-    {"vp 0.5", "unsupported statement 'vp'"},
     {"frobnicate", "unsupported statement 'frobnicate'"},
 };
 
@@ -66,13 +61,17 @@ TEST(LoadObjErrors, EveryMalformedLineNamesFileLineAndProblem) {
 }
 
 // mtllib with several names first asks whether the whole rest of the line names a file; a
-// name over 255 bytes made std::filesystem throw there (found by fuzz_obj).
+// name over 255 bytes made std::filesystem throw there (found by fuzz_obj). Strict: a missing
+// library is the error it was before LoadOptions' leniency.
 TEST(LoadObjErrors, MaterialLibraryNameTooLongForTheFileSystemIsAnInputError) {
     std::filesystem::path dir = testing::freshTempDir("obj-errors-long-name");
     std::string path = (dir / "m.obj").string();
     testing::writeText(path, std::string(kHead) + "mtllib a.mtl " + std::string(300, 'x') + "\nf 1 2 3\n");
-    EXPECT_EQ(errorMessage([&] { loadObj(path); }, ExitCode::BadInput),
-              path + ":5: cannot open material library 'a.mtl': No such file or directory");
+    LoadOptions strict;
+    strict.strict = true;
+    EXPECT_EQ(errorMessage([&] { loadObj(path, strict); }, ExitCode::BadInput),
+              path + ":5: cannot open material library 'a.mtl': No such file or directory; its materials are drawn "
+                     "with the default material");
 }
 
 TEST(LoadObjErrors, LineNumbersCountPhysicalLinesAndNameAContinuedLinesFirst) {

@@ -8,10 +8,17 @@
 // - Statements: v (3 or 4 numbers, or 6: "x y z r g b" with the colour ignored), vt (2 or 3),
 //   vn (3), f, mtllib, usemtl. Accepted and ignored: g o s l p mg lod shadow_obj trace_obj
 //   bevel c_interp d_interp (grouping, smoothing groups, points and lines have no bearing on
-//   lit triangles). Anything else, free-form geometry included, is "unsupported statement".
-// - Faces: v, v/vt, v//vn, v/vt/vn, negative indices relative to the elements read so far.
+//   lit triangles). Free-form geometry (vp cstype curv surf … usemap) is skipped with one
+//   warning per keyword; anything else is "unsupported statement".
+// - Leniency (warnings, LoadOptions::strict makes them errors): a UTF-8 byte-order mark; a
+//   missing mtllib; `usemtl` of a material no library defines (Blender's `usemtl None`) —
+//   drawn with the default material. Materials are looked up when the file has been read,
+//   so `usemtl` may come before its `mtllib`.
+// - Faces: v, v/vt, v//vn, v/vt/vn (also v/vt/ with a warning), negative indices relative to
+//   the elements read so far.
 //   All vertices of one face use the same form: a face with uvs on some corners only has no
-//   sensible texture mapping. Polygons become triangle fans (0, i, i+1).
+//   sensible texture mapping. Convex polygons become triangle fans (0, i, i+1), concave ones
+//   are ear-clipped in their plane (polygon.hpp).
 // - Vertices are de-duplicated per (v, vt, vn) triple, per object.
 // - Normals: a vertex without vn (or whose vn is zero) gets the area-weighted smooth normal
 //   of computeSmoothNormals over *all* the object's triangles around its OBJ position index.
@@ -23,8 +30,10 @@
 // - A file without faces is an error: there would be nothing to draw.
 
 #include "scene/assets.hpp"
+#include "scene/load_warnings.hpp"
 #include "scene/mtl_loader.hpp"
 #include "scene/obj_parse.hpp"
+#include "scene/polygon.hpp"
 
 #include <phong/limits.hpp>
 
@@ -45,6 +54,10 @@ using obj::StatementReader;
 
 constexpr std::array<std::string_view, 12> kIgnored{"g",   "o",          "s",         "l",     "p",        "mg",
                                                     "lod", "shadow_obj", "trace_obj", "bevel", "c_interp", "d_interp"};
+// Free-form curves and surfaces and the texture-map library of the OBJ spec: nothing to light.
+constexpr std::array<std::string_view, 25> kFreeForm{
+    "vp",  "cstype", "deg", "bmat", "step", "curv", "curv2", "surf",  "parm",  "trim",   "hole",   "scrv", "sp",
+    "end", "con",    "bsp", "bzp",  "cdc",  "cdp",  "res",   "ctech", "stech", "usemap", "maplib", "csh"};
 
 // One corner of a face: 0-based indices into the file's v, vt and vn lists; −1 = absent.
 struct Corner {
@@ -65,6 +78,7 @@ std::string formOf(const Corner& c) { return c.vt < 0 ? (c.vn < 0 ? "v" : "v//vn
 // The triangles of one material, and what smoothing needs to know about their vertices.
 struct ObjectBuilder {
     std::string materialName; // empty: the default material
+    int usemtlLine = 0;       // where materialName was first used, for the warning if no library has it
     Mesh mesh;
     std::unordered_map<Corner, std::uint32_t, CornerHash> vertexOf;
     std::vector<int> positionOf;   // per mesh vertex: its OBJ position index
@@ -73,7 +87,8 @@ struct ObjectBuilder {
 
 class ObjReader {
   public:
-    ObjReader(const std::string& path, std::string text) : in_(path, std::move(text)) {}
+    ObjReader(const std::string& path, std::string text, LoadWarnings& warnings)
+        : in_(path, std::move(text)), warnings_(warnings) {}
     std::vector<Object> read();
 
   private:
@@ -82,7 +97,8 @@ class ObjReader {
     void face(const Statement& s);
     void materialLibraries(const Statement& s);
     void useMaterial(const Statement& s);
-    Corner corner(const Statement& s, std::string_view token) const;
+    Corner corner(const Statement& s, std::string_view token);
+    Material material(ObjectBuilder& object, obj::TextureCache& textures);
     int index(const Statement& s, std::string_view text, std::string_view token, std::size_t count,
               const char* what) const;
     std::uint32_t meshVertex(const Statement& s, ObjectBuilder& object, const Corner& c);
@@ -90,19 +106,25 @@ class ObjReader {
     static void bakeUvTransform(Mesh& mesh, const obj::MtlEntry& entry);
 
     StatementReader in_;
+    LoadWarnings& warnings_;
     std::vector<glm::vec3> positions_;
     std::vector<glm::vec2> uvs_;
     std::vector<glm::vec3> normals_; // normalized; zero where the file's vn was zero
     obj::MaterialLibrary library_;
     std::vector<std::string> librariesRead_;
     std::vector<ObjectBuilder> objects_;
-    std::string material_;            // the current `usemtl`; empty = default
-    ObjectBuilder* object_ = nullptr; // material_'s builder; null after usemtl (so before any emplace_back)
-    std::vector<float> numbers_;      // the current statement's, reused
-    std::size_t triangles_ = 0;       // in all objects, against kMaxTriangles
+    std::string material_; // the current `usemtl`; empty = default
+    int usemtlLine_ = 0;
+    ObjectBuilder* object_ = nullptr;     // material_'s builder; null after usemtl (so before any emplace_back)
+    std::vector<float> numbers_;          // the current statement's, reused
+    std::size_t triangles_ = 0;           // in all objects, against kMaxTriangles
+    std::vector<std::uint32_t> vertices_; // the current face's mesh vertices
+    std::vector<glm::vec3> polygon_;      // and positions, for triangulate
+    std::vector<std::array<std::uint32_t, 3>> triangles_of_; // its triangles, as corner numbers
 };
 
 std::vector<Object> ObjReader::read() {
+    if (in_.hadByteOrderMark()) warnings_.warn(in_.path(), 1, "BOM", "UTF-8 byte-order mark ignored");
     Statement s;
     while (in_.next(s)) statement(s);
     if (objects_.empty()) throw inputError(in_.path(), 0, "contains no faces");
@@ -111,15 +133,26 @@ std::vector<Object> ObjReader::read() {
     for (ObjectBuilder& object : objects_) {
         smoothMissingNormals(object);
         Object o;
-        const obj::MtlEntry* entry = object.materialName.empty() ? nullptr : &library_.find(object.materialName)->second;
-        o.material = entry ? obj::resolveMaterial(*entry, textures) : Material{};
-        if (entry && entry->uvTransform) bakeUvTransform(object.mesh, *entry);
+        o.material = material(object, textures);
         object.mesh.name =
             object.materialName.empty() ? std::filesystem::path(in_.path()).stem().string() : object.materialName;
         o.mesh = std::make_shared<const Mesh>(std::move(object.mesh));
         result.push_back(std::move(o));
     }
     return result;
+}
+
+Material ObjReader::material(ObjectBuilder& object, obj::TextureCache& textures) {
+    if (object.materialName.empty()) return Material{};
+    auto it = library_.find(object.materialName);
+    if (it == library_.end()) {
+        warnings_.warn(in_.path(), object.usemtlLine, "unknown material",
+                       "unknown material '" + object.materialName +
+                           "' (in no mtllib); drawn with the default material");
+        return Material{};
+    }
+    if (it->second.uvTransform) bakeUvTransform(object.mesh, it->second);
+    return obj::resolveMaterial(it->second, textures, warnings_);
 }
 
 void ObjReader::statement(const Statement& s) {
@@ -129,6 +162,10 @@ void ObjReader::statement(const Statement& s) {
     if (s.keyword == "usemtl") return useMaterial(s);
     for (std::string_view k : kIgnored)
         if (s.keyword == k) return;
+    for (std::string_view k : kFreeForm)
+        if (s.keyword == k)
+            return warnings_.warn(in_.path(), s.line, "free-form " + std::string(k),
+                                  "free-form statement '" + std::string(k) + "' skipped (only polygons are drawn)");
     throw in_.error(s, "unsupported statement '" + std::string(s.keyword) + "'");
 }
 
@@ -169,7 +206,7 @@ int ObjReader::index(const Statement& s, std::string_view text, std::string_view
     return int(resolved);
 }
 
-Corner ObjReader::corner(const Statement& s, std::string_view token) const {
+Corner ObjReader::corner(const Statement& s, std::string_view token) {
     std::size_t slash1 = token.find('/');
     std::size_t slash2 = slash1 == std::string_view::npos ? slash1 : token.find('/', slash1 + 1);
     bool tooMany = slash2 != std::string_view::npos && token.find('/', slash2 + 1) != std::string_view::npos;
@@ -178,6 +215,11 @@ Corner ObjReader::corner(const Statement& s, std::string_view token) const {
     std::string_view vn = slash2 == std::string_view::npos ? "" : token.substr(slash2 + 1);
     bool vtMissing = slash1 != std::string_view::npos && slash2 == std::string_view::npos && vt.empty(); // "1/"
     bool vnMissing = slash2 != std::string_view::npos && vn.empty(); // "1//", "1/2/"
+    if (vnMissing && !vt.empty() && !tooMany && !v.empty()) {        // "1/2/": some exporters end every corner so
+        warnings_.warn(in_.path(), s.line, "trailing slash",
+                       "face vertex '" + std::string(token) + "' read as v/vt (a trailing '/')");
+        vnMissing = false;
+    }
     if (tooMany || v.empty() || vtMissing || vnMissing)
         throw in_.error(s, "bad face vertex '" + std::string(token) + "' (accepted: v, v/vt, v//vn, v/vt/vn)");
     Corner c;
@@ -213,18 +255,27 @@ void ObjReader::face(const Statement& s) {
     if (!object_) {
         auto it = std::find_if(objects_.begin(), objects_.end(),
                                [&](const ObjectBuilder& o) { return o.materialName == material_; });
-        object_ = it != objects_.end() ? &*it : &objects_.emplace_back(ObjectBuilder{material_});
+        object_ = it != objects_.end() ? &*it : &objects_.emplace_back(ObjectBuilder{material_, usemtlLine_});
     }
     ObjectBuilder& object = *object_;
-    std::uint32_t first = meshVertex(s, object, corners[0]);
-    std::uint32_t previous = meshVertex(s, object, corners[1]);
-    for (std::size_t i = 2; i < corners.size(); ++i) {
-        if (++triangles_ > kMaxTriangles)
-            throw in_.error(s, "more than the limit of " + std::to_string(kMaxTriangles) + " triangles (kMaxTriangles)");
-        std::uint32_t current = meshVertex(s, object, corners[i]);
-        object.mesh.indices.insert(object.mesh.indices.end(), {first, previous, current});
-        previous = current;
+    std::size_t triangles = corners.size() - 2;
+    if ((triangles_ += triangles) > kMaxTriangles)
+        throw in_.error(s, "more than the limit of " + std::to_string(kMaxTriangles) + " triangles (kMaxTriangles)");
+    vertices_.clear();
+    for (const Corner& c : corners) vertices_.push_back(meshVertex(s, object, c));
+    if (corners.size() == 3) {
+        object.mesh.indices.insert(object.mesh.indices.end(), vertices_.begin(), vertices_.end());
+        return;
     }
+    polygon_.clear();
+    for (const Corner& c : corners) polygon_.push_back(positions_[std::size_t(c.v)]);
+    triangles_of_.clear();
+    if (!triangulate(polygon_, triangles_of_))
+        warnings_.warn(in_.path(), s.line, "large concave polygon",
+                       "concave polygon of " + std::to_string(corners.size()) + " corners (over " +
+                           std::to_string(kMaxEarClippedCorners) + ") drawn as a fan");
+    for (const auto& t : triangles_of_)
+        for (std::uint32_t k : t) object.mesh.indices.push_back(vertices_[k]);
 }
 
 void ObjReader::materialLibraries(const Statement& s) {
@@ -240,18 +291,21 @@ void ObjReader::materialLibraries(const Statement& s) {
         std::string path = (folder / name).string();
         if (std::find(librariesRead_.begin(), librariesRead_.end(), path) != librariesRead_.end()) continue;
         std::string text, reason;
-        if (!obj::readWholeFile(path, text, reason))
-            throw in_.error(s, "cannot open material library '" + std::string(name) + "': " + reason);
-        obj::parseMtl(path, std::move(text), library_);
         librariesRead_.push_back(path);
+        if (!obj::readWholeFile(path, text, reason)) {
+            warnings_.warn(in_.path(), s.line, "missing mtllib",
+                           "cannot open material library '" + std::string(name) + "': " + reason +
+                               "; its materials are drawn with the default material");
+            continue;
+        }
+        obj::parseMtl(path, std::move(text), library_, warnings_);
     }
 }
 
 void ObjReader::useMaterial(const Statement& s) {
     if (s.rest.empty()) throw in_.error(s, "'usemtl' needs a material name");
-    if (library_.find(s.rest) == library_.end())
-        throw in_.error(s, "unknown material '" + std::string(s.rest) + "' (not in any mtllib read so far)");
     material_ = std::string(s.rest);
+    usemtlLine_ = s.line;
     object_ = nullptr;
 }
 
@@ -280,10 +334,11 @@ void ObjReader::bakeUvTransform(Mesh& mesh, const obj::MtlEntry& entry) {
 
 } // namespace
 
-std::vector<Object> loadObj(const std::string& path) {
+std::vector<Object> loadObj(const std::string& path, const LoadOptions& options) {
     std::string text, reason;
     if (!obj::readWholeFile(path, text, reason)) throw inputError(path, 0, "cannot open: " + reason);
-    return ObjReader(path, std::move(text)).read();
+    LoadWarnings warnings(options);
+    return ObjReader(path, std::move(text), warnings).read();
 }
 
 } // namespace phong

@@ -68,6 +68,11 @@ bool readWholeFile(const std::string& path, std::string& text, std::string& reas
     return true;
 }
 
+StatementReader::StatementReader(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {
+    bom_ = text_.starts_with("\xEF\xBB\xBF");
+    pos_ = bom_ ? 3 : 0;
+}
+
 bool StatementReader::nextPhysicalLine(std::string_view& line) {
     if (pos_ >= text_.size()) return false;
     std::size_t end = text_.find('\n', pos_);

@@ -28,7 +28,10 @@ bool readWholeFile(const std::string& path, std::string& text, std::string& reas
 
 class StatementReader {
   public:
-    StatementReader(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {}
+    // A UTF-8 byte-order mark at the start (Windows editors write one) is skipped; the
+    // reader's owner decides whether to warn (hadByteOrderMark).
+    StatementReader(std::string path, std::string text);
+    bool hadByteOrderMark() const { return bom_; }
 
     // The next non-empty statement; false at the end. Views stay valid until the next call.
     bool next(Statement& out);
@@ -48,6 +51,7 @@ class StatementReader {
     std::string text_;
     std::size_t pos_ = 0;
     int lineNumber_ = 0;
+    bool bom_ = false;
     std::string joined_; // a statement continued over several lines
 };
 
