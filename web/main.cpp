@@ -10,10 +10,10 @@
 #include <phong/error.hpp>
 
 #include <GLFW/glfw3.h>
-#include <emscripten.h>
-
 #include <cstdio>
 #include <cstring>
+#include <emscripten.h>
+#include <emscripten/html5.h>
 #include <memory>
 
 namespace {
@@ -55,6 +55,14 @@ void drawFrame() {
         p.state.status = e.what();
     }
     p.state.frameMs = p.state.frameMs * 0.9f + float(emscripten_get_now() - start) * 0.1f;
+}
+
+// The wheel, in the DOM's own units (GLFW's callback gets raw deltaY without its deltaMode):
+// one notch dollies as far as one desktop notch does (input.hpp's wheelSteps). Returning
+// true keeps the page from scrolling under the canvas.
+EM_BOOL onWheel(int, const EmscriptenWheelEvent* event, void*) {
+    dolly(page().state.scene.camera, wheelSteps(event->deltaY, int(event->deltaMode)));
+    return EM_TRUE;
 }
 
 // `--size WxH` from the page's URL (?size=WxH), else the chapter's 800×600.
@@ -120,6 +128,7 @@ int main(int argc, char** argv) {
     p.state.softAvailable = false;
     p.painter = std::make_unique<FramePainter>(nullptr); // no soft back end: no threads here
     installInput(p.window, &p.state);
+    emscripten_set_wheel_callback("#canvas", nullptr, EM_TRUE, onWheel);
     EM_ASM({ if (Module.onPhongReady) Module.onPhongReady(); });
     emscripten_set_main_loop(drawFrame, 0, false);
     return 0;

@@ -4,6 +4,7 @@
 #include "viewer/orbit.hpp"
 
 #include <GLFW/glfw3.h>
+#include <algorithm>
 
 namespace phong::viewer {
 namespace {
@@ -55,9 +56,11 @@ void onCursor(GLFWwindow* window, double x, double y) {
     in.last = p;
 }
 
+#ifndef __EMSCRIPTEN__ // the page takes the wheel itself (web/main.cpp)
 void onScroll(GLFWwindow*, double, double dy) {
     if (!panelHasMouse()) dolly(input().state->scene.camera, float(dy));
 }
+#endif
 
 void onKey(GLFWwindow*, int key, int, int action, int) {
     if (action != GLFW_PRESS || panelHasKeyboard()) return;
@@ -69,11 +72,19 @@ void onKey(GLFWwindow*, int key, int, int action, int) {
 
 } // namespace
 
+float wheelSteps(double deltaY, int deltaMode) {
+    constexpr double kPerNotch[] = {100.0, 3.0, 1.0}; // DOM_DELTA_PIXEL, _LINE, _PAGE
+    double notches = -deltaY / kPerNotch[std::clamp(deltaMode, 0, 2)];
+    return float(std::clamp(notches, -5.0, 5.0));
+}
+
 void installInput(GLFWwindow* window, ViewerState* state, InputFilter filter) {
     input() = Input{state, filter, Drag::None, glm::vec2(0.0f)};
     glfwSetMouseButtonCallback(window, onButton);
     glfwSetCursorPosCallback(window, onCursor);
+#ifndef __EMSCRIPTEN__ // web/main.cpp listens to the DOM's wheel events, whose units it knows
     glfwSetScrollCallback(window, onScroll);
+#endif
     glfwSetKeyCallback(window, onKey);
 }
 

@@ -16,8 +16,15 @@ struct InputFilter {
     bool (*panelWantsKeyboard)() = nullptr;
 };
 
-// Installs the callbacks; `state` must outlive the window. Install before Dear ImGui's
-// backend, which chains to callbacks it finds installed.
+// Scroll in desktop GLFW's unit, one wheel notch = ±1 (positive: wheel up, towards the
+// scene), from a DOM wheel event — what the browser build gets, since Emscripten's GLFW hands
+// its scroll callback the raw `deltaY` (±100 per notch in pixels, ±3 in lines, down positive).
+// `deltaMode`: 0 pixels, 1 lines, 2 pages. A notch is 100 pixels, 3 lines or a page; one
+// event moves at most 5 notches, so a fast flick cannot throw the camera past the scene.
+float wheelSteps(double deltaY, int deltaMode);
+
+// Installs the callbacks (the browser build takes the wheel itself, with wheelSteps); `state` must outlive the window.
+// Install before Dear ImGui's backend, which chains to callbacks it finds installed.
 void installInput(GLFWwindow* window, ViewerState* state, InputFilter filter = {});
 
 } // namespace phong::viewer

@@ -47,8 +47,10 @@ void arcball(Camera& camera, glm::vec2 p0, glm::vec2 p1) {
 
 void dolly(Camera& camera, float steps) {
     glm::vec3 offset = camera.eye - camera.at;
-    float distance = glm::length(offset) * std::pow(0.9f, steps);
-    distance = std::max(distance, camera.near * 1.5f);
+    // Never past the near plane's distance, and, zooming out, never so far that what sits
+    // about `at` nears the far plane (unless the camera already was that far).
+    float farthest = std::max(glm::length(offset), camera.far * 0.5f);
+    float distance = std::clamp(glm::length(offset) * std::pow(0.9f, steps), camera.near * 1.5f, farthest);
     camera.eye = camera.at + glm::normalize(offset) * distance;
 }
 

@@ -18,7 +18,8 @@ inline constexpr float kSpinDegreesPerSecond = 60.0f;
 void arcball(Camera& camera, glm::vec2 p0, glm::vec2 p1);
 
 // Scroll `steps` (positive = towards the scene) moves the eye towards `at` by 10% per step;
-// it never passes the near plane's distance, so the object cannot be flown through.
+// it never passes the near plane's distance, so the object cannot be flown through, and
+// zooming out stops at half the far plane's distance, so the object cannot vanish behind it.
 void dolly(Camera& camera, float steps);
 
 // Drags eye and at together in the view plane so the point under the pointer follows it.

@@ -1,8 +1,11 @@
 // The browser viewer (build/web) in headless chromium, driven by viewer_page.mjs: its canvas
 // must show the teapot as the headless gl back end renders it (PSNR ≥ 35 dB; SwiftShader is
 // not llvmpipe), a higher shininess must shrink the highlight as (r·v)^sh predicts, and an
-// OBJ (+ MTL + PNG) given to the file input must be drawn with its texture. Skips, saying
-// why, where emscripten, chromium or playwright-core could not be installed.
+// OBJ (+ MTL + PNG) given to the file input must be drawn with its texture; the wheel must
+// zoom by a step, not jump; a dropped .glb must load; the page must show a loading indicator,
+// each control's value, a save button that downloads the view, no sideways overflow at
+// 1280×800 and no failed request (favicon). Skips, saying why, where emscripten, chromium or
+// playwright-core could not be installed.
 #include "image/compare.hpp"
 #include "image/png.hpp"
 #include "support/image_expect.hpp"
@@ -38,6 +41,15 @@ int brightPixels(const Image& image) {
     int n = 0;
     for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4)
         n += image.pixels[i] >= 230 && image.pixels[i + 1] >= 230 && image.pixels[i + 2] >= 230;
+    return n;
+}
+
+// Pixels that are not the background (0.1 grey = 26): what the object covers.
+int coveredPixels(const Image& image) {
+    int n = 0;
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4)
+        n += std::abs(image.pixels[i] - 26) > 3 || std::abs(image.pixels[i + 1] - 26) > 3 ||
+             std::abs(image.pixels[i + 2] - 26) > 3;
     return n;
 }
 
@@ -93,6 +105,56 @@ TEST_F(WebPage, ObjFromTheFileInputIsDrawnWithItsTexture) {
     for (std::size_t i = 0; i + 3 < obj.pixels.size(); i += 4)
         green += obj.pixels[i + 1] > 60 && obj.pixels[i + 1] > 3 * obj.pixels[i] && obj.pixels[i + 1] > 3 * obj.pixels[i + 2];
     EXPECT_GT(green, 256 * 256 / 10) << "the textured square fills a good part of the auto-framed view";
+}
+
+TEST_F(WebPage, WheelZoomsOneStepEachWayAndKeepsTheTeapotInView) {
+    int before = coveredPixels(capture("teapot")), in = coveredPixels(capture("wheelIn")),
+        out = coveredPixels(capture("wheelOut"));
+    // One notch: distance × 0.9, so the teapot's area grows by about 1/0.81; it was one
+    // notch = 100 pixels = 100 steps before, which put the camera inside the teapot.
+    EXPECT_GT(in, before * 11 / 10) << "wheel up zooms in";
+    EXPECT_LT(in, before * 14 / 10) << "by one step, not a jump";
+    EXPECT_LT(out, before * 10 / 11) << "wheel down zooms out, as on the desktop";
+    EXPECT_GT(out, before * 6 / 10) << "by one step: the teapot is still there";
+}
+
+TEST_F(WebPage, DroppedGlbIsLoadedAndDrawn) {
+    std::string status = readFile((out_ / "result.json").string());
+    EXPECT_NE(status.find("\"dropStatus\": \"loaded square.glb\""), std::string::npos) << status;
+    Image glb = capture("glb");
+    ASSERT_FALSE(glb.empty());
+    int blue = 0; // baseColorFactor (0,0,1), lit by the sun
+    for (std::size_t i = 0; i + 3 < glb.pixels.size(); i += 4)
+        blue += glb.pixels[i + 2] > 60 && glb.pixels[i + 2] > 3 * glb.pixels[i] &&
+                glb.pixels[i + 2] > 3 * glb.pixels[i + 1];
+    EXPECT_GT(blue, 256 * 256 / 10) << "the blue square fills a good part of the view";
+}
+
+TEST_F(WebPage, SaveButtonDownloadsTheView) {
+    std::string status = readFile((out_ / "result.json").string());
+    EXPECT_NE(status.find("\"savedName\": \"phong.png\""), std::string::npos) << status;
+    Image saved = readPng((out_ / "saved.png").string()), glb = capture("glb");
+    ASSERT_EQ(saved.width, 256);
+    EXPECT_TRUE(imagesMatch(saved, glb, Tolerance{45.0, 255, 0.0}, "web_saved"));
+}
+
+TEST_F(WebPage, LoadingIndicatorShowsUntilReadyThenGoes) {
+    std::string status = readFile((out_ / "result.json").string());
+    EXPECT_NE(status.find("\"loadingBefore\": {\n    \"hidden\": false"), std::string::npos) << status;
+    EXPECT_NE(status.find("loading phong"), std::string::npos) << status;
+    EXPECT_NE(status.find("\"loadingAfter\": {\n    \"hidden\": true"), std::string::npos) << status;
+}
+
+TEST_F(WebPage, ControlsShowTheirValues) {
+    std::string status = readFile((out_ / "result.json").string());
+    EXPECT_NE(status.find("\"shownShininess\": \"60.0\""), std::string::npos) << status;
+    EXPECT_NE(status.find("\"shownSd\": \"0.90, 0.90, 0.90\""), std::string::npos) << status;
+}
+
+TEST_F(WebPage, NoSidewaysOverflowAt1280x800AndNoFailedRequest) {
+    std::string status = readFile((out_ / "result.json").string());
+    EXPECT_NE(status.find("\"overflow\": []"), std::string::npos) << status;
+    EXPECT_NE(status.find("\"failedRequests\": []"), std::string::npos) << "a 404 (the favicon?): " << status;
 }
 
 } // namespace
