@@ -21,10 +21,13 @@ AutoChoice explainAutoChoice(const gl::Probe& probe) {
     return {"soft", "soft: auto chose the CPU pipeline because EGL gave no context (" + attempts + ")"};
 }
 
+AutoChoice decideBackend(const std::string& name) {
+    if (name == "gl" || name == "soft") return {name, name + ": asked for with --backend " + name};
+    return explainAutoChoice(gl::probe());
+}
+
 BackendChoice chooseBackend(const std::string& name) {
-    if (name == "gl") return {makeGlRenderer(), "gl: asked for with --backend gl"};
-    if (name == "soft") return {makeSoftRenderer(), "soft: asked for with --backend soft"};
-    AutoChoice choice = explainAutoChoice(gl::probe());
+    AutoChoice choice = decideBackend(name);
     return {choice.backend == "gl" ? makeGlRenderer() : makeSoftRenderer(), choice.why};
 }
 

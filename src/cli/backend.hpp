@@ -28,6 +28,10 @@ struct AutoChoice {
 };
 AutoChoice explainAutoChoice(const gl::Probe& probe);
 
+// Which back end `name` (auto|gl|soft) means here, and why: auto follows explainAutoChoice
+// on this machine's probe. chooseBackend and `phong view` both decide through it.
+AutoChoice decideBackend(const std::string& name);
+
 // The number of threads `0` stands for: every core.
 int resolveThreads(int threads);
 

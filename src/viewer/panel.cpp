@@ -3,6 +3,8 @@
 
 #include "viewer/controls.hpp"
 
+#include <algorithm>
+#include <cfloat>
 #include <imgui.h>
 
 namespace phong::viewer {
@@ -35,13 +37,29 @@ void widget(ViewerState& state, const Control& c) {
     ImGui::PopID();
 }
 
+// Widgets take a fixed width and their labels the rest: the window is never narrower than
+// the longest label needs ("direction to the light"), so none is cut off.
+float itemWidth() { return ImGui::GetFontSize() * 13.0f; }
+
+float minimumWidth(const std::vector<Control>& list) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    float label = 0.0f;
+    for (const Control& c : list) label = std::max(label, ImGui::CalcTextSize(c.label.c_str()).x);
+    return itemWidth() + style.ItemInnerSpacing.x + label + 2.0f * style.WindowPadding.x + style.ScrollbarSize;
+}
+
 } // namespace
 
+const char* const kPanelTitle = "phong: Phong lighting (chapter IX)";
+
 void drawPanel(ViewerState& state, const std::string& backendLine) {
+    std::vector<Control> list = controls(state);
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(minimumWidth(list), 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(minimumWidth(list), 0), ImVec2(FLT_MAX, FLT_MAX));
     ImGui::SetNextWindowCollapsed(state.options.width < 640, ImGuiCond_FirstUseEver);
-    ImGui::Begin("phong: Phong lighting (chapter IX)");
+    ImGui::Begin(kPanelTitle);
+    ImGui::PushItemWidth(itemWidth());
     ImGui::Text("%s", backendLine.c_str());
     ImGui::Text("frame %.2f ms  (%.0f fps)", double(state.frameMs), state.frameMs > 0 ? 1000.0 / double(state.frameMs) : 0.0);
     ImGui::Checkbox("spin 60 deg/s (space)", &state.spin);
@@ -50,7 +68,7 @@ void drawPanel(ViewerState& state, const std::string& backendLine) {
     // The list is rebuilt every frame: a choice (a light's type) may change what follows it.
     std::string open;
     bool shown = true;
-    for (const Control& c : controls(state)) {
+    for (const Control& c : list) {
         if (c.group != open) {
             open = c.group;
             shown = ImGui::CollapsingHeader(c.group.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
@@ -60,6 +78,7 @@ void drawPanel(ViewerState& state, const std::string& backendLine) {
     if (ImGui::Button("add point light")) addLight(state);
     ImGui::SameLine();
     if (ImGui::Button("remove last light")) removeLight(state);
+    ImGui::PopItemWidth();
     ImGui::End();
 }
 

@@ -10,6 +10,9 @@
 
 namespace phong::viewer {
 
+// The panel window's title (tests find the window by it).
+extern const char* const kPanelTitle;
+
 // Call between ImGui::NewFrame() and ImGui::Render(). `backendLine` describes the back end.
 void drawPanel(ViewerState& state, const std::string& backendLine);
 

@@ -3,6 +3,7 @@
 // is drawn, so they show what a `phong render` of the same scene shows.
 #include "viewer/window.hpp"
 
+#include "image/image_writer.hpp"
 #include "image/png.hpp"
 #include "viewer/frame.hpp"
 #include "viewer/imgui_gles3.hpp"
@@ -14,9 +15,8 @@
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
-#include <imgui.h>
-
 #include <chrono>
+#include <imgui.h>
 #include <memory>
 
 namespace phong::viewer {
@@ -98,7 +98,11 @@ void runWindow(ViewerState state, const WindowOptions& options) {
         glfwGetFramebufferSize(window, &w, &h);
         if (w > 0 && h > 0) session.painter.paint(state, w, h);
         bool finalFrame = options.frames > 0 && frame >= options.frames;
-        if (finalFrame && !options.screenshot.empty()) writePng(session.painter.readWindow(w, h), options.screenshot);
+        if (finalFrame && !options.screenshot.empty()) {
+            constexpr ImageFormat kFormats[] = {ImageFormat::Png, ImageFormat::Jpeg};
+            ImageFormat format = imageFormatFor("--screenshot", options.screenshot, kFormats);
+            writeImage(session.painter.readWindow(w, h), options.screenshot, format, {});
+        }
         if (state.screenshotRequested) {
             std::string path = options.screenshotPrefix + "-" + std::to_string(++shots) + ".png";
             writePng(session.painter.readWindow(w, h), path);

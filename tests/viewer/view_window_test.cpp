@@ -17,6 +17,8 @@
 namespace phong::testing {
 namespace {
 
+bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+
 bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
 // Renders `args` headless with gl and through the viewer (+ `viewArgs`); returns the PSNR.
@@ -65,6 +67,19 @@ TEST(ViewWindow, ScreenshotWithoutFramesIsAUsageError) {
     RunResult r = runPhong("view --screenshot x.png");
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_NE(r.err.find("--screenshot"), std::string::npos) << r.err;
+}
+
+// `view --backend auto` follows render's rule (gl only on a hardware GPU, else soft: llvmpipe
+// here), and -v says what it chose, as render's -v does.
+TEST(ViewWindow, AutoFollowsRendersRuleAndVerboseSaysSo) {
+    if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is missing";
+    RunResult doctor = runPhong("doctor");
+    std::string expected = contains(doctor.out, "auto chooses: soft") ? "soft: auto chose" : "gl: auto chose";
+    std::filesystem::path dir = freshTempDir("view_verbose");
+    std::string command = "xvfb-run -a -s '-screen 0 640x480x24' " PHONG_BINARY " view -v --size 64x48 --frames 1 2>" +
+                          (dir / "err.txt").string();
+    ASSERT_EQ(std::system(command.c_str()), 0) << readFile((dir / "err.txt").string());
+    EXPECT_TRUE(contains(readFile((dir / "err.txt").string()), expected)) << readFile((dir / "err.txt").string());
 }
 
 } // namespace
