@@ -56,7 +56,9 @@ Terms vertexTerms(VertexLighting lit, vec3 md) {
 // The term PHONG_AOV_<TERM> names; `lit` is false in Shading::None, which has no n, v or light
 // (the soft probe leaves them zero).
 vec3 aovValue(Terms t, vec3 n, vec3 v, bool lit) {
-#if defined(PHONG_AOV_DIFFUSE)
+#if defined(PHONG_AOV_COLOUR) // the colour before the clamp: EXR and 16-bit PNG output
+    return colourOf(t);
+#elif defined(PHONG_AOV_DIFFUSE)
     return t.diffuse;
 #elif defined(PHONG_AOV_SPECULAR)
     return t.specular;

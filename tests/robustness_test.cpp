@@ -95,7 +95,8 @@ TEST(Robustness, UnwritableOrReadOnlyPlacesAreExitFourWithTheReason) {
     expectRefused("render --backend soft --size 8x8 -o /nonexistent-folder/out.png", 4,
                   {"cannot write PNG", "No such file or directory"});
     expectRefused("render --backend soft --size 8x8 -o /proc/phong-out.png", 4, {"cannot write PNG"});
-    expectRefused("render --backend soft --size 8x8 -o /proc/self/status", 4, {"cannot write PNG"});
+    // (a name without .png would be exit 2 now: the extension picks the format, README)
+    expectRefused("render --backend soft --size 8x8 -o /proc/self/status.png", 4, {"cannot write PNG"});
     // A folder as the target: rename(2) refuses, and the folder keeps its contents.
     fs::path dir = freshTempDir("robust-folder-target");
     fs::create_directories(dir / "target.png");

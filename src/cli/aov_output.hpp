@@ -30,4 +30,9 @@ std::string aovPath(const std::string& output, std::string_view name, bool exr);
 void writeAovs(const Scene& scene, const RenderOptions& options, const AovRequest& request, const std::string& output,
                gl::GlRenderer* gl = nullptr);
 
+// The colour before clamping and quantization (the `colour` term), from the back end that
+// would draw it, with the scene's background where no triangle covers a pixel: what -o
+// *.exr and --bit-depth 16 write. `gl` as for writeAovs.
+FloatImage renderFloatColour(const Scene& scene, const RenderOptions& options, gl::GlRenderer* gl = nullptr);
+
 } // namespace phong::cli

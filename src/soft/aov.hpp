@@ -12,6 +12,8 @@
 //   ndotl rdotv                         n·l and r·v of the first light, in every channel
 //   depth                               linear eye depth (w − near) / (far − near), in [0, 1]
 //   uv                                  (u, v, 0)
+//   colour                              the colour before clamping and quantization (the sum
+//                                       of the four terms): what EXR and 16-bit PNG output keep
 //
 // PNG form: signed vectors mapped by v·0.5 + 0.5, everything clamped to [0, 1], then rounded
 // to 8 bits as the colour is. EXR keeps the values as they are (n·l may be negative).
@@ -28,9 +30,9 @@
 
 namespace phong::soft {
 
-enum class Aov { Diffuse, Specular, Ambient, Emissive, Normal, View, Reflect, NDotL, RDotV, Depth, Uv };
+enum class Aov { Diffuse, Specular, Ambient, Emissive, Normal, View, Reflect, NDotL, RDotV, Depth, Uv, Colour };
 
-// "diffuse", ..., "uv", in the order of Aov.
+// "diffuse", ..., "uv", "colour", in the order of Aov.
 std::span<const std::string_view> aovNames();
 
 using phong::FloatImage; // include/phong/image.hpp: the gl back end writes them too
