@@ -77,11 +77,37 @@ TEST(Turntable, GifHasEveryFrameAtTheRenderSizeAndLoops) {
     EXPECT_TRUE(a.loops);
     for (int k = 0; k < 5; ++k) {
         EXPECT_EQ(a.delays[std::size_t(k)], 10); // centiseconds: 1/10 s
-        // The fixed palette's cube has steps of 51: no channel is more than half a step off.
+        // The animation's own palette (median cut) is never as coarse as half of a 6-level cube's step.
         Comparison c = compare(a.frames[std::size_t(k)], readPng((dir / ("f" + std::to_string(k) + ".png")).string()));
         EXPECT_LE(c.maxDiff, 26) << "frame " << k;
     }
     EXPECT_EQ(entries(dir).size(), 6u) << "a temporary was left behind";
+}
+
+// The palette is made for the animation (median cut): the bricks keep their reds instead of
+// the 6×6×6 cube's green and yellow speckles (33.6 dB for this scene), and the delay GIF can
+// store for 12 fps (8 cs = 12.5 fps) is said, not silently rounded.
+TEST(Turntable, GifPaletteIsTheAnimationsOwnAndTheStoredRateIsSaid) {
+    std::filesystem::path dir = freshTempDir("turntable-palette");
+    const std::string scene = "--backend soft --size 160x120 --eye 20,18,20 --frames 3 --fps 12 ";
+    RunResult r = runPhong("turntable " + scene + "-o " + (dir / "a.gif").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("written as 8 cs per frame, i.e. 12.5 fps"), std::string::npos) << r.err;
+    RunResult d = runPhong("turntable " + scene + "--dither -o " + (dir / "d.gif").string());
+    ASSERT_EQ(d.exitCode, 0) << d.err;
+    ASSERT_EQ(runPhong("render --backend soft --size 160x120 --eye 20,18,20 -o " + (dir / "f0.png").string()).exitCode,
+              0);
+    Image frame0 = readPng((dir / "f0.png").string());
+    GifAnimation plain = readGif((dir / "a.gif").string()), dithered = readGif((dir / "d.gif").string());
+    ASSERT_EQ(plain.frames.size(), 3u);
+    EXPECT_EQ(plain.delays[0], 8);
+    double psnr = compare(plain.frames[0], frame0).psnr;
+    EXPECT_GE(psnr, 38.0) << "the animation's own 256 colours";
+    EXPECT_GE(compare(dithered.frames[0], frame0).psnr, 33.0) << "dithering adds noise, not posterisation";
+    EXPECT_NE(compare(dithered.frames[0], plain.frames[0]).maxDiff, 0) << "--dither changes the pixels";
+    RunResult ten =
+        runPhong("turntable --backend soft --size 32x24 --frames 1 --fps 10 -o " + (dir / "b.gif").string());
+    EXPECT_EQ(ten.err.find("cs per frame"), std::string::npos) << "10 fps is stored exactly: " << ten.err;
 }
 
 TEST(Turntable, Mp4WithoutFfmpegIsABackendError) {

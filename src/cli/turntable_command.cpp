@@ -4,9 +4,10 @@
 // (giflib), an MP4 (the ffmpeg program, fed raw RGBA frames on a pipe) or numbered PNGs.
 #include "cli/backend.hpp"
 #include "cli/commands.hpp"
+#include "cli/find_program.hpp"
 #include "image/atomic_file.hpp"
 #include "image/gif.hpp"
-#include "image/png.hpp"
+#include "image/image_writer.hpp"
 
 #include <phong/error.hpp>
 
@@ -69,20 +70,6 @@ Sink sinkFor(const std::string& output) {
     if (endsWith(output, ".gif")) return Sink::Gif;
     if (endsWith(output, ".mp4")) return Sink::Mp4;
     throw usageError("-o: expected out.gif, out.mp4 or a frame pattern like frame_%04d.png, got '" + output + "'");
-}
-
-// The ffmpeg program on PATH, or "".
-std::string findProgram(const std::string& name) {
-    const char* path = std::getenv("PATH");
-    std::string dirs = path ? path : "/usr/bin:/bin";
-    for (std::size_t start = 0; start <= dirs.size();) {
-        std::size_t end = dirs.find(':', start);
-        if (end == std::string::npos) end = dirs.size();
-        std::string candidate = (end > start ? dirs.substr(start, end - start) : ".") + "/" + name;
-        if (access(candidate.c_str(), X_OK) == 0) return candidate;
-        start = end + 1;
-    }
-    return {};
 }
 
 // ffmpeg reading raw RGBA frames on its standard input and writing an H.264 (or its default
@@ -172,14 +159,27 @@ TurntableCommand::TurntableCommand(CLI::App& app) {
     addSceneOptions(*command_, scene_);
     command_->add_option("--frames", frames_, "number of frames (1..10000)")->capture_default_str();
     command_->add_option("--fps", fps_, "frames per second: frame k is turned by 60*k/fps degrees")->capture_default_str();
-    command_->add_option("-o,--output", output_, "out.gif, out.mp4 (needs ffmpeg) or a pattern like frame_%04d.png")
+    command_
+        ->add_option("-o,--output", output_,
+                     "out.gif, out.mp4 (needs ffmpeg) or a pattern like frame_%04d.png (or .jpg)")
         ->capture_default_str();
+    command_->add_flag("--dither", dither_,
+                       "GIF: Floyd-Steinberg dithering onto the animation's palette "
+                       "(smoother gradients, grainier flat areas)");
 }
 
 int TurntableCommand::run() {
     if (frames_ < 1 || frames_ > 10000) throw usageError("--frames: expected 1 to 10000");
     if (!(fps_ > 0.0 && fps_ <= 1000.0)) throw usageError("--fps: expected a rate in (0, 1000]");
     Sink sink = sinkFor(output_);
+    if (dither_ && sink != Sink::Gif)
+        throw usageError("--dither: applies to GIF only; -o '" + output_ + "' is not .gif");
+    constexpr ImageFormat kFrameFormats[] = {ImageFormat::Png, ImageFormat::Jpeg};
+    ImageFormat frameFormat = sink == Sink::Pngs ? imageFormatFor("-o", output_, kFrameFormats) : ImageFormat::Png;
+    if (sink == Sink::Gif && 100.0 / fps_ != std::round(100.0 / fps_)) // say it before the work
+        std::cerr << "phong: GIF stores frame delays in 1/100 s: --fps " << fps_ << " is written as "
+                  << gifDelayFor(fps_) << " cs per frame, i.e. " << 100.0 / gifDelayFor(fps_)
+                  << " fps (MP4 and frame files keep the rate)\n";
     std::string ffmpeg = sink == Sink::Mp4 ? findProgram("ffmpeg") : "";
     if (sink == Sink::Mp4 && ffmpeg.empty())
         throw backendError("-o " + output_ + ": writing MP4 needs the ffmpeg program, which is not on PATH "
@@ -190,7 +190,7 @@ int TurntableCommand::run() {
     if (scene_.verbose) std::cerr << "phong: " << backend.why << "\n";
 
     const Camera orbitStart = scene.camera;
-    GifWriter gif(options.width, options.height, int(std::lround(100.0 / fps_)));
+    GifWriter gif(options.width, options.height, gifDelayFor(fps_), dither_);
     std::string temporary = sink == Sink::Mp4 ? temporaryPathBeside(output_, ".mp4") : "";
     std::unique_ptr<FfmpegPipe> pipe;
     if (sink == Sink::Mp4) pipe = std::make_unique<FfmpegPipe>(ffmpeg, options.width, options.height, fps_, temporary);
@@ -199,7 +199,7 @@ int TurntableCommand::run() {
         scene.camera = turntableCamera(orbitStart, k, fps_);
         Image frame = backend.renderer->render(scene, options);
         if (sink == Sink::Gif) gif.addFrame(frame);
-        if (sink == Sink::Pngs) writePng(frame, framePath(output_, k));
+        if (sink == Sink::Pngs) writeImage(frame, framePath(output_, k), frameFormat, {});
         if (pipe && !pipe->write(frame)) break; // ffmpeg stopped; finish() says so
         progress.step(k + 1);
     }

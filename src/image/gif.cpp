@@ -2,30 +2,27 @@
 #include "image/gif.hpp"
 
 #include "image/atomic_file.hpp"
+#include "image/gif_palette.hpp"
 
 #include <phong/error.hpp>
 
-#include <gif_lib.h>
-
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <gif_lib.h>
 #include <stdexcept>
 
 namespace phong {
 
 namespace {
 
-constexpr int kCube = 6;   // levels per channel: 0, 51, …, 255
-constexpr int kGreys = 40; // after the cube: 256 − 216 entries
-
-std::uint8_t greyLevel(int i) { return std::uint8_t((i + 1) * 255 / (kGreys + 1)); }
-
-ColorMapObject* makePalette() {
-    ColorMapObject* map = GifMakeMapObject(256, nullptr);
+ColorMapObject* makePalette(const GifPalette& palette) {
+    ColorMapObject* map = GifMakeMapObject(256, nullptr); // giflib wants a power of two
     if (!map) throw std::bad_alloc();
-    for (int i = 0; i < kCube * kCube * kCube; ++i)
-        map->Colors[i] = {GifByteType(i / 36 * 51), GifByteType(i / 6 % 6 * 51), GifByteType(i % 6 * 51)};
-    for (int i = 0; i < kGreys; ++i) map->Colors[216 + i] = {greyLevel(i), greyLevel(i), greyLevel(i)};
+    for (int i = 0; i < 256; ++i) {
+        const auto& c = palette.colours[std::min<std::size_t>(std::size_t(i), palette.colours.size() - 1)];
+        map->Colors[i] = {c[0], c[1], c[2]};
+    }
     return map;
 }
 
@@ -73,38 +70,34 @@ bool putFrame(GifFileType* gif, std::vector<std::uint8_t>& pixels, int width, in
 
 } // namespace
 
-std::uint8_t gifPaletteIndex(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-    int cr = (r + 25) / 51, cg = (g + 25) / 51, cb = (b + 25) / 51;
-    auto sq = [](int x) { return x * x; };
-    int cubeError = sq(r - cr * 51) + sq(g - cg * 51) + sq(b - cb * 51);
-    int grey = (r * 299 + g * 587 + b * 114) / 1000;
-    int gi = std::clamp((grey * (kGreys + 1) + 127) / 255 - 1, 0, kGreys - 1);
-    int greyError = sq(r - greyLevel(gi)) + sq(g - greyLevel(gi)) + sq(b - greyLevel(gi));
-    return greyError < cubeError ? std::uint8_t(216 + gi) : std::uint8_t(cr * 36 + cg * 6 + cb);
-}
+int gifDelayFor(double fps) { return std::max(2, int(std::lround(100.0 / fps))); }
 
-GifWriter::GifWriter(int width, int height, int delayCentiseconds)
-    : width_(width), height_(height), delay_(std::max(2, delayCentiseconds)) {}
+GifWriter::GifWriter(int width, int height, int delayCentiseconds, bool dither)
+    : width_(width), height_(height), delay_(std::max(2, delayCentiseconds)), dither_(dither) {}
 
 GifWriter::~GifWriter() = default;
 
 void GifWriter::addFrame(const Image& frame) {
     if (frame.width != width_ || frame.height != height_) throw std::invalid_argument("GifWriter: frame size differs");
-    std::vector<std::uint8_t> indices(std::size_t(width_) * std::size_t(height_));
-    for (std::size_t i = 0; i < indices.size(); ++i)
-        indices[i] = gifPaletteIndex(frame.pixels[4 * i], frame.pixels[4 * i + 1], frame.pixels[4 * i + 2]);
-    frames_.push_back(std::move(indices));
+    frames_.push_back(frame);
 }
 
 void GifWriter::finish(const std::string& path) {
+    // Everything that may throw happens before giflib holds anything.
+    GifPalette colours = medianCutPalette(frames_);
+    std::vector<std::vector<std::uint8_t>> indices;
+    for (const Image& frame : frames_) indices.push_back(mapToPalette(frame, colours, dither_));
     std::vector<std::uint8_t> bytes;
+    ColorMapObject* palette = makePalette(colours);
     int error = 0;
     GifFileType* gif = EGifOpen(&bytes, appendBytes, &error);
-    if (!gif) throw backendError("cannot write GIF '" + path + "': " + GifErrorString(error));
+    if (!gif) {
+        GifFreeMapObject(palette);
+        throw backendError("cannot write GIF '" + path + "': " + GifErrorString(error));
+    }
     EGifSetGifVersion(gif, true); // GIF89a: delays and looping
-    ColorMapObject* palette = makePalette();
     bool ok = EGifPutScreenDesc(gif, width_, height_, 8, 0, palette) == GIF_OK && putLoopExtension(gif);
-    for (std::size_t i = 0; ok && i < frames_.size(); ++i) ok = putFrame(gif, frames_[i], width_, height_, delay_);
+    for (std::size_t i = 0; ok && i < indices.size(); ++i) ok = putFrame(gif, indices[i], width_, height_, delay_);
     std::string reason = ok ? "" : GifErrorString(gif->Error);
     GifFreeMapObject(palette);
     if (EGifCloseFile(gif, &error) != GIF_OK && reason.empty()) reason = GifErrorString(error);

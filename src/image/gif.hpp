@@ -1,9 +1,11 @@
 // Animated GIF through giflib, for `phong turntable -o out.gif`.
 //
 // Consumes: RGBA8 frames of one size, a frame delay.
-// Produces: a looping GIF89a with one fixed global palette — the 6×6×6 colour cube plus 40
-//           greys (so the grey background and highlights band less) — written atomically; and,
-//           for tests, the frames of a GIF decoded back to RGBA8.
+// Produces: a looping GIF89a with one global palette made for the animation's own colours
+//           (median cut, gif_palette.hpp), optionally Floyd–Steinberg dithered, written
+//           atomically; and, for tests, the frames of a GIF decoded back to RGBA8.
+// GIF stores a frame's delay in whole centiseconds: 12 fps (8.33 cs) is stored as 8 cs, i.e.
+// plays at 12.5 fps (gifDelayFor says what a rate becomes).
 #pragma once
 
 #include <phong/image.hpp>
@@ -16,24 +18,25 @@ namespace phong {
 
 class GifWriter {
 public:
-    // `delayCentiseconds`: GIF's unit (1/100 s); 100 / fps rounded, at least 2 (browsers
-    // slow frames of 0 or 1 down to 10).
-    GifWriter(int width, int height, int delayCentiseconds);
-    ~GifWriter();
-    GifWriter(const GifWriter&) = delete;
-    GifWriter& operator=(const GifWriter&) = delete;
+  // `delayCentiseconds`: GIF's unit (1/100 s), at least 2 (browsers slow frames of 0 or 1
+  // down to 10). `dither`: Floyd–Steinberg error diffusion onto the palette.
+  GifWriter(int width, int height, int delayCentiseconds, bool dither = false);
+  ~GifWriter();
+  GifWriter(const GifWriter&) = delete;
+  GifWriter& operator=(const GifWriter&) = delete;
 
-    void addFrame(const Image& frame); // throws std::invalid_argument for another size
-    // Encodes and writes the file atomically; throws backendError (exit 4).
-    void finish(const std::string& path);
+  void addFrame(const Image& frame); // throws std::invalid_argument for another size
+  // Encodes and writes the file atomically; throws backendError (exit 4).
+  void finish(const std::string& path);
 
 private:
     int width_, height_, delay_;
-    std::vector<std::vector<std::uint8_t>> frames_; // palette indices, top row first
+    bool dither_;
+    std::vector<Image> frames_; // kept until finish: the palette is the whole animation's
 };
 
-// The palette index of an RGB colour (nearest of the cube and the grey ramp).
-std::uint8_t gifPaletteIndex(std::uint8_t r, std::uint8_t g, std::uint8_t b);
+// The delay GIF can store for `fps`: 100 / fps centiseconds rounded, at least 2.
+int gifDelayFor(double fps);
 
 struct GifAnimation {
     int width = 0, height = 0;
