@@ -100,6 +100,8 @@ void printTable(const std::vector<Timing>& timings) {
 BenchCommand::BenchCommand(CLI::App& app) {
     command_ = app.add_subcommand("bench", "Time frames on each back end, side by side in one run");
     addSceneOptions(*command_, scene_);
+    // bench times every back end of --backends; --backend would be ignored, so it is not offered.
+    command_->remove_option(command_->get_option("--backend"));
     command_->add_option("--frames", frames_, "timed frames per back end")->capture_default_str();
     command_->add_option("--warmup", warmup_, "untimed frames first")->capture_default_str();
     command_->add_option("--backends", backends_, "comma-separated: gl,soft")->capture_default_str();

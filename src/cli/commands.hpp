@@ -2,6 +2,7 @@
 // when chosen; run() returns the exit code and throws phong::Error for failures.
 #pragma once
 
+#include "cli/output_options.hpp"
 #include "cli/scene_options.hpp"
 
 #include <CLI/CLI.hpp>
@@ -19,9 +20,10 @@ public:
 private:
     CLI::App* command_;
     SceneOptions scene_;
-    std::string output_ = "phong.png";
+    OutputOptions output_;
     std::string aov_;                // --aov: per-term images (cli/aov_output.hpp)
     std::string aovFormat_ = "png";
+    CLI::Option* aovFormatOption_ = nullptr;
 };
 
 class BenchCommand {
@@ -61,9 +63,14 @@ public:
 
 private:
     CLI::App* command_;
+    bool json_ = false;
 };
 
 // `phong compare`, `probe`, `turntable`: the chapter shown (compare_command.cpp, ...).
+// `compare --what shading`'s scene when neither MESH nor --scene is given, and its sh unless
+// --shininess is (compare_command.cpp says why; the README's figure uses them).
+inline constexpr const char* kShadingSlideMesh = "builtin:sphere:8";
+inline constexpr const char* kShadingSlideShininess = "40";
 class CompareCommand {
 public:
     explicit CompareCommand(CLI::App& app);
@@ -74,7 +81,7 @@ private:
     CLI::App* command_;
     SceneOptions scene_;
     std::string what_ = "lighting";
-    std::string output_ = "compare.png";
+    OutputOptions output_;
 };
 
 class ProbeCommand {
@@ -102,6 +109,7 @@ private:
     int frames_ = 36;
     double fps_ = 12.0;
     std::string output_ = "turntable.gif";
+    bool dither_ = false;
 };
 
 // Frame `frame` of the turntable: `camera` turned by 60°·frame/fps about its up axis through `at`.

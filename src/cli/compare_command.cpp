@@ -1,13 +1,18 @@
-// `phong compare [MESH] --what lighting|shading|specular [render options] -o grid.png`: the
-// chapter's side-by-side slides. Renders the scene once per variant on one back end, then
+// `phong compare [MESH] --what lighting|shading|specular [render options] -o grid.png|.jpg`:
+// the chapter's side-by-side slides. Renders the scene once per variant on one back end, then
 // composes labelled panels and a heat map of the first two panels' difference, with its
-// colour scale and their PSNR (image/compose.hpp), into one PNG written atomically.
+// colour scale and their PSNR (image/compose.hpp), into one PNG or JPEG written atomically.
+// An option the slide overrides (--shading for `shading`, --specular for `specular`) is a
+// usage error, not silently replaced. `shading` with neither MESH nor --scene shows a coarse
+// sphere with a tight highlight, where per-vertex lighting visibly loses it (README).
 #include "cli/backend.hpp"
 #include "cli/commands.hpp"
 #include "cli/parse.hpp"
 #include "image/compare.hpp"
 #include "image/compose.hpp"
-#include "image/png.hpp"
+#include "image/image_writer.hpp"
+
+#include <phong/error.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -44,6 +49,27 @@ std::vector<Variant> variantsFor(std::size_t what, const RenderOptions& base) {
     }
 }
 
+// The slide's own defaults for what the user did not give: `shading` needs a coarse mesh and
+// a narrow highlight for per-vertex interpolation to lose it (the chapter's point), which the
+// teapot at sh = 3 hardly shows (53 dB); an 8-ring sphere at sh = 40 shows it at 33 dB.
+void applySlideDefaults(std::size_t what, SceneOptions& scene) {
+    if (what != 1) return;
+    if (!scene.meshGiven && !scene.scene) scene.mesh = kShadingSlideMesh;
+    if (!scene.shininess) scene.shininess = kShadingSlideShininess;
+}
+
+// Options the slide sets itself cannot also be the user's.
+void checkSlideOptions(std::size_t what, const CLI::App& command, const SceneOptions& scene) {
+    bool shadingGiven = command.get_option("--shading")->count() > 0;
+    if (what == 1 && shadingGiven)
+        throw usageError("--shading: --what shading shows vertex, fragment and flat side by side; leave --shading out");
+    if (what != 1 && shadingGiven && scene.shading == "none")
+        throw usageError(std::string("--shading none: --what ") + (what == 0 ? "lighting" : "specular") +
+                         " needs a lit panel; give fragment, vertex or flat");
+    if (what == 2 && command.get_option("--specular")->count() > 0)
+        throw usageError("--specular: --what specular shows phong and blinn side by side; leave --specular out");
+}
+
 std::string psnrText(double psnr) {
     if (std::isinf(psnr)) return "identical";
     char text[48];
@@ -56,12 +82,20 @@ std::string psnrText(double psnr) {
 CompareCommand::CompareCommand(CLI::App& app) {
     command_ = app.add_subcommand("compare", "Render the chapter's comparisons side by side, with a difference heat map");
     addSceneOptions(*command_, scene_);
-    command_->add_option("--what", what_, "lighting|shading|specular: which slide")->capture_default_str();
-    command_->add_option("-o,--output", output_, "PNG file, written atomically")->capture_default_str();
+    command_
+        ->add_option("--what", what_,
+                     "lighting|shading|specular: which slide (shading: without MESH, builtin:sphere:8 at sh 40)")
+        ->capture_default_str();
+    output_.path = "compare.png";
+    addOutputOptions(*command_, output_, "the figure", false);
 }
 
 int CompareCommand::run() {
     std::size_t what = parseChoice("--what", what_, {"lighting", "shading", "specular"});
+    constexpr ImageFormat kFormats[] = {ImageFormat::Png, ImageFormat::Jpeg};
+    ImageFormat format = checkOutput(output_, kFormats);
+    checkSlideOptions(what, *command_, scene_);
+    applySlideDefaults(what, scene_);
     Scene scene = buildScene(scene_);
     std::vector<Variant> variants = variantsFor(what, buildRenderOptions(scene_));
     BackendChoice backend = chooseBackend(scene_.backend);
@@ -76,8 +110,9 @@ int CompareCommand::run() {
     panels.push_back(std::move(diff));
 
     Image figure = composeFigure(panels);
-    writePng(figure, output_);
-    if (scene_.verbose) std::cerr << "phong: wrote " << output_ << " (" << figure.width << "x" << figure.height << ")\n";
+    writeImage(figure, output_.path, format, writeOptions(output_));
+    if (scene_.verbose)
+        std::cerr << "phong: wrote " << output_.path << " (" << figure.width << "x" << figure.height << ")\n";
     return 0;
 }
 

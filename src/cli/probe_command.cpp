@@ -123,6 +123,10 @@ void printText(std::ostream& out, const soft::PixelProbe& p) {
 ProbeCommand::ProbeCommand(CLI::App& app) {
     command_ = app.add_subcommand("probe", "Explain one pixel: the soft pipeline's numbers for the fragment there");
     addSceneOptions(*command_, scene_);
+    // The probe always runs the soft pipeline's rules, on one pixel, on this thread: these
+    // options would be ignored, so probe does not offer them.
+    for (const char* unused : {"--backend", "--threads", "--verbose"})
+        command_->remove_option(command_->get_option(unused));
     command_->add_option("--pixel", pixel_, "X,Y with the image's top-left origin")->required();
     command_->add_flag("--json", json_, "print one JSON object instead of text");
 }

@@ -5,10 +5,10 @@
 
 #include "cli/light_spec.hpp"
 #include "cli/parse.hpp"
+#include "cli/suggest.hpp"
 #include "image/png.hpp"
 #include "scene/assets.hpp"
 #include "scene/scene_file.hpp"
-
 #include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
@@ -17,7 +17,8 @@ namespace phong::cli {
 
 void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("MESH", o.mesh, "builtin:teapot|sphere|cube|plane[:LEVEL], a .obj, .gltf or .glb file")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->each([&o](const std::string&) { o.meshGiven = true; });
     app.add_option("--scene", o.scene, "JSON scene file (docs/scene.schema.json); options given override it");
     app.add_flag("--allow-any-path", o.allowAnyPath, "let glTF files read buffers and images outside their folder");
     app.add_option("--size", o.size, "image size WxH [the scene file's, else 800x600]")
@@ -157,6 +158,7 @@ Scene sceneFromMesh(const SceneOptions& o, const LoadOptions& load) {
     Scene scene;
     scene.background = parseRgba("--background", o.background);
     scene.lights = buildLights(o);
+    checkMeshPath(o.mesh);
     LoadedAsset asset = loadAsset(o.mesh, load);
     scene.objects = std::move(asset.objects);
     if (!asset.lights.empty() && o.lights.empty() && !anySunOption(o)) scene.lights = asset.lights;
@@ -184,6 +186,9 @@ Scene sceneFromFile(const SceneOptions& o, const LoadOptions& load) {
 Scene buildScene(const SceneOptions& o) {
     parseChoice("--backend", o.backend, {"auto", "gl", "soft"});
     buildRenderOptions(o); // usage errors before any file is read
+    if (o.scene && o.meshGiven)
+        throw usageError("MESH '" + o.mesh +
+                         "' and --scene: the scene file names its own meshes; give one or the other");
     LoadOptions load{o.allowAnyPath};
     Scene scene = o.scene ? sceneFromFile(o, load) : sceneFromMesh(o, load);
     if (scene.lights.size() > std::size_t(shading::kMaxLights)) {

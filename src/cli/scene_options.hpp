@@ -15,6 +15,7 @@ namespace phong::cli {
 
 struct SceneOptions {
     std::string mesh = "builtin:teapot";
+    bool meshGiven = false;           // MESH typed: with --scene it is a usage error
     std::optional<std::string> scene; // --scene FILE.json: what it gives, options given override
     bool allowAnyPath = false;        // glTF: buffers and images outside the asset's folder
     std::string size = "800x600";
