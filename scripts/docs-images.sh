@@ -9,8 +9,9 @@ mkdir -p "$out"
 view=(--backend soft --eye 20,18,20)
 
 "$phong" render --backend soft -o "$out/teapot.png"
+# A coarse sphere and a tight highlight: what per-vertex lighting loses is plain to see.
 for mode in none vertex fragment; do
-  "$phong" render "${view[@]}" --size 400x300 --shading "$mode" -o "$out/shading-$mode.png"
+  "$phong" render builtin:sphere:8 --shininess 40 "${view[@]}" --size 400x300 --shading "$mode" -o "$out/shading-$mode.png"
 done
 for what in lighting shading; do
   "$phong" compare "${view[@]}" --size 320x240 --what "$what" -o "$out/compare-$what.png"
