@@ -49,6 +49,8 @@ void printTable(const std::vector<Timing>& timings) {
 BenchCommand::BenchCommand(CLI::App& app) {
     command_ = app.add_subcommand("bench", "Time frames on each back end, side by side in one run");
     addSceneOptions(*command_, scene_);
+    // bench times every back end of --backends; --backend would be ignored, so it is not offered.
+    command_->remove_option(command_->get_option("--backend"));
     framesOption_ = command_->add_option("--frames", frames_, "timed frames per back end [20; 5 with --suite]");
     warmupOption_ = command_->add_option("--warmup", warmup_, "untimed frames first [3; 1 with --suite]");
     backendsOption_ =

@@ -5,10 +5,10 @@
 
 #include "cli/light_spec.hpp"
 #include "cli/parse.hpp"
+#include "cli/suggest.hpp"
 #include "image/png.hpp"
 #include "scene/assets.hpp"
 #include "scene/scene_file.hpp"
-
 #include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
@@ -17,7 +17,8 @@ namespace phong::cli {
 
 void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("MESH", o.mesh, "builtin:teapot|sphere|cube|plane[:LEVEL], a .obj, .gltf or .glb file")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->each([&o](const std::string&) { o.meshGiven = true; });
     app.add_option("--scene", o.scene, "JSON scene file (docs/scene.schema.json); options given override it");
     app.add_flag("--allow-any-path", o.allowAnyPath, "let glTF files read buffers and images outside their folder");
     app.add_flag("--strict", o.strict, "refuse what loaders would skip or replace with a warning (exit 3)");
@@ -187,6 +188,7 @@ Scene sceneFromMesh(const SceneOptions& o, const LoadOptions& load) {
     scene.lights = buildLights(o);
     bool builtin = o.mesh.rfind("builtin:", 0) == 0;
     if (builtin && o.camera) throw usageError("--camera: the built-in meshes have no cameras");
+    checkMeshPath(o.mesh);
     LoadedAsset asset = loadAsset(o.mesh, load);
     scene.objects = std::move(asset.objects);
     bool lightGiven = !o.lights.empty() || anySunOption(o);
@@ -217,6 +219,9 @@ Scene sceneFromFile(const SceneOptions& o, const LoadOptions& load) {
 Scene buildScene(const SceneOptions& o) {
     parseChoice("--backend", o.backend, {"auto", "gl", "soft"});
     buildRenderOptions(o); // usage errors before any file is read
+    if (o.scene && o.meshGiven)
+        throw usageError("MESH '" + o.mesh +
+                         "' and --scene: the scene file names its own meshes; give one or the other");
     LoadOptions load{o.allowAnyPath, o.strict, {}};
     Scene scene = o.scene ? sceneFromFile(o, load) : sceneFromMesh(o, load);
     if (scene.lights.size() > std::size_t(shading::kMaxLights)) {
