@@ -16,6 +16,9 @@ for what in lighting shading; do
   "$phong" compare "${view[@]}" --size 320x240 --what "$what" -o "$out/compare-$what.png"
 done
 "$phong" compare "${view[@]}" --size 320x240 --what specular --shininess 20 -o "$out/compare-specular.png"
+"$phong" compare "${view[@]}" --size 320x240 --what msaa -o "$out/compare-msaa.png"
+"$phong" compare --backend soft --scene examples/teapot-on-plane.json --size 320x240 --what shadows \
+  -o "$out/compare-shadows.png"
 "$phong" render "${view[@]}" --size 320x240 --aov diffuse,specular,ambient,normal,view,reflect,ndotl,rdotv,depth,uv \
   -o "$out/aov.png"
 "$phong" probe "${view[@]}" --size 320x240 --pixel 170,120 > docs/probe-example.txt

@@ -73,6 +73,12 @@ vec3 aovValue(Terms t, vec3 n, vec3 v, bool lit) {
     return vec3((1.0 / gl_FragCoord.w - cameraNear) / (cameraFar - cameraNear));
 #elif defined(PHONG_AOV_UV)
     return vec3(v_texCoord, 0.0);
+#elif defined(PHONG_AOV_SHADOW) // the first light's shadow factor; 1 without shadows
+#if defined(PHONG_SHADOWS)
+    return vec3(lightCount > 0 ? shadowFactor(0, v_worldPos) : 1.0);
+#else
+    return vec3(1.0);
+#endif
 #else // reflect, ndotl, rdotv: of the first light
     if (!lit || lightCount == 0) return vec3(0.0);
     vec3 l = incidence(lights[0], v_worldPos).l;

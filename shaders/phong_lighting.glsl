@@ -89,11 +89,45 @@ Terms lightTerms(vec3 n, vec3 v, vec3 worldPos, SurfaceColours m, Light light) {
     return t;
 }
 
+#if defined(PHONG_SHADOWS)
+// Shadow maps (issue 17; src/gl/shadow_pass.cpp renders them, src/soft/shadow_sampler.hpp
+// mirrors this lookup): light i casts where lightShadow[i], its map on shadowMap[i], a
+// DEPTH_COMPONENT24 texture with LINEAR filtering and COMPARE_REF_TO_TEXTURE / LEQUAL, so one
+// texture() is 2×2 percentage-closer filtering. Sampler arrays take constant indices only.
+uniform bool lightShadow[kMaxLights];
+uniform mat4 shadowMat[kMaxLights]; // world → (s, t, depth) · w, shadow_frustum.hpp
+uniform highp sampler2DShadow shadowMap[kMaxLights];
+
+float shadowLookup(int i, vec3 p) {
+    if (i == 0) return texture(shadowMap[0], p);
+    if (i == 1) return texture(shadowMap[1], p);
+    if (i == 2) return texture(shadowMap[2], p);
+    if (i == 3) return texture(shadowMap[3], p);
+    if (i == 4) return texture(shadowMap[4], p);
+    if (i == 5) return texture(shadowMap[5], p);
+    if (i == 6) return texture(shadowMap[6], p);
+    return texture(shadowMap[7], p);
+}
+
+// The fraction of light i that reaches worldPos: 1 for a light that casts no shadow.
+float shadowFactor(int i, vec3 worldPos) {
+    if (!lightShadow[i]) return 1.0;
+    vec4 c = shadowMat[i] * vec4(worldPos, 1.0);
+    return shadowLookup(i, c.xyz / c.w);
+}
+#endif
+
 // The chapter's fragment shader: n and v already re-normalized.
 Terms phongTerms(vec3 n, vec3 v, vec3 worldPos, SurfaceColours m) {
     Terms sum = Terms(vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0));
     for (int i = 0; i < lightCount; ++i) {
         Terms t = lightTerms(n, v, worldPos, m, lights[i]);
+#if defined(PHONG_SHADOWS)
+        // A shadow dims the light's diffuse and specular, never ambient or emissive.
+        float shadow = shadowFactor(i, worldPos);
+        t.diffuse *= shadow;
+        t.specular *= shadow;
+#endif
         sum.diffuse += t.diffuse;
         sum.specular += t.specular;
         sum.ambient += t.ambient;

@@ -18,6 +18,7 @@ struct Light {
     glm::vec3 spotDirection{0.0f, -1.0f, 0.0f}; // spot: the direction the light shines
     float cosInner = 0.9f; // spot: full intensity inside this cone (cosine of the half angle)
     float cosOuter = 0.8f; // spot: zero outside this cone
+    bool castsShadow = false; // directional, spot: a shadow map (RenderOptions::shadows turns on all)
 };
 
 } // namespace phong

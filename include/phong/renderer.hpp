@@ -31,6 +31,13 @@ struct RenderOptions {
     SpecularModel specular = SpecularModel::Phong;
     bool twoSided = false; // flip the normal toward the viewer on back faces
     int threads = 0;       // soft back end; 0 = all cores
+    // Image quality beyond the chapter (issue 17). msaa 1 is the chapter's one sample per
+    // pixel; 4 is 4× multisampling at llvmpipe's sample positions, shaded once per pixel.
+    int msaa = 1;
+    // Every directional and spot light casts a shadow (Light::castsShadow selects single
+    // lights); point lights do not cast yet. shadowSize: the shadow map's width and height.
+    bool shadows = false;
+    int shadowSize = 2048;
 };
 
 class Renderer {

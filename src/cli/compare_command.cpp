@@ -1,4 +1,4 @@
-// `phong compare [MESH] --what lighting|shading|specular [render options] -o grid.png`: the
+// `phong compare [MESH] --what lighting|shading|specular|msaa|shadows [render options] -o grid.png`: the
 // chapter's side-by-side slides. Renders the scene once per variant on one back end, then
 // composes labelled panels and a heat map of the first two panels' difference, with its
 // colour scale and their PSNR (image/compose.hpp), into one PNG written atomically.
@@ -22,6 +22,17 @@ struct Variant {
     RenderOptions options;
 };
 
+// Issue 17: `msaa` (1 vs 4 samples) and `shadows` (off vs on, every directional and spot light).
+std::vector<Variant> qualityVariants(bool msaa, const RenderOptions& base) {
+    RenderOptions off = base, on = base;
+    if (msaa) {
+        off.msaa = 1, on.msaa = 4;
+        return {{"1 sample per pixel", off}, {"4x MSAA", on}};
+    }
+    off.shadows = false, on.shadows = true;
+    return {{"no shadows", off}, {"shadow maps, 2x2 PCF", on}};
+}
+
 // The slides: what each --what puts side by side. Options not compared are the user's.
 std::vector<Variant> variantsFor(std::size_t what, const RenderOptions& base) {
     auto with = [&](Shading shading, SpecularModel specular) {
@@ -37,10 +48,11 @@ std::vector<Variant> variantsFor(std::size_t what, const RenderOptions& base) {
     case 1: return {{"per-vertex", with(Shading::Vertex, base.specular)},
                     {"per-fragment", with(Shading::Fragment, base.specular)},
                     {"flat", with(Shading::Flat, base.specular)}};
-    default: {
+    case 2: {
         Shading lit = base.shading == Shading::None ? Shading::Fragment : base.shading;
         return {{"Phong", with(lit, SpecularModel::Phong)}, {"Blinn-Phong", with(lit, SpecularModel::Blinn)}};
     }
+    default: return qualityVariants(what == 3, base);
     }
 }
 
@@ -56,12 +68,12 @@ std::string psnrText(double psnr) {
 CompareCommand::CompareCommand(CLI::App& app) {
     command_ = app.add_subcommand("compare", "Render the chapter's comparisons side by side, with a difference heat map");
     addSceneOptions(*command_, scene_);
-    command_->add_option("--what", what_, "lighting|shading|specular: which slide")->capture_default_str();
+    command_->add_option("--what", what_, "lighting|shading|specular|msaa|shadows: which slide")->capture_default_str();
     command_->add_option("-o,--output", output_, "PNG file, written atomically")->capture_default_str();
 }
 
 int CompareCommand::run() {
-    std::size_t what = parseChoice("--what", what_, {"lighting", "shading", "specular"});
+    std::size_t what = parseChoice("--what", what_, {"lighting", "shading", "specular", "msaa", "shadows"});
     Scene scene = buildScene(scene_);
     std::vector<Variant> variants = variantsFor(what, buildRenderOptions(scene_));
     BackendChoice backend = chooseBackend(scene_.backend);

@@ -26,11 +26,11 @@ constexpr std::array<const char*, 3> kTypeNames = {"directional", "point", "spot
 std::vector<std::string_view> keysOf(LightType type) {
     switch (type) {
     case LightType::Directional:
-        return {"dir", "color", "diffuse", "specular", "ambient"};
+        return {"dir", "color", "diffuse", "specular", "ambient", "shadow"};
     case LightType::Point:
         return {"pos", "color", "diffuse", "specular", "ambient", "atten"};
     case LightType::Spot:
-        return {"pos", "dir", "color", "diffuse", "specular", "ambient", "atten", "cone"};
+        return {"pos", "dir", "color", "diffuse", "specular", "ambient", "atten", "cone", "shadow"};
     }
     return {};
 }
@@ -164,6 +164,10 @@ Light parseLightSpec(std::string_view text, int index) {
             light.attenuation = spec.attenuation(value);
         else if (key == "cone")
             setCone(light, spec.cone(value));
+        else if (key == "shadow") {
+            if (value != "on" && value != "off") spec.fail("shadow: expected on or off");
+            light.castsShadow = value == "on";
+        }
     }
     // color sets sd and ss; diffuse= and specular= win over it wherever they stand.
     if (colour && !given.contains("diffuse")) light.diffuse = *colour;
@@ -189,8 +193,10 @@ std::string formatLightSpec(const Light& light) {
             value = triple(light.attenuation);
         else if (key == "cone")
             value = degreesOf(light.cosInner) + "," + degreesOf(light.cosOuter);
+        else if (key == "shadow" && light.castsShadow)
+            value = "on";
         else
-            continue; // color: diffuse and specular say it
+            continue; // color: diffuse and specular say it; shadow only when on
         out += ":" + std::string(key) + "=" + value;
     }
     return out;
@@ -207,6 +213,8 @@ std::string lightSpecHelp() {
            "  ambient=R,G,B    sa [0.2,0.2,0.2], summed over the lights\n"
            "  atten=kc,kl,kq   point, spot: 1/(kc + kl*d + kq*d^2) [1,0,0]\n"
            "  cone=inner,outer spot: half-angles in degrees, 0 < inner < outer < 90 [20,30]\n"
+           "  shadow=on|off    directional, spot: cast a shadow map [off; --shadows: on]; point lights\n"
+           "                   do not cast shadows yet\n"
            "  With --light-dir/-diffuse/-specular/-ambient too, that sun is the first light.\n"
            "  e.g. --light point:pos=0,20,0:color=1,0.9,0.8:atten=1,0,0.001\n"
            "       --light spot:pos=0,30,0:dir=0,-1,0:cone=20,30\n";

@@ -69,7 +69,7 @@ json toJson(const soft::PixelProbe& p) {
         json t = terms(l.terms);
         t.erase("emissive");
         lights.push_back({{"l", vec(l.l)}, {"r", vec(l.r)}, {"h", vec(l.h)}, {"n_dot_l", l.nDotL}, {"r_dot_v", l.rDotV},
-                          {"n_dot_h", l.nDotH}, {"attenuation", l.attenuation}, {"terms", t}});
+                          {"n_dot_h", l.nDotH}, {"attenuation", l.attenuation}, {"shadow", l.shadow}, {"terms", t}});
     }
     j["lights"] = lights;
     return j;
@@ -85,6 +85,7 @@ void printLighting(std::ostream& out, const soft::PixelProbe& p) {
             << text(l.rDotV);
         if (p.blinn) out << "  h " << text(l.h) << "  n.h " << text(l.nDotH);
         if (l.attenuation != 1.0f) out << "  attenuation " << text(l.attenuation);
+        if (l.shadow != 1.0f) out << "  shadow " << text(l.shadow); // 1: lit, or no shadow map
         out << "\n    diffuse " << text(l.terms.diffuse) << "  specular " << text(l.terms.specular) << "  ambient "
             << text(l.terms.ambient) << "\n";
     }

@@ -61,6 +61,13 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("--background", o.background, "clear colour R,G,B[,A] [0.1,0.1,0.1,1]")
         ->each([&o](const std::string&) { o.backgroundGiven = true; });
     app.add_option("--threads", o.threads, "soft back end threads (0 = all cores)")->capture_default_str();
+    auto quality = inGroup("Image quality");
+    quality("--msaa", o.msaa, "1|4 samples per pixel: 4 antialiases edges, shaded once per pixel [1]");
+    app.add_flag("--shadows", o.shadows,
+                 "every directional and spot light casts a shadow map (point lights do not cast yet; "
+                 "fragment and flat shading); or per light: --light ...:shadow=on")
+        ->group("Image quality");
+    quality("--shadow-size", o.shadowSize, "shadow map width and height, 16..8192 [2048]");
     app.add_flag("-v,--verbose", o.verbose, "say which back end was chosen and why");
 }
 
@@ -129,6 +136,34 @@ std::vector<Light> buildLights(const SceneOptions& o) {
     return lights;
 }
 
+namespace {
+
+// A whole number in [lo, hi], or a usage error naming the flag and the accepted values.
+int parseWhole(std::string_view flag, const std::string& text, int lo, int hi, std::string_view accepted) {
+    float v = 0.0f;
+    try {
+        v = parseNumber(flag, text);
+    } catch (const Error&) {
+        v = -1.0f;
+    }
+    if (!(v >= float(lo) && v <= float(hi) && v == float(int(v))))
+        throw usageError(std::string(flag) + ": expected " + std::string(accepted) + ", got '" + text + "'");
+    return int(v);
+}
+
+// [issue 17] --msaa, --shadows, --shadow-size over the scene file's keys.
+void applyQualityOptions(const SceneOptions& o, RenderOptions& r) {
+    SceneFileQuality file = o.scene ? sceneFileQuality(*o.scene) : SceneFileQuality{};
+    r.msaa = file.msaa.value_or(1);
+    if (o.msaa) r.msaa = parseWhole("--msaa", *o.msaa, 1, 4, "1 or 4");
+    if (r.msaa != 1 && r.msaa != 4) throw usageError("--msaa: expected 1 or 4, got '" + *o.msaa + "'");
+    r.shadows = o.shadows || file.shadows.value_or(false);
+    r.shadowSize = file.shadowSize.value_or(2048);
+    if (o.shadowSize) r.shadowSize = parseWhole("--shadow-size", *o.shadowSize, 16, 8192, "16 to 8192");
+}
+
+} // namespace
+
 RenderOptions buildRenderOptions(const SceneOptions& o) {
     RenderOptions r;
     r.shading = Shading(parseChoice("--shading", o.shading, {"fragment", "vertex", "none", "flat"}));
@@ -141,6 +176,7 @@ RenderOptions buildRenderOptions(const SceneOptions& o) {
     if (o.scene && !o.sizeGiven) size = sceneFileSize(*o.scene).value_or(size);
     r.width = size.x;
     r.height = size.y;
+    applyQualityOptions(o, r);
     return r;
 }
 

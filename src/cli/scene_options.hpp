@@ -33,6 +33,9 @@ struct SceneOptions {
     bool backgroundGiven = false;
     int threads = 0;
     bool verbose = false;
+    // Issue 17: image quality (the scene file's "msaa", "shadows", "shadowSize" unless given).
+    std::optional<std::string> msaa, shadowSize;
+    bool shadows = false;
 };
 
 // Registers every option of DESIGN.md §3 on `app`, storing into `options`.

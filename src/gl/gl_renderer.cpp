@@ -62,16 +62,25 @@ void GlRenderer::makeCurrent() {
     if (platform_) platform_->makeCurrent();
 }
 
-PhongProgram& GlRenderer::program(Shading shading, std::string_view aov) {
+PhongProgram& GlRenderer::program(Shading shading, std::string_view aov, bool shadows) {
     if (!aov.empty()) {
-        auto key = std::pair(shading, std::string(aov));
+        auto key = std::pair(shading, std::string(aov) + (shadows ? "+shadows" : ""));
         auto found = aovPrograms_.find(key);
-        if (found == aovPrograms_.end()) found = aovPrograms_.emplace(key, compilePhongProgram(shading, aov)).first;
+        if (found == aovPrograms_.end())
+            found = aovPrograms_.emplace(key, compilePhongProgram(shading, aov, shadows)).first;
         return found->second;
     }
-    std::optional<PhongProgram>& slot = programs_[std::size_t(shading)];
-    if (!slot) slot = compilePhongProgram(shading);
+    std::optional<PhongProgram>& slot = programs_[std::size_t(shading) + (shadows ? 4 : 0)];
+    if (!slot) slot = compilePhongProgram(shading, {}, shadows);
     return *slot;
+}
+
+bool GlRenderer::shadowsOn(const RenderOptions& options) const {
+    return shadowMaps_.any() && (options.shading == Shading::Fragment || options.shading == Shading::Flat);
+}
+
+void GlRenderer::renderShadowMaps(const Scene& scene, const RenderOptions& options) {
+    shadowMaps_.render(scene, options, [this](const Object& object) { meshFor(object, Shading::Fragment).draw(); });
 }
 
 void GlRenderer::beginFrame(const RenderOptions& options, const glm::vec4& clearColour) {
@@ -109,6 +118,7 @@ void GlRenderer::useProgram(const PhongProgram& p, const Scene& scene, const Ren
     glUniform1i(p.blinn, options.specular == SpecularModel::Blinn ? 1 : 0);
     glUniform1f(p.cameraNear, scene.camera.near); // location -1 (ignored) but in per-term programs
     glUniform1f(p.cameraFar, scene.camera.far);
+    if (shadowsOn(options)) shadowMaps_.use(p);
     checkGl("setting the frame's uniforms");
 }
 
@@ -189,12 +199,14 @@ void GlRenderer::render(const Scene& scene, const RenderOptions& options, Image&
     makeCurrent();
     checkFramebufferSize("--size", options.width, options.height); // before GL allocates it
     checkTriangleCount(scene.objects);
-    framebuffer_.bind(options.width, options.height);
+    shadow::checkQualityOptions(options);
+    framebuffer_.bind(options.width, options.height, GL_RGBA8, options.msaa);
     drawFrame(scene, options);
     framebuffer_.readBack(target);
 }
 
 void GlRenderer::drawFrame(const Scene& scene, const RenderOptions& options) {
+    renderShadowMaps(scene, options);
     beginFrame(options, scene.background);
     drawScene(scene, options, {});
 }
@@ -222,6 +234,8 @@ std::vector<FloatImage> GlRenderer::renderAovs(const Scene& scene, const RenderO
                            " lacks; use --backend soft");
     checkFramebufferSize("--size", options.width, options.height);
     checkTriangleCount(scene.objects);
+    shadow::checkQualityOptions(options);
+    renderShadowMaps(scene, options); // per-term images are one sample per pixel
     std::vector<FloatImage> images;
     for (std::string_view aov : aovs) {
         aovFramebuffer_.bind(options.width, options.height, GL_RGBA32F);
@@ -238,7 +252,7 @@ void GlRenderer::drawScene(const Scene& scene, const RenderOptions& options, std
     const PhongProgram* bound = nullptr;
     const Draw* last = nullptr; // the previous draw with the bound program
     for (const Draw& draw : draws) {
-        const PhongProgram& p = program(Shading(draw.program), aov);
+        const PhongProgram& p = program(Shading(draw.program), aov, shadowsOn(options));
         if (&p != bound) {
             useProgram(p, scene, options);
             last = nullptr; // a program's material uniforms are its own

@@ -9,6 +9,7 @@
 #include "gl/gpu_cache.hpp"
 #include "gl/mesh_buffers.hpp"
 #include "gl/program.hpp"
+#include "gl/shadow_pass.hpp"
 #include "gl/texture_upload.hpp"
 
 #include <phong/renderer.hpp>
@@ -71,7 +72,11 @@ class GlRenderer final : public Renderer {
 
     explicit GlRenderer(std::unique_ptr<EglPlatform> platform);
     void makeCurrent();
-    PhongProgram& program(Shading shading, std::string_view aov = {});
+    PhongProgram& program(Shading shading, std::string_view aov = {}, bool shadows = false);
+    // Whether this frame's programs read shadow maps: some light casts, and the mode lights
+    // per fragment (vertex lighting sums the lights per vertex; None has none).
+    bool shadowsOn(const RenderOptions& options) const;
+    void renderShadowMaps(const Scene& scene, const RenderOptions& options);
     void beginFrame(const RenderOptions& options, const glm::vec4& clearColour);
     // The frame's draws with the colour program, or the one writing the term `aov`.
     void drawScene(const Scene& scene, const RenderOptions& options, std::string_view aov);
@@ -88,11 +93,12 @@ class GlRenderer final : public Renderer {
     Framebuffer framebuffer_;
     Framebuffer aovFramebuffer_; // RGBA32F, for renderAovs
     GLuint lightBuffer_ = 0;
-    std::array<std::optional<PhongProgram>, 4> programs_; // one per Shading, compiled on first use
+    std::array<std::optional<PhongProgram>, 8> programs_; // one per Shading (+4 with shadows), on first use
     std::map<std::pair<Shading, std::string>, PhongProgram, std::less<>> aovPrograms_; // likewise, per term
     GpuCache<Mesh, GpuMesh> meshes_;
     GpuCache<Mesh, FlatMesh> flatMeshes_;
     GpuCache<Texture, GpuTexture> textures_;
+    ShadowMaps shadowMaps_; // issue 17: the casting lights' depth maps of the current frame
 };
 
 } // namespace phong::gl

@@ -4,6 +4,8 @@
 
 #include "gl/gl_error.hpp"
 #include "gl/shader_variants.hpp"
+#include "gl/shadow_pass.hpp"
+#include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
 
@@ -91,12 +93,13 @@ Program compileProgram(const std::string& vertexSource, const std::string& fragm
     return program;
 }
 
-PhongProgram compilePhongProgram(Shading shading, std::string_view aov) {
+PhongProgram compilePhongProgram(Shading shading, std::string_view aov, bool shadows) {
     std::string what = "phong program (" + std::string(shadingDefine(shading)) +
-                       (aov.empty() ? std::string() : ", " + aovDefine(aov)) + ")";
+                       (aov.empty() ? std::string() : ", " + aovDefine(aov)) + (shadows ? ", PHONG_SHADOWS" : "") + ")";
     PhongProgram p;
-    p.program =
-        compileProgram(shaderVariant("phong.vert", shading, aov), shaderVariant("phong.frag", shading, aov), what);
+    std::string fragment = shaderVariant("phong.frag", shading, aov);
+    if (shadows) fragment = withDefine(std::move(fragment), "PHONG_SHADOWS");
+    p.program = compileProgram(shaderVariant("phong.vert", shading, aov), fragment, what);
     const Program& prog = p.program;
     GLuint block = glGetUniformBlockIndex(prog.name(), "LightBlock");
     // Shading::None reads no light, and a driver may then drop the block.
@@ -106,6 +109,13 @@ PhongProgram compilePhongProgram(Shading shading, std::string_view aov) {
     glUniform1i(prog.uniform("colorMap"), GLint(kColorMapUnit));
     glUniform1i(prog.uniform("specularMap"), GLint(kSpecularMapUnit));
     glUniform1i(prog.uniform("emissiveMap"), GLint(kEmissiveMapUnit));
+    if (shadows) { // each light's map on its own unit: samplers of two types never share one
+        GLint units[shading::kMaxLights];
+        for (int i = 0; i < shading::kMaxLights; ++i) units[i] = GLint(kShadowMapUnit) + i;
+        glUniform1iv(prog.uniform("shadowMap"), shading::kMaxLights, units);
+        p.lightShadow = prog.uniform("lightShadow");
+        p.shadowMat = prog.uniform("shadowMat");
+    }
     glUseProgram(0);
     p.worldMat = prog.uniform("worldMat");
     p.viewMat = prog.uniform("viewMat");

@@ -47,9 +47,11 @@ struct PhongProgram {
     GLint matDiffuse = -1, matSpecular = -1, matAmbient = -1, matEmissive = -1, matShininess = -1;
     GLint twoSided = -1, blinn = -1;
     GLint cameraNear = -1, cameraFar = -1; // per-term images only
+    GLint lightShadow = -1, shadowMat = -1; // PHONG_SHADOWS programs only (shadow_pass.hpp)
 };
 
 // `aov` not empty: the variant that writes that term (shaderVariant) instead of the colour.
-PhongProgram compilePhongProgram(Shading shading, std::string_view aov = {});
+// `shadows`: the fragment shader also defines PHONG_SHADOWS (shadow maps, issue 17).
+PhongProgram compilePhongProgram(Shading shading, std::string_view aov = {}, bool shadows = false);
 
 } // namespace phong::gl

@@ -102,14 +102,14 @@ Light lightOf(const Value& v) {
     std::string type = v.get("type").string();
     Light l;
     if (type == "directional") {
-        v.onlyKeys({"type", "direction", "diffuse", "specular", "ambient"});
+        v.onlyKeys({"type", "direction", "diffuse", "specular", "ambient", "shadow"});
         l.type = LightType::Directional;
         if (auto x = v.find("direction")) l.direction = nonZero(*x);
     } else if (type == "point" || type == "spot") {
         if (type == "point") v.onlyKeys({"type", "position", "attenuation", "diffuse", "specular", "ambient"});
         else
             v.onlyKeys({"type", "position", "attenuation", "spotDirection", "innerAngle", "outerAngle", "diffuse",
-                        "specular", "ambient"});
+                        "specular", "ambient", "shadow"});
         l.type = type == "point" ? LightType::Point : LightType::Spot;
         if (auto x = v.find("position")) l.position = x->vec3();
         if (auto x = v.find("attenuation")) l.attenuation = attenuationOf(*x);
@@ -126,7 +126,25 @@ Light lightOf(const Value& v) {
     if (auto x = v.find("diffuse")) l.diffuse = x->colour();
     if (auto x = v.find("specular")) l.specular = x->colour();
     if (auto x = v.find("ambient")) l.ambient = x->colour();
+    if (auto x = v.find("shadow")) l.castsShadow = x->boolean(); // point lights have no such key
     return l;
+}
+
+// [issue 17] "msaa": 1 | 4, "shadows": bool, "shadowSize": 16..8192 — render options.
+SceneFileQuality qualityOf(const Value& root) {
+    SceneFileQuality q;
+    if (auto v = root.find("msaa")) {
+        std::size_t n = v->index();
+        if (n != 1 && n != 4) throw v->error("expected 1 or 4");
+        q.msaa = int(n);
+    }
+    if (auto v = root.find("shadows")) q.shadows = v->boolean();
+    if (auto v = root.find("shadowSize")) {
+        std::size_t n = v->index();
+        if (n < 16 || n > 8192) throw v->error("expected an integer from 16 to 8192");
+        q.shadowSize = int(n);
+    }
+    return q;
 }
 
 glm::mat4 rotationOf(const Value& v) {
@@ -183,8 +201,9 @@ SceneFile SceneReader::read() {
     if (!obj::readWholeFile(path_, text, reason)) throw inputError(path_, 0, "cannot open: " + reason);
     document_ = json::parse(path_, text);
     Value root(path_, document_);
-    root.onlyKeys({"$schema", "size", "background", "camera", "lights", "objects"});
+    root.onlyKeys({"$schema", "size", "background", "camera", "lights", "objects", "msaa", "shadows", "shadowSize"});
     SceneFile out;
+    out.quality = qualityOf(root);
     if (auto v = root.find("size")) out.size = sizeOf(*v);
     if (auto v = root.find("background")) out.scene.background = backgroundOf(*v), out.hasBackground = true;
     if (auto v = root.find("camera")) out.scene.camera = cameraOf(*v), out.hasCamera = true;
@@ -273,6 +292,13 @@ std::optional<glm::ivec2> sceneFileSize(const std::string& path) {
     Value root(path, document);
     if (auto v = root.find("size")) return sizeOf(*v);
     return std::nullopt;
+}
+
+SceneFileQuality sceneFileQuality(const std::string& path) {
+    std::string text, reason;
+    if (!obj::readWholeFile(path, text, reason)) throw inputError(path, 0, "cannot open: " + reason);
+    nlohmann::json document = json::parse(path, text);
+    return qualityOf(Value(path, document));
 }
 
 } // namespace phong

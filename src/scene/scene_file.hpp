@@ -14,8 +14,16 @@
 
 namespace phong {
 
+// The render options a scene file may give (issue 17); unset where it gives none.
+struct SceneFileQuality {
+    std::optional<int> msaa;       // "msaa": 1 | 4
+    std::optional<bool> shadows;   // "shadows": every directional and spot light casts
+    std::optional<int> shadowSize; // "shadowSize": 16 .. 8192
+};
+
 struct SceneFile {
     Scene scene;
+    SceneFileQuality quality;
     std::optional<glm::ivec2> size; // "size": "WxH"
     // Which top-level parts the file gave. A part not given holds phong's default (the
     // chapter's camera, the sun, the default background): the CLI may override or frame it.
@@ -31,5 +39,7 @@ SceneFile loadSceneFile(const std::string& path, const LoadOptions& options = {}
 
 // Only the file's "size", for the image size when --size is not given (no meshes are read).
 std::optional<glm::ivec2> sceneFileSize(const std::string& path);
+// Only the file's "msaa", "shadows" and "shadowSize" (no meshes are read).
+SceneFileQuality sceneFileQuality(const std::string& path);
 
 } // namespace phong

@@ -13,8 +13,8 @@ namespace phong::soft {
 
 namespace {
 
-constexpr std::array<std::string_view, 11> kNames{"diffuse", "specular", "ambient", "emissive", "normal", "view",
-                                                  "reflect", "ndotl",    "rdotv",   "depth",    "uv"};
+constexpr std::array<std::string_view, 12> kNames{"diffuse", "specular", "ambient", "emissive", "normal", "view",
+                                                  "reflect", "ndotl",    "rdotv",   "depth",    "uv",   "shadow"};
 
 bool isSignedVector(Aov a) { return a == Aov::Normal || a == Aov::View || a == Aov::Reflect; }
 
@@ -32,6 +32,7 @@ glm::vec3 valueOf(const PixelProbe& p, Aov aov, const Camera& camera) {
     case Aov::RDotV: return glm::vec3(first.rDotV);
     case Aov::Depth: return glm::vec3((p.w - camera.near) / (camera.far - camera.near)); // clip w = eye depth
     case Aov::Uv: return {p.uv.x, p.uv.y, 0.0f};
+    case Aov::Shadow: return glm::vec3(p.lights.empty() ? 1.0f : first.shadow);
     }
     return glm::vec3(0.0f);
 }

@@ -12,6 +12,8 @@
 //   ndotl rdotv                         n·l and r·v of the first light, in every channel
 //   depth                               linear eye depth (w − near) / (far − near), in [0, 1]
 //   uv                                  (u, v, 0)
+//   shadow                              the first light's shadow factor, in every channel
+//                                       (1: fully lit, or the light casts no shadow)
 //
 // PNG form: signed vectors mapped by v·0.5 + 0.5, everything clamped to [0, 1], then rounded
 // to 8 bits as the colour is. EXR keeps the values as they are (n·l may be negative).
@@ -28,7 +30,7 @@
 
 namespace phong::soft {
 
-enum class Aov { Diffuse, Specular, Ambient, Emissive, Normal, View, Reflect, NDotL, RDotV, Depth, Uv };
+enum class Aov { Diffuse, Specular, Ambient, Emissive, Normal, View, Reflect, NDotL, RDotV, Depth, Uv, Shadow };
 
 // "diffuse", ..., "uv", in the order of Aov.
 std::span<const std::string_view> aovNames();

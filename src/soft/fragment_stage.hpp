@@ -15,6 +15,7 @@
 #include "soft/primitive_assembly.hpp"
 #include "soft/rasterizer.hpp"
 #include "soft/framebuffer.hpp"
+#include "soft/shadow_sampler.hpp"
 
 #include <phong/renderer.hpp>
 #include <phong/scene.hpp>
@@ -29,6 +30,7 @@ struct ShadingLight {
     Light light;
     glm::vec3 l{0.0f};          // directional: normalize(direction)
     glm::vec3 spotDir{0.0f};    // spot: normalize(spotDirection)
+    const ShadowMap* shadow = nullptr; // issue 17: its shadow map where it casts (shadow_map.hpp)
 };
 
 // A material map as phong.frag samples it: a texture, or one constant texel when the map is

@@ -67,6 +67,15 @@ template <class F> inline F blinnFactor(Vec3<F> n, Vec3<F> l, Vec3<F> v, float s
     return powPositive(max(dot(n, h), lanes<F>(0.0f)), sh);
 }
 
+// shadowFactorAt (shadow_sampler.hpp) lane by lane: compiled once, outside the FMA build.
+template <class F> inline F shadowFactor(const ShadowMap& map, Vec3<F> p) {
+    constexpr int kLanes = 4 * kQuads<F>;
+    float x[kLanes], y[kLanes], z[kLanes], out[kLanes];
+    store(x, p.x), store(y, p.y), store(z, p.z);
+    for (int i = 0; i < kLanes; ++i) out[i] = shadowFactorAt(map, {x[i], y[i], z[i]});
+    return load(out, F{});
+}
+
 template <class F>
 inline Terms<F> phongTerms(Vec3<F> n, Vec3<F> v, Vec3<F> worldPos, const SurfaceColours<F>& m,
                            std::span<const ShadingLight> lights) {
@@ -75,9 +84,17 @@ inline Terms<F> phongTerms(Vec3<F> n, Vec3<F> v, Vec3<F> worldPos, const Surface
     sum.specular = lanes3<F>(glm::vec3(0.0f));
     for (const ShadingLight& s : lights) {
         Incidence<F> in = incidence(s, worldPos);
-        sum.diffuse += in.attenuation * max(dot(n, in.l), lanes<F>(0.0f)) * lanes3<F>(s.light.diffuse) * m.md;
         F spec = m.blinn ? blinnFactor(n, in.l, v, m.sh) : specularFactor(n, in.l, v, m.sh);
-        sum.specular += in.attenuation * spec * lanes3<F>(s.light.specular) * m.ms;
+        if (!s.shadow) {
+            sum.diffuse += in.attenuation * max(dot(n, in.l), lanes<F>(0.0f)) * lanes3<F>(s.light.diffuse) * m.md;
+            sum.specular += in.attenuation * spec * lanes3<F>(s.light.specular) * m.ms;
+        } else { // issue 17: phong_lighting.glsl's PHONG_SHADOWS, on diffuse and specular only
+            const F shadow = shadowFactor(*s.shadow, worldPos);
+            Vec3<F> diffuse = in.attenuation * max(dot(n, in.l), lanes<F>(0.0f)) * lanes3<F>(s.light.diffuse) * m.md;
+            Vec3<F> specular = in.attenuation * spec * lanes3<F>(s.light.specular) * m.ms;
+            sum.diffuse += shadow * diffuse;
+            sum.specular += shadow * specular;
+        }
         sum.ambient += s.light.ambient * m.ma;
     }
     sum.emissive = m.me;

@@ -36,7 +36,9 @@ void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std:
                   TriangleChunk& chunk) {
     SetupTriangle t;
     int order[3];
-    if (setupTriangle(window, in.cull, in.width, in.height, t, order)) keepTriangle(in, t, order, ref, prim, chunk);
+    const bool kept = in.samples > 1 ? setupTriangleMsaa(window, in.cull, in.width, in.height, t, order)
+                                     : setupTriangle(window, in.cull, in.width, in.height, t, order);
+    if (kept) keepTriangle(in, t, order, ref, prim, chunk);
 }
 
 // Unclipped triangles wait here in groups of 8 for the AVX2 setup (setup_avx2.cpp); a group
@@ -96,7 +98,7 @@ void clipAndSetup(const AssemblyInput& in, const std::uint32_t idx[3], std::uint
 void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t last, TriangleChunk& chunk) {
     const VertexBuffer& vb = *in.vertices;
     const std::vector<std::uint32_t>& indices = in.mesh->indices;
-    const bool batched = avx2Available();
+    const bool batched = avx2Available() && in.samples == 1;
     SetupBatch batch;
     for (std::size_t t = first; t < last; ++t) {
         const std::uint32_t idx[3] = {indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]};

@@ -33,6 +33,7 @@ struct AssemblyInput {
     int width = 1, height = 1;
     int tilesX = 1; // the binner's grid (binner.hpp)
     Cull cull = Cull::None;
+    int samples = 1; // 4: setupTriangleMsaa's bounds, no pixel-centre rejection (issue 17)
 };
 
 constexpr std::uint32_t kManyTiles = 0xFFFFFFFFu;

@@ -7,11 +7,15 @@
 #include "soft/rasterizer.hpp"
 #include "soft/sampler.hpp"
 #include "soft/setup.hpp"
+#include "soft/shadow_map.hpp"
 #include "soft/vertex_stage.hpp"
 
 #include <phong/error.hpp>
 
+#include <algorithm>
 #include <memory>
+#include <span>
+#include <thread>
 
 namespace phong::soft {
 
@@ -145,8 +149,9 @@ glm::vec3 barycentricOf(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
     return {1.0f - beta - gamma, beta, gamma};
 }
 
-void lightFragment(PixelProbe& out, const Scene& scene) {
-    for (const Light& light : scene.lights) {
+void lightFragment(PixelProbe& out, const Scene& scene, std::span<const ShadowMap> shadows) {
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
         LightProbe lp;
         shading::Incidence in = shading::incidence(light, out.worldPos);
         lp.l = in.l;
@@ -157,6 +162,11 @@ void lightFragment(PixelProbe& out, const Scene& scene) {
         lp.rDotV = glm::dot(lp.r, out.v);
         lp.nDotH = glm::dot(out.n, lp.h);
         lp.terms = shading::lightTerms(out.n, out.v, out.worldPos, out.material, light);
+        if (i < shadows.size() && shadows[i].size) { // phong_lighting.glsl's PHONG_SHADOWS
+            lp.shadow = shadowFactorAt(shadows[i], out.worldPos);
+            lp.terms.diffuse *= lp.shadow;
+            lp.terms.specular *= lp.shadow;
+        }
         out.terms.diffuse += lp.terms.diffuse; // the order of shading::phongTerms
         out.terms.specular += lp.terms.specular;
         out.terms.ambient += lp.terms.ambient;
@@ -178,7 +188,8 @@ void splitVertexLighting(PixelProbe& out, const Scene& scene, const Material& ma
     out.terms = t;
 }
 
-void shadeFragment(PixelProbe& out, const Scene& scene, const ObjectShading& o, const Planes& p, bool back) {
+void shadeFragment(PixelProbe& out, const Scene& scene, const ObjectShading& o, const Planes& p, bool back,
+                   std::span<const ShadowMap> shadows) {
     const float fx = float(out.x), fy = float(out.glY);
     const Material& mat = o.material;
     out.uv = {varyingAt(p.attribute[varying::uv], fx, fy, out.w), varyingAt(p.attribute[varying::uv + 1], fx, fy, out.w)};
@@ -202,7 +213,7 @@ void shadeFragment(PixelProbe& out, const Scene& scene, const ObjectShading& o, 
     const bool vertexLit = out.shading == Shading::Vertex; // which ignores the specular and emissive maps
     out.material.ms = vertexLit ? mat.specular : texelAt(o.specularMap, p, out.x, out.glY).x * mat.specular;
     out.material.me = vertexLit ? mat.emissive : texelAt(o.emissiveMap, p, out.x, out.glY) * mat.emissive;
-    lightFragment(out, scene); // for vertex lighting: the vectors at the fragment, for the per-term images
+    lightFragment(out, scene, vertexLit ? std::span<const ShadowMap>() : shadows); // for vertex lighting: the vectors at the fragment, for the per-term images
     if (!vertexLit) return;
     out.vertexD = vec3At(p, back ? varying::dBack : varying::d, fx, fy);
     out.vertexS = vec3At(p, back ? varying::sBack : varying::s, fx, fy);
@@ -218,12 +229,18 @@ struct ProbeFrame::State {
     Geometry geometry;
     FrameShading frame;
     TileDepth tile;
+    std::vector<ShadowMap> shadows; // issue 17: per light, as the soft renderer draws them
 };
 
 ProbeFrame::ProbeFrame(const Scene& scene, const RenderOptions& options) {
     Geometry g = runGeometry(scene, options);
     FrameShading frame = frameShading(scene, options, g.vertices, g.meshes);
-    state_.reset(new State{scene, options, std::move(g), std::move(frame), {}});
+    std::vector<ShadowMap> shadows;
+    if (options.shading == Shading::Fragment || options.shading == Shading::Flat) {
+        ThreadPool pool(std::clamp(options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()), 1, 64));
+        shadows = renderShadowMaps(scene, g.meshes, options, pool);
+    }
+    state_.reset(new State{scene, options, std::move(g), std::move(frame), {}, std::move(shadows)});
 }
 
 ProbeFrame::~ProbeFrame() = default;
@@ -255,7 +272,8 @@ PixelProbe ProbeFrame::probe(int x, int y) {
     Planes planes = planesOf(win, g.vertices[out.object]);
     out.w = wAt(planes, float(x), float(out.glY));
     out.depth = win.triangle->z.at(float(x), float(out.glY));
-    shadeFragment(out, scene, state_->frame.objects[out.object], planes, options.twoSided && !out.front);
+    shadeFragment(out, scene, state_->frame.objects[out.object], planes, options.twoSided && !out.front,
+                  state_->shadows);
     const Object& object = scene.objects[out.object];
     out.barycentric = barycentricOf(out.worldPos, worldCorner(object, mesh, out.vertices[0]),
                                     worldCorner(object, mesh, out.vertices[1]), worldCorner(object, mesh, out.vertices[2]));

@@ -29,6 +29,7 @@ struct LightProbe {
     glm::vec3 h{0.0f};        // normalize(l + v) (Blinn-Phong's half vector)
     float nDotL = 0.0f, rDotV = 0.0f, nDotH = 0.0f;
     float attenuation = 1.0f; // point and spot lights; 1 for the sun
+    float shadow = 1.0f;      // issue 17: the shadow factor (1 where the light casts none), in terms
     shading::Terms terms;     // diffuse, specular, ambient of this light (emissive is the surface's)
 };
 

@@ -179,6 +179,40 @@ bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, 
     return true;
 }
 
+// [issue 17: MSAA] Samples lie at most 96/256 px (0.375) from the pixel centre on each axis.
+namespace {
+constexpr int kSampleReach = 96;
+
+bool msaaBoundingBox(const FixedTriangle& f, int width, int height, SetupTriangle& t) {
+    int x0 = (f.minX - kSampleReach + kFixedOne - 1) >> kFixedOrder, x1 = (f.maxX + kSampleReach - 1) >> kFixedOrder;
+    int y0 = (f.minY - kSampleReach + kFixedOne - 1) >> kFixedOrder, y1 = (f.maxY + kSampleReach - 1) >> kFixedOrder;
+    x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+    x1 = std::min(x1, width - 1), y1 = std::min(y1, height - 1);
+    if (x0 > x1 || y0 > y1) return false;
+    t.minX = std::int16_t(x0), t.maxX = std::int16_t(x1), t.minY = std::int16_t(y0), t.maxY = std::int16_t(y1);
+    return true;
+}
+} // namespace
+
+bool setupTriangleMsaa(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]) {
+    SnappedVertices snapped;
+    if (!snap(window, snapped)) return false;
+    std::int64_t area = fixedArea(snapped);
+    if (area == 0) return false;
+    bool front = area < 0;
+    if (culled(cull, front)) return false;
+    const FixedTriangle f = fixedTriangle(snapped, front);
+    order[0] = int(front), order[1] = 1 - int(front), order[2] = 2;
+    if (!msaaBoundingBox(f, width, height, out)) return false;
+    for (int i = 0; i < 3; ++i) out.edge[i] = edgeFunction(f, i);
+    PlaneSetup s = planeSetup(window[order[0]], window[order[1]], window[order[2]]);
+    out.z = makePlane(s, window[order[0]].z, window[order[1]].z, window[order[2]].z);
+    out.front = front ? 1 : 0;
+    // Bounds up to 15 px + 2 × 0.375 wide stay within the 16 px the small paths handle.
+    out.small = f.maxX - f.minX < 15 * kFixedOne && f.maxY - f.minY < 15 * kFixedOne;
+    return true;
+}
+
 PlaneSetup planeSetup(const glm::vec4& w0, const glm::vec4& w1, const glm::vec4& w2) {
     PlaneSetup s;
     s.x0 = w0.x - 0.5f;

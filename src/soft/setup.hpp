@@ -24,6 +24,12 @@ constexpr float kMaxCoord = 16448.0f;
 // permutation setup rasterizes with (llvmpipe turns clockwise triangles by swapping v0, v1).
 bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]);
 
+// setupTriangle for 4× multisampling (issue 17): the same edges, z plane and front, but bounds
+// that hold every pixel whose sample positions (msaa_samples.hpp, within ±0.375 px of the
+// centre) the triangle may cover, no rejection of triangles that miss every pixel centre, and
+// `small` only where those wider bounds still fit the small-triangle rasterizers (16 px).
+bool setupTriangleMsaa(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]);
+
 // setupTriangle for 8 triangles at once with AVX2 (setup_avx2.cpp; call only where
 // avx2Available()): bit i of the result is set where triangle i is kept, and then out[i] and
 // order[i] are exactly what setupTriangle gives. Only edge, z, the bounds, front and small are

@@ -14,9 +14,13 @@
 #include "soft/fragment_stage.hpp"
 #include "soft/primitive_assembly.hpp"
 #include "soft/rasterizer.hpp"
+#include "soft/rasterizer_msaa.hpp"
+#include "soft/resolve.hpp"
+#include "soft/shadow_map.hpp"
 #include "soft/thread_pool.hpp"
 #include "soft/vertex_stage.hpp"
 
+#include "scene/shadow_frustum.hpp"
 #include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
@@ -54,6 +58,7 @@ void validate(const RenderOptions& o) {
                          std::to_string(o.width) + "x" + std::to_string(o.height) + ")");
     if (o.threads < 0) throw usageError("--threads: must be 0 (all cores) or more");
     checkFramebufferSize("--size", o.width, o.height);
+    shadow::checkQualityOptions(o);
 }
 
 // The gl back end's uniform block holds kMaxLights; soft keeps the same limit so that a scene
@@ -97,7 +102,22 @@ struct TileScratch {
     std::vector<TileTriangle> triangles;
     FragmentStage fragments;
     bool fresh = true; // buffers never cleared yet; afterwards only covered rows need it
+    std::unique_ptr<MsaaTile> msaa; // issue 17: --msaa 4's per-sample buffers and layers, on first use
 };
+
+// [issue 17: MSAA] Pass 1 per sample, then shading by layers and the resolve (resolve.hpp).
+void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb,
+                 std::span<Image> scratch, bool avx2) {
+    if (!s.msaa) {
+        s.msaa = std::make_unique<MsaaTile>();
+        for (TileBuffers& b : s.msaa->samples.sample) clearTile(b);
+    } else {
+        for (TileBuffers& b : s.msaa->samples.sample) clearCoveredRows(b);
+    }
+    for (std::size_t i = 0; i < s.triangles.size(); ++i)
+        rasterizeTriangleMsaa(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, s.msaa->samples, avx2);
+    s.msaa->shadeAndResolve(s.fragments, frame, s.triangles, tileX, tileY, fb, scratch);
+}
 
 // Each frame returns a new Image (8 MB at 1920×1080). glibc serves an allocation that size
 // with a fresh mmap every time (its dynamic threshold rises only to the size last freed, and
@@ -129,7 +149,7 @@ private:
     void runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid,
                      Image& image);
     void runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
-                  const Framebuffer& fb);
+                  const Framebuffer& fb, int samples);
 
     int threads_ = int(std::max(1u, std::thread::hardware_concurrency()));
     std::unique_ptr<ThreadPool> pool_;
@@ -138,6 +158,8 @@ private:
     std::vector<VertexBuffer> vertices_;
     std::vector<TriangleChunk> chunks_;
     std::vector<std::uint32_t> tileCount_, tileOrder_;
+    std::vector<Image> msaaLayers_;    // --msaa 4: layers 1..3 of the fragment stage (resolve.hpp)
+    std::vector<ShadowMap> shadowMaps_; // per light, this frame's (shadow_map.hpp)
 };
 
 void SoftRenderer::ensureThreads(int n) {
@@ -187,7 +209,7 @@ void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mes
         }
         const ChunkJob& job = jobs[j - 1];
         AssemblyInput in{meshes[job.object], &vertices[job.object], job.object, options.width, options.height,
-                         grid.tilesX, options.cull};
+                         grid.tilesX, options.cull, options.msaa};
         TriangleChunk& chunk = chunks_[j - 1];
         chunk.triangles.clear();
         chunk.tileOf.clear();
@@ -199,7 +221,7 @@ void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mes
 }
 
 void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
-                            const Framebuffer& fb) {
+                            const Framebuffer& fb, int samples) {
     // Tiles are handed out busiest first (by their triangle count), so that the few heavy
     // tiles of an object in mid-frame start early and the empty ones fill in at the end.
     const std::size_t tiles = std::size_t(grid.count());
@@ -223,6 +245,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
         for (const TriangleChunk& chunk : chunks) // chunks in submission order: draw order
             for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k)
                 s.triangles.push_back({&chunk.triangles[chunk.binTriangles[k]], &chunk});
+        if (samples > 1) return runMsaaTile(s, frame, tileX, tileY, fb, msaaLayers_, avx2);
         if (s.fresh) clearTile(*s.buffers);
         else clearCoveredRows(*s.buffers);
         s.fresh = false;
@@ -245,8 +268,17 @@ void SoftRenderer::render(const Scene& scene, const RenderOptions& options, Imag
     runVertexStages(scene, options, meshes);
     runGeometry(options, meshes, grid, image);
     FrameShading frame = frameShading(scene, options, vertices_, meshes);
+    if (shadow::anyCasts(scene, options) && (options.shading == Shading::Fragment || options.shading == Shading::Flat)) {
+        shadowMaps_ = renderShadowMaps(scene, meshes, options, *pool_); // issue 17
+        for (std::size_t i = 0; i < frame.lights.size(); ++i)
+            if (shadowMaps_[i].size) frame.lights[i].shadow = &shadowMaps_[i];
+    }
+    if (options.msaa > 1) {
+        msaaLayers_.resize(kMsaaSamples - 1);
+        for (Image& layer : msaaLayers_) layer.resize(options.width, options.height);
+    }
 
-    runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background));
+    runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background), options.msaa);
 }
 
 } // namespace

@@ -32,6 +32,11 @@ void FramePainter::paint(ViewerState& state, int width, int height) {
         return;
     }
     state.backend = Backend::Gl;
+    if (state.options.msaa > 1) { // the window has one sample: render, resolve and show the image
+        gl_.render(state.scene, state.options, softFrame_);
+        showImage(softFrame_);
+        return;
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     gl_.drawFrame(state.scene, state.options);
 }

@@ -45,6 +45,10 @@ void drawPanel(ViewerState& state, const std::string& backendLine) {
     ImGui::Text("%s", backendLine.c_str());
     ImGui::Text("frame %.2f ms  (%.0f fps)", double(state.frameMs), state.frameMs > 0 ? 1000.0 / double(state.frameMs) : 0.0);
     ImGui::Checkbox("spin 60 deg/s (space)", &state.spin);
+    bool msaa = state.options.msaa > 1; // issue 17: image quality
+    if (ImGui::Checkbox("4x MSAA", &msaa)) state.options.msaa = msaa ? 4 : 1;
+    ImGui::SameLine();
+    ImGui::Checkbox("shadows", &state.options.shadows);
     if (ImGui::Button("screenshot (P)")) state.screenshotRequested = true;
     if (!state.status.empty()) ImGui::TextWrapped("%s", state.status.c_str());
     // The list is rebuilt every frame: a choice (a light's type) may change what follows it.

@@ -1,0 +1,38 @@
+// Rasterizer for 4× multisampling (issue 17), pass 1 of a tile like rasterizer.hpp, once per
+// sample: llvmpipe's multisample rasterizer (lp_rast_tri.c with MULTISAMPLE) evaluates every
+// edge at each of its 4 sample positions (lp_sample_pos_4x, the standard D3D/Vulkan pattern
+// (0.375, 0.125), (0.875, 0.375), (0.125, 0.625), (0.625, 0.875), snapped to 1/256 px as its
+// fixed_sample_pos) and depth-tests z interpolated there. Moving a triangle's edge constants
+// and z plane by a sample's offset from the pixel centre gives that sample's coverage with the
+// single-sample rasterizer, bit for bit the same integer edge values llvmpipe forms.
+//
+// Consumes: the tile's triangles in draw order (set up by setupTriangleMsaa).
+// Produces: per sample a depth and triangle-id buffer (MsaaTileBuffers).
+#pragma once
+
+#include "soft/rasterizer.hpp"
+
+namespace phong::soft {
+
+constexpr int kMsaaSamples = 4;
+
+// Sample s's offset from the pixel centre in 1/256 px, GL window coordinates (y up, which is
+// llvmpipe's row order for a framebuffer object): lp_sample_pos_4x · 256 − 128.
+struct SampleOffset {
+    int x, y;
+};
+inline constexpr SampleOffset kSampleOffsets[kMsaaSamples] = {{-32, -96}, {96, -32}, {-96, 32}, {32, 96}};
+
+struct MsaaTileBuffers {
+    TileBuffers sample[kMsaaSamples];
+};
+
+// The triangle as seen at sample s: E(x, y) of every edge and z(x, y) at that sample of pixel
+// (x, y) instead of its centre. Bounds, ids and flags are unchanged.
+SetupTriangle atSample(const SetupTriangle& t, int s);
+
+// Depth-tests the triangle at every sample of the tile's pixels, writing `id` where it wins.
+void rasterizeTriangleMsaa(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, MsaaTileBuffers& b,
+                           bool avx2);
+
+} // namespace phong::soft
