@@ -20,6 +20,7 @@ namespace {
 struct Variant {
     std::string label;
     RenderOptions options;
+    bool noShadows = false; // every light's own shadow switch off too (Light::castsShadow)
 };
 
 // Issue 17: `msaa` (1 vs 4 samples) and `shadows` (off vs on, every directional and spot light).
@@ -30,7 +31,7 @@ std::vector<Variant> qualityVariants(bool msaa, const RenderOptions& base) {
         return {{"1 sample per pixel", off}, {"4x MSAA", on}};
     }
     off.shadows = false, on.shadows = true;
-    return {{"no shadows", off}, {"shadow maps, 2x2 PCF", on}};
+    return {{"no shadows", off, true}, {"shadow maps, 2x2 PCF", on}};
 }
 
 // The slides: what each --what puts side by side. Options not compared are the user's.
@@ -80,7 +81,12 @@ int CompareCommand::run() {
     if (scene_.verbose) std::cerr << "phong: " << backend.why << "\n";
 
     std::vector<Panel> panels;
-    for (const Variant& v : variants) panels.push_back({backend.renderer->render(scene, v.options), v.label});
+    for (const Variant& v : variants) {
+        Scene drawn = scene; // shares the meshes and maps
+        if (v.noShadows)
+            for (Light& light : drawn.lights) light.castsShadow = false;
+        panels.push_back({backend.renderer->render(drawn, v.options), v.label});
+    }
     Panel diff;
     diff.picture = heatMap(panels[0].picture, panels[1].picture, diff.scaleMax);
     diff.label = "difference, " + psnrText(compare(panels[0].picture, panels[1].picture).psnr);

@@ -2,6 +2,7 @@
 // sees them: every stage in every shading mode, exactly as shader_variants.cpp assembles it.
 // A second compiler catches GLSL that llvmpipe happens to accept but the spec does not.
 #include "gl/shader_variants.hpp"
+#include "gl/shadow_pass.hpp"
 #include "support/image_expect.hpp"
 
 #include <gtest/gtest.h>
@@ -54,6 +55,22 @@ TEST_P(GlslVariant, EveryPerTermFragmentShaderPassesGlslangValidator) {
         std::filesystem::path log = dir / (std::string(aov) + ".log");
         std::string text = shaderVariant("phong.frag", GetParam(), aov);
         EXPECT_NE(text.find("#define " + aovDefine(aov) + " 1\n"), std::string::npos) << aov;
+        std::ofstream(source) << text;
+        std::string command = "glslangValidator -S frag '" + source.string() + "' > '" + log.string() + "' 2>&1";
+        EXPECT_EQ(std::system(command.c_str()), 0) << aov << " with " << mode << ":\n" << readAll(log);
+    }
+}
+
+// Issue 17: the shadow programs' fragment shader (PHONG_SHADOWS), colour and `shadow` term.
+TEST_P(GlslVariant, ShadowFragmentShadersPassGlslangValidator) {
+    if (std::system("command -v glslangValidator > /dev/null 2>&1") != 0)
+        GTEST_SKIP() << "glslangValidator (Debian package glslang-tools) is not installed";
+    std::string mode(shadingDefine(GetParam()));
+    std::filesystem::path dir = phong::testing::freshTempDir("glsl-shadows-" + mode);
+    for (const char* aov : {"", "shadow"}) {
+        std::filesystem::path source = dir / (std::string(aov) + "shadows.frag");
+        std::filesystem::path log = dir / (std::string(aov) + "shadows.log");
+        std::string text = withDefine(shaderVariant("phong.frag", GetParam(), aov), "PHONG_SHADOWS");
         std::ofstream(source) << text;
         std::string command = "glslangValidator -S frag '" + source.string() + "' > '" + log.string() + "' 2>&1";
         EXPECT_EQ(std::system(command.c_str()), 0) << aov << " with " << mode << ":\n" << readAll(log);

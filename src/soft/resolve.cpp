@@ -18,91 +18,124 @@ std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]) {
 
 namespace {
 
-// Splits the pixel's sample ids into layers; returns the number of distinct winners.
-int layerIds(const MsaaTile& t, std::size_t at, std::uint32_t out[kMsaaSamples]) {
-    int n = 0;
-    for (int s = 0; s < kMsaaSamples; ++s) {
-        const std::uint32_t id = t.samples.sample[s].id[at];
-        if (id == 0 || std::find(out, out + n, id) != out + n) continue;
-        out[n++] = id;
-    }
-    return n;
-}
-
-bool oneWinner(const MsaaTile& t, std::size_t at) {
-    const std::uint32_t s0 = t.samples.sample[0].id[at];
-    return s0 == t.samples.sample[1].id[at] && s0 == t.samples.sample[2].id[at] && s0 == t.samples.sample[3].id[at];
-}
-
-// The pixel (x, y) (GL window coordinates) of an image, top row first.
-std::uint8_t* pixel(Image& img, int x, int y) { return img.at(x, img.height - 1 - y); }
-
 // Whether any sample's rasterizer marked row pair `pair` (a superset of where ids are set).
-bool anySampleCovers(const MsaaTile& t, int pair) {
-    for (const TileBuffers& b : t.samples.sample)
-        if (b.rowCovered[pair]) return true;
+bool anySampleCovers(const MsaaTileBuffers& b, int pair) {
+    for (const TileBuffers& s : b.sample)
+        if (s.rowCovered[pair]) return true;
     return false;
 }
 
+// The pixel (x, y) (GL window coordinates) of an image, top row first.
+const std::uint8_t* pixel(const Image& img, int x, int y) { return img.at(x, img.height - 1 - y); }
+
 } // namespace
 
-// Layers: only row pairs some sample covers are written (the fragment stage reads a layer's
-// ids only where its rowCovered is set), every column of them, zero past the image's edge.
-bool MsaaTile::buildLayers(int w, int h, bool used[kMsaaSamples]) {
-    bool anyEdge = false;
-    for (TileBuffers& layer : layers) std::fill(std::begin(layer.rowCovered), std::end(layer.rowCovered), std::uint8_t(0));
-    for (int pair = 0; pair < kTileSize / 2; ++pair) {
-        if (!anySampleCovers(*this, pair)) continue;
-        for (int ly = 2 * pair; ly < 2 * pair + 2; ++ly)
-            for (int lx = 0; lx < kTileSize; ++lx) {
-                const std::size_t at = std::size_t(ly * kTileSize + lx);
-                std::uint32_t ids[kMsaaSamples] = {};
-                const int n = lx < w && ly < h ? layerIds(*this, at, ids) : 0;
-                for (int k = 0; k < kMsaaSamples; ++k) {
-                    layers[std::size_t(k)].id[at] = ids[k];
-                    if (k < n) layers[std::size_t(k)].rowCovered[pair] = 1, used[k] = true;
-                }
-                anyEdge |= n > 0 && !oneWinner(*this, at);
-            }
+// A layer's ids are valid only in the row pairs it marks: a pair is cleared when first marked.
+void MsaaTile::setLayer(int layer, int pair, std::size_t at, std::uint32_t id) {
+    while (int(layers_.size()) <= layer) {
+        layers_.push_back(std::make_unique<TileBuffers>());
+        std::fill(std::begin(layers_.back()->rowCovered), std::end(layers_.back()->rowCovered), std::uint8_t(0));
     }
-    return anyEdge;
+    TileBuffers& b = *layers_[std::size_t(layer)];
+    if (!b.rowCovered[pair]) {
+        std::fill_n(&b.id[std::size_t(pair) * 2 * kTileSize], 2 * kTileSize, 0u);
+        b.rowCovered[pair] = 1;
+    }
+    b.id[at] = id;
+    used_ = std::max(used_, layer + 1);
+}
+
+// The 4 sample ids of each pixel of the quad at (lx, ly), pixel i in the fragment stage's
+// lane order, as one vector per sample; true when all 16 are the same id.
+bool quadIds(const MsaaTileBuffers& b, int lx, int ly, __m128i ids[kMsaaSamples]) {
+    const std::size_t at = std::size_t(ly * kTileSize + lx);
+    __m128i same = _mm_set1_epi32(-1);
+    for (int s = 0; s < kMsaaSamples; ++s) {
+        const __m128i row0 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at]));
+        const __m128i row1 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at + kTileSize]));
+        ids[s] = _mm_unpacklo_epi64(row0, row1);
+        same = _mm_and_si128(same, _mm_cmpeq_epi32(ids[s], _mm_shuffle_epi32(ids[0], 0)));
+    }
+    return _mm_movemask_epi8(same) == 0xFFFF;
+}
+
+// The quad at (lx, 2·pair): its pixels in the fragment stage's lane order, 4 samples each.
+void MsaaTile::buildQuad(int pair, int lx) {
+    const int ly = 2 * pair;
+    const std::size_t at[4] = {std::size_t(ly * kTileSize + lx), std::size_t(ly * kTileSize + lx + 1),
+                               std::size_t((ly + 1) * kTileSize + lx), std::size_t((ly + 1) * kTileSize + lx + 1)};
+    __m128i lanes[kMsaaSamples];
+    if (quadIds(samples, lx, ly, lanes)) { // inside one triangle, or background: layer 0 is the resolve
+        if (const std::uint32_t id = std::uint32_t(_mm_cvtsi128_si32(lanes[0])))
+            for (int i = 0; i < 4; ++i) setLayer(0, pair, at[i], id);
+        return;
+    }
+    alignas(16) std::uint32_t bySample[kMsaaSamples][4];
+    for (int s = 0; s < kMsaaSamples; ++s) _mm_store_si128(reinterpret_cast<__m128i*>(bySample[s]), lanes[s]);
+    std::uint32_t rank[kMaxLayers];
+    int n = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int s = 0; s < kMsaaSamples; ++s)
+            if (const std::uint32_t id = bySample[s][i]; id && std::find(rank, rank + n, id) == rank + n) rank[n++] = id;
+    for (int i = 0; i < 4; ++i) {
+        EdgePixel e{std::uint16_t(at[i]), 0, {}, {}};
+        bool resolved = true; // all 4 samples hold the triangle layer 0 shows there (rank 0), or none
+        for (int s = 0; s < kMsaaSamples; ++s) {
+            const std::uint32_t id = bySample[s][i];
+            const int r = id ? int(std::find(rank, rank + n, id) - rank) : -1;
+            e.layer[s] = r < 0 ? kNone : std::uint8_t(r);
+            if (r >= 0 && !(e.layers & (1u << r))) setLayer(r, pair, at[i], id);
+            if (r >= 0) e.layers |= std::uint16_t(1u << r);
+            resolved &= id == bySample[0][i] && (id == 0 || r == 0);
+        }
+        if (!resolved) edges_.push_back(e);
+    }
+}
+
+void MsaaTile::buildLayers() {
+    for (int k = 0; k < used_; ++k)
+        std::fill(std::begin(layers_[std::size_t(k)]->rowCovered), std::end(layers_[std::size_t(k)]->rowCovered),
+                  std::uint8_t(0));
+    used_ = 0;
+    edges_.clear();
+    for (int pair = 0; pair < kTileSize / 2; ++pair)
+        if (anySampleCovers(samples, pair))
+            for (int lx = 0; lx < kTileSize; lx += 2) buildQuad(pair, lx);
+}
+
+void MsaaTile::capture(int layer, const Image& from, int tileX, int tileY) {
+    for (EdgePixel& e : edges_) {
+        if (!(e.layers & (1u << layer))) continue;
+        for (int s = 0; s < kMsaaSamples; ++s)
+            if (e.layer[s] == layer)
+                std::memcpy(e.rgba[s], pixel(from, tileX + e.at % kTileSize, tileY + e.at / kTileSize), 4);
+    }
 }
 
 void MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameShading& frame,
                                std::span<const TileTriangle> triangles, int tileX, int tileY, const Framebuffer& fb,
-                               std::span<Image> scratch) {
+                               Image& scratch) {
+    buildLayers();
+    if (used_ == 0) {
+        const Image& img = *fb.image;
+        return fillBackground(fb, tileX, tileY, std::min(kTileSize, img.width - tileX), std::min(kTileSize, img.height - tileY));
+    }
+    fragments.shadeTile(frame, triangles, *layers_[0], tileX, tileY, fb);
+    if (edges_.empty()) return;
+    capture(0, *fb.image, tileX, tileY);
+    const Framebuffer layerFb{&scratch, {}};
+    for (int k = 1; k < used_; ++k) {
+        fragments.shadeTile(frame, triangles, *layers_[std::size_t(k)], tileX, tileY, layerFb);
+        capture(k, scratch, tileX, tileY);
+    }
     Image& img = *fb.image;
-    const int w = std::min(kTileSize, img.width - tileX), h = std::min(kTileSize, img.height - tileY);
-    bool used[kMsaaSamples] = {};
-    const bool anyEdge = buildLayers(w, h, used);
-    fragments.shadeTile(frame, triangles, layers[0], tileX, tileY, fb);
-    if (!anyEdge) return;
-    for (std::size_t k = 1; k < layers.size(); ++k)
-        if (used[k]) fragments.shadeTile(frame, triangles, layers[k], tileX, tileY, Framebuffer{&scratch[k - 1], {}});
-    for (int ly = 0; ly < h; ++ly) {
-        if (!layers[0].rowCovered[ly >> 1]) continue;
-        for (int lx = 0; lx < w; ++lx) {
-            const std::size_t at = std::size_t(ly * kTileSize + lx);
-            if (oneWinner(*this, at)) continue; // the same winner (or none) at every sample: layer 0 is the resolve
-            resolvePixel(at, tileX + lx, tileY + ly, fb, scratch);
+    for (EdgePixel& e : edges_) {
+        std::uint8_t* out = img.at(tileX + e.at % kTileSize, img.height - 1 - (tileY + e.at / kTileSize));
+        for (int c = 0; c < 4; ++c) {
+            std::uint8_t v[kMsaaSamples];
+            for (int s = 0; s < kMsaaSamples; ++s) v[s] = e.layer[s] == kNone ? fb.background[c] : e.rgba[s][c];
+            out[c] = resolveSamples(v);
         }
-    }
-}
-
-void MsaaTile::resolvePixel(std::size_t at, int x, int y, const Framebuffer& fb, std::span<Image> scratch) const {
-    Image& img = *fb.image;
-    std::uint8_t colours[kMsaaSamples][4];
-    for (int s = 0; s < kMsaaSamples; ++s) {
-        const std::uint32_t id = samples.sample[s].id[at];
-        std::size_t k = 0;
-        while (k < layers.size() && layers[k].id[at] != id) ++k;
-        const std::uint8_t* c = id == 0 ? fb.background : k == 0 ? pixel(img, x, y) : pixel(scratch[k - 1], x, y);
-        std::memcpy(colours[s], c, 4);
-    }
-    std::uint8_t* out = pixel(img, x, y);
-    for (int c = 0; c < 4; ++c) {
-        const std::uint8_t v[kMsaaSamples] = {colours[0][c], colours[1][c], colours[2][c], colours[3][c]};
-        out[c] = resolveSamples(v);
     }
 }
 

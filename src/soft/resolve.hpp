@@ -8,38 +8,58 @@
 // u · float(1/255)), adds them in sample order to 0, multiplies by 1/4 and is written like any
 // fragment (clamp, · 255, round to nearest even).
 //
-// The fragment stage is reused as it is: a pixel's distinct winners (in sample order) form up
-// to 4 layers of id buffers, and each layer is shaded by FragmentStage::shadeTile — layer 0
-// straight into the image, the rest into scratch images. A pixel whose 4 samples hold one
-// triangle (or none) keeps layer 0's colour, which is exactly its resolve; only the others
-// are resolved from the layers.
+// The fragment stage is reused as it is, on layers of id buffers: in each 2×2 quad the
+// triangles its 16 samples hold are ranked by first appearance, and the triangle of rank r
+// goes to layer r at every pixel of the quad where it holds a sample — so each (quad,
+// triangle) pair is shaded exactly once, as in a GPU's quad. Layer 0 is shaded straight into
+// the image, the others into one scratch image. A pixel whose 4 samples hold its layer-0
+// triangle (or none) keeps that colour, which is exactly its resolve (4 · u/255 · ¼ rounds
+// back to u); only the others ("edge pixels") are resolved from the samples' colours.
 #pragma once
 
 #include "soft/fragment_stage.hpp"
 #include "soft/rasterizer_msaa.hpp"
 
-#include <array>
+#include <memory>
+#include <vector>
 
 namespace phong::soft {
 
 // llvmpipe's resolve of one channel's 4 unorm8 samples.
 std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]);
 
-// Per-thread scratch of the 4× tile pass.
-struct MsaaTile {
-    MsaaTileBuffers samples;
-    std::array<TileBuffers, kMsaaSamples> layers; // id and rowCovered only
+// At most one layer per sample of a quad.
+constexpr int kMaxLayers = 4 * kMsaaSamples;
 
-    // Shades the tile's layers and resolves its edge pixels into `fb`; `scratch[k]` (the size of
-    // fb's image) receives layer k + 1.
+// Per-thread scratch of the 4× tile pass.
+class MsaaTile {
+  public:
+    MsaaTileBuffers samples;
+
+    // Shades the tile's layers and resolves its edge pixels into `fb`; `scratch` (the size of
+    // fb's image) receives the layers after the first.
     void shadeAndResolve(FragmentStage& fragments, const FrameShading& frame, std::span<const TileTriangle> triangles,
-                         int tileX, int tileY, const Framebuffer& fb, std::span<Image> scratch);
+                         int tileX, int tileY, const Framebuffer& fb, Image& scratch);
 
   private:
-    // Fills the layers from the sample ids; `used[k]`: layer k holds a pixel. True when some
-    // pixel's samples disagree (it needs the resolve).
-    bool buildLayers(int w, int h, bool used[kMsaaSamples]);
-    void resolvePixel(std::size_t at, int x, int y, const Framebuffer& fb, std::span<Image> scratch) const;
+    // A pixel whose samples need the resolve: where it is, and each sample's layer (kNone: the
+    // background) and colour.
+    struct EdgePixel {
+        std::uint16_t at;
+        std::uint16_t layers; // bit k: a sample is in layer k
+        std::uint8_t layer[kMsaaSamples];
+        std::uint8_t rgba[kMsaaSamples][4];
+    };
+    static constexpr std::uint8_t kNone = 0xFF;
+
+    void buildLayers();
+    void buildQuad(int pair, int lx);
+    void setLayer(int layer, int pair, std::size_t at, std::uint32_t id);
+    void capture(int layer, const Image& from, int tileX, int tileY);
+
+    std::vector<std::unique_ptr<TileBuffers>> layers_; // id and rowCovered only
+    int used_ = 0;                                      // layers holding a pixel in this tile
+    std::vector<EdgePixel> edges_;
 };
 
 } // namespace phong::soft

@@ -107,7 +107,7 @@ struct TileScratch {
 
 // [issue 17: MSAA] Pass 1 per sample, then shading by layers and the resolve (resolve.hpp).
 void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb,
-                 std::span<Image> scratch, bool avx2) {
+                 Image& scratch, bool avx2) {
     if (!s.msaa) {
         s.msaa = std::make_unique<MsaaTile>();
         for (TileBuffers& b : s.msaa->samples.sample) clearTile(b);
@@ -158,7 +158,7 @@ private:
     std::vector<VertexBuffer> vertices_;
     std::vector<TriangleChunk> chunks_;
     std::vector<std::uint32_t> tileCount_, tileOrder_;
-    std::vector<Image> msaaLayers_;    // --msaa 4: layers 1..3 of the fragment stage (resolve.hpp)
+    Image msaaLayers_;                  // --msaa 4: the fragment stage's layers after the first (resolve.hpp)
     std::vector<ShadowMap> shadowMaps_; // per light, this frame's (shadow_map.hpp)
 };
 
@@ -273,10 +273,7 @@ void SoftRenderer::render(const Scene& scene, const RenderOptions& options, Imag
         for (std::size_t i = 0; i < frame.lights.size(); ++i)
             if (shadowMaps_[i].size) frame.lights[i].shadow = &shadowMaps_[i];
     }
-    if (options.msaa > 1) {
-        msaaLayers_.resize(kMsaaSamples - 1);
-        for (Image& layer : msaaLayers_) layer.resize(options.width, options.height);
-    }
+    if (options.msaa > 1) msaaLayers_.resize(options.width, options.height);
 
     runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background), options.msaa);
 }
