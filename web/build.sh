@@ -25,7 +25,7 @@ rm -f "$out/embedded_shaders.new.cpp"
 
 sources=("$out/embedded_shaders.cpp" "$root"/web/*.cpp)
 for f in "$root"/src/scene/*.cpp; do [[ $f == *_test.cpp ]] || sources+=("$f"); done
-for f in program shader_variants mesh_buffers texture_upload gl_error gl_renderer fbo; do
+for f in program shader_variants shadow_pass mesh_buffers texture_upload gl_error gl_renderer fbo; do
   sources+=("$root/src/gl/$f.cpp")
 done
 for f in orbit controls viewer_state frame input; do sources+=("$root/src/viewer/$f.cpp"); done

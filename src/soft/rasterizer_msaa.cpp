@@ -7,7 +7,8 @@ SetupTriangle atSample(const SetupTriangle& t, int s) {
     const SampleOffset o = kSampleOffsets[s];
     SetupTriangle at = t;
     for (int i = 0; i < 3; ++i) // dcdx, dcdy are scaled by 256; the offsets are in 1/256 px
-        at.edge[i].c += -std::int64_t(t.edge[i].dcdx >> kFixedOrder) * o.x + std::int64_t(t.edge[i].dcdy >> kFixedOrder) * o.y;
+        at.edge[i].c +=
+            -std::int64_t(t.edge[i].dcdx >> kFixedOrder) * o.x + std::int64_t(t.edge[i].dcdy >> kFixedOrder) * o.y;
     at.z.a0 = t.z.a0 + (t.z.dadx * (float(o.x) / float(kFixedOne)) + t.z.dady * (float(o.y) / float(kFixedOne)));
     return at;
 }

@@ -1,10 +1,9 @@
 // Multisample shading by layers, and llvmpipe's resolve (see resolve.hpp).
 #include "soft/resolve.hpp"
 
-#include <emmintrin.h>
-
 #include <algorithm>
 #include <cstring>
+#include <emmintrin.h>
 
 namespace phong::soft {
 
@@ -76,7 +75,8 @@ void MsaaTile::buildQuad(int pair, int lx) {
     int n = 0;
     for (int i = 0; i < 4; ++i)
         for (int s = 0; s < kMsaaSamples; ++s)
-            if (const std::uint32_t id = bySample[s][i]; id && std::find(rank, rank + n, id) == rank + n) rank[n++] = id;
+            if (const std::uint32_t id = bySample[s][i]; id && std::find(rank, rank + n, id) == rank + n)
+                rank[n++] = id;
     for (int i = 0; i < 4; ++i) {
         EdgePixel e{std::uint16_t(at[i]), 0, {}, {}};
         bool resolved = true; // all 4 samples hold the triangle layer 0 shows there (rank 0), or none
@@ -118,7 +118,8 @@ void MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameShading& fra
     buildLayers();
     if (used_ == 0) {
         const Image& img = *fb.image;
-        return fillBackground(fb, tileX, tileY, std::min(kTileSize, img.width - tileX), std::min(kTileSize, img.height - tileY));
+        return fillBackground(fb, tileX, tileY, std::min(kTileSize, img.width - tileX),
+                              std::min(kTileSize, img.height - tileY));
     }
     fragments.shadeTile(frame, triangles, *layers_[0], tileX, tileY, fb);
     if (edges_.empty()) return;

@@ -58,7 +58,7 @@ class MsaaTile {
     void capture(int layer, const Image& from, int tileX, int tileY);
 
     std::vector<std::unique_ptr<TileBuffers>> layers_; // id and rowCovered only
-    int used_ = 0;                                      // layers holding a pixel in this tile
+    int used_ = 0;                                     // layers holding a pixel in this tile
     std::vector<EdgePixel> edges_;
 };
 

@@ -3,14 +3,13 @@
 // submission order, and each tile writes only its own texels.
 #include "soft/shadow_map.hpp"
 
+#include "scene/assets.hpp"
+#include "scene/shadow_frustum.hpp"
 #include "soft/binner.hpp"
 #include "soft/fragment_stage.hpp" // avx2Available
 #include "soft/primitive_assembly.hpp"
 #include "soft/rasterizer.hpp"
 #include "soft/vertex_stage.hpp"
-
-#include "scene/assets.hpp"
-#include "scene/shadow_frustum.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,8 @@
 // The soft back end's shadow maps at chosen world points: no acne on lit surfaces (the top
 // and the lit side of a cube, a plane under a grazing sun), no peter-panning where the cube
 // meets the plane, llvmpipe's polygon offset and its 2×2 percentage-closer weights.
-#include "soft/shadow_map.hpp"
-
 #include "scene/shadow_frustum.hpp"
+#include "soft/shadow_map.hpp"
 #include "support/quality_scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -27,12 +26,12 @@ TEST(ShadowMap, LitSurfacesAreLitAndTheContactShadowReachesTheCube) {
     const std::vector<ShadowMap> maps = mapsOf(testing::cubeOnPlaneUnderSun());
     ASSERT_EQ(maps.size(), 1u);
     const ShadowMap& sun = maps[0];
-    EXPECT_EQ(shadowFactorAt(sun, {0.0f, 10.0f, 0.0f}), 1.0f);  // the cube's top
-    EXPECT_EQ(shadowFactorAt(sun, {5.0f, 5.0f, 1.0f}), 1.0f);   // its +x side, facing the sun
-    EXPECT_EQ(shadowFactorAt(sun, {20.0f, 0.0f, 20.0f}), 1.0f); // the plane, far from the cube
-    EXPECT_EQ(shadowFactorAt(sun, {-8.0f, 0.0f, -1.0f}), 0.0f); // the plane in the cube's shadow
+    EXPECT_EQ(shadowFactorAt(sun, {0.0f, 10.0f, 0.0f}), 1.0f);    // the cube's top
+    EXPECT_EQ(shadowFactorAt(sun, {-5.0f, 5.0f, 1.0f}), 1.0f);    // its −x side, facing the sun
+    EXPECT_EQ(shadowFactorAt(sun, {-20.0f, 0.0f, -20.0f}), 1.0f); // the plane, far from the cube
+    EXPECT_EQ(shadowFactorAt(sun, {8.0f, 0.0f, -1.0f}), 0.0f);    // the plane in the cube's shadow
     // A quarter unit from the cube's base on its shadow side (about 8 texels): still shadowed.
-    EXPECT_EQ(shadowFactorAt(sun, {-5.25f, 0.0f, 0.0f}), 0.0f);
+    EXPECT_EQ(shadowFactorAt(sun, {5.25f, 0.0f, 0.0f}), 0.0f);
 }
 
 TEST(ShadowMap, AGrazingSunShadowsNoPointOfThePlane) {
@@ -70,10 +69,10 @@ TEST(ShadowMap, PercentageCloserFilteringWeightsTheFourComparisons) {
     map.size = 4;
     map.depth.assign(16, 0);
     for (int y = 0; y < 4; ++y) map.depth[std::size_t(y * 4)] = map.depth[std::size_t(y * 4 + 1)] = 0xFFFFFF;
-    EXPECT_EQ(shadowCompare(map, 0.125f, 0.5f, 0.5f), 1.0f);        // texel column 0 centre
-    EXPECT_EQ(shadowCompare(map, 0.875f, 0.5f, 0.5f), 0.0f);        // texel column 3 centre
+    EXPECT_EQ(shadowCompare(map, 0.125f, 0.5f, 0.5f), 1.0f);         // texel column 0 centre
+    EXPECT_EQ(shadowCompare(map, 0.875f, 0.5f, 0.5f), 0.0f);         // texel column 3 centre
     EXPECT_FLOAT_EQ(shadowCompare(map, 0.4375f, 0.5f, 0.5f), 0.75f); // u = 1.25: ¾ of column 1, ¼ of column 2
-    EXPECT_EQ(shadowCompare(map, 0.4375f, 0.5f, -3.0f), 1.0f); // a reference below 0 is clamped to 0
+    EXPECT_EQ(shadowCompare(map, 0.4375f, 0.5f, -3.0f), 1.0f);       // a reference below 0 is clamped to 0
 }
 
 } // namespace

@@ -40,9 +40,7 @@ float shadowCompare(const ShadowMap& map, float s, float t, float ref) {
         return ref <= texel;
     };
     // lp_build_masklerp: (weight & mask1) + ((1 − weight) & mask0)
-    auto across = [&](int yi) {
-        return (lit(x.i1, yi) ? x.weight : 0.0f) + (lit(x.i0, yi) ? 1.0f - x.weight : 0.0f);
-    };
+    auto across = [&](int yi) { return (lit(x.i1, yi) ? x.weight : 0.0f) + (lit(x.i0, yi) ? 1.0f - x.weight : 0.0f); };
     const float v0 = across(y.i0), v1 = across(y.i1);
     return hostHasFma() ? std::fma(y.weight, v1 - v0, v0) : y.weight * (v1 - v0) + v0;
 }

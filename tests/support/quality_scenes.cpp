@@ -38,7 +38,7 @@ Scene cubeOnPlane() {
 
 Scene cubeOnPlaneUnderSun() {
     Scene scene = cubeOnPlane();
-    scene.lights[0].direction = glm::vec3(0.6f, 1.0f, 0.3f);
+    scene.lights[0].direction = glm::vec3(-0.7f, 1.0f, 0.6f);
     return scene;
 }
 
@@ -82,7 +82,8 @@ Scene thinTriangleFan() {
     for (std::size_t i = 0; i < fan.positions.size(); ++i) fan.normals.push_back(glm::vec3(0, 0, 1));
     fan.uvs.assign(fan.positions.size(), glm::vec2(0.0f));
     for (int i = 0; i < kSlices; ++i)
-        for (std::uint32_t v : {0u, std::uint32_t(1 + i), std::uint32_t(1 + (i + 1) % kSlices)}) fan.indices.push_back(v);
+        for (std::uint32_t v : {0u, std::uint32_t(1 + i), std::uint32_t(1 + (i + 1) % kSlices)})
+            fan.indices.push_back(v);
     Scene scene;
     scene.objects.push_back(plainObject(std::move(fan), glm::vec3(0.9f, 0.7f, 0.3f)));
     scene.lights[0].direction = glm::vec3(0.3f, 0.4f, 1.0f);
