@@ -110,7 +110,7 @@ TEST(LightSpec, EveryErrorNamesTheLightAndTheField) {
     EXPECT_EQ(usageMessage("point:pos=0,0,0:"), "--light #1 'point:pos=0,0,0:': expected key=value, got ''");
     EXPECT_EQ(usageMessage("directional:pos=1,2,3"),
               "--light #1 'directional:pos=1,2,3': pos: not a key of a directional light "
-              "(accepted: dir, color, diffuse, specular, ambient)");
+              "(accepted: dir, color, diffuse, specular, ambient, shadow)");
     EXPECT_EQ(usageMessage("point:pos=0,0,0:cone=10,20"),
               "--light #1 'point:pos=0,0,0:cone=10,20': cone: not a key of a point light "
               "(accepted: pos, color, diffuse, specular, ambient, atten)");
