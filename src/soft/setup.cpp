@@ -2,9 +2,8 @@
 // fill rule (lp_setup_tri.c: calc_fixed_position, triangle_both, do_triangle_ccw).
 #include "soft/setup.hpp"
 
-#include <emmintrin.h>
-
 #include <algorithm>
+#include <emmintrin.h>
 
 namespace phong::soft {
 
@@ -61,10 +60,10 @@ void extent(__m128i v, std::int32_t& lo, std::int32_t& hi) {
 // swapped by a select, not a branch: front and back faces alternate unpredictably in a mesh.
 FixedTriangle fixedTriangle(const SnappedVertices& v, bool front) {
     const __m128i swap = _mm_set1_epi32(-std::int32_t(front));
-    const __m128i x = _mm_or_si128(_mm_and_si128(swap, _mm_shuffle_epi32(v.x, _MM_SHUFFLE(3, 2, 0, 1))),
-                                   _mm_andnot_si128(swap, v.x));
-    const __m128i y = _mm_or_si128(_mm_and_si128(swap, _mm_shuffle_epi32(v.y, _MM_SHUFFLE(3, 2, 0, 1))),
-                                   _mm_andnot_si128(swap, v.y));
+    const __m128i x =
+        _mm_or_si128(_mm_and_si128(swap, _mm_shuffle_epi32(v.x, _MM_SHUFFLE(3, 2, 0, 1))), _mm_andnot_si128(swap, v.x));
+    const __m128i y =
+        _mm_or_si128(_mm_and_si128(swap, _mm_shuffle_epi32(v.y, _MM_SHUFFLE(3, 2, 0, 1))), _mm_andnot_si128(swap, v.y));
     FixedTriangle f;
     extract3(x, f.x);
     extract3(y, f.y);
@@ -84,9 +83,7 @@ std::int64_t fixedArea(const SnappedVertices& v) {
     return dx01 * dy20 - dx20 * dy01;
 }
 
-bool culled(Cull cull, bool front) {
-    return (cull == Cull::Back && !front) || (cull == Cull::Front && front);
-}
+bool culled(Cull cull, bool front) { return (cull == Cull::Back && !front) || (cull == Cull::Front && front); }
 
 // do_triangle_ccw's bounding box: x0 = min >> 8 inclusive, x1 = (max − 1) >> 8 inclusive,
 // the same in y (bottom_edge_rule = 0), then trimmed to the framebuffer.
@@ -96,12 +93,14 @@ bool culled(Cull cull, bool front) {
 // right of it. That drops only pixels the edge functions reject anyway, so the image is the
 // same — but the many tiny triangles of a dense mesh that enclose no pixel centre at all end
 // here, before their edge functions and depth plane are built, binned and rasterized.
-bool boundingBox(const FixedTriangle& f, int width, int height, SetupTriangle& t) {
+// With 4× multisampling (`reach`, 1/256 px: how far the samples lie from the pixel centre)
+// the bounds grow by that much on every side (setupTriangleMsaa).
+bool boundingBox(const FixedTriangle& f, int width, int height, SetupTriangle& t, int reach = 0) {
     constexpr int kRoundUp = kFixedOne - 1;
-    int x0 = (f.minX + kRoundUp) >> kFixedOrder;
-    int x1 = (f.maxX - 1) >> kFixedOrder;
-    int y0 = (f.minY + kRoundUp) >> kFixedOrder;
-    int y1 = (f.maxY - 1) >> kFixedOrder;
+    int x0 = (f.minX - reach + kRoundUp) >> kFixedOrder;
+    int x1 = (f.maxX + reach - 1) >> kFixedOrder;
+    int y0 = (f.minY - reach + kRoundUp) >> kFixedOrder;
+    int y1 = (f.maxY + reach - 1) >> kFixedOrder;
     x0 = std::max(x0, 0), y0 = std::max(y0, 0);
     x1 = std::min(x1, width - 1), y1 = std::min(y1, height - 1);
     if (x0 > x1 || y0 > y1) return false;
@@ -158,59 +157,41 @@ bool coversAPixelCentre(const SetupTriangle& t) {
     return _mm_movemask_epi8(covered) != 0;
 }
 
+// Samples lie at most 96/256 px (0.375) from the pixel centre on each axis (issue 17).
+constexpr int kSampleReach = 96;
+
+// setupTriangle (Msaa false) and setupTriangleMsaa (true): only the bounds, the pixel-centre
+// rejection and the small-triangle limit differ.
+template <bool Msaa>
+inline bool setup(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]) {
+    SnappedVertices snapped;
+    if (!snap(window, snapped)) return false;
+    std::int64_t area = fixedArea(snapped);
+    if (area == 0) return false;
+    bool front = area < 0;
+    if (culled(cull, front)) return false;
+    const FixedTriangle f = fixedTriangle(snapped, front);
+    order[0] = int(front), order[1] = 1 - int(front), order[2] = 2;
+    if (!boundingBox(f, width, height, out, Msaa ? kSampleReach : 0)) return false;
+    for (int i = 0; i < 3; ++i) out.edge[i] = edgeFunction(f, i);
+    if (!Msaa && !coversAPixelCentre(out)) return false;
+    PlaneSetup s = planeSetup(window[order[0]], window[order[1]], window[order[2]]);
+    out.z = makePlane(s, window[order[0]].z, window[order[1]].z, window[order[2]].z);
+    out.front = front ? 1 : 0;
+    // With 4×, bounds up to 15 px + 2 × 0.375 wide stay within the 16 px the small paths handle.
+    constexpr int kSmall = (Msaa ? 15 : 16) * kFixedOne;
+    out.small = f.maxX - f.minX < kSmall && f.maxY - f.minY < kSmall;
+    return true;
+}
+
 } // namespace
 
 bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]) {
-    SnappedVertices snapped;
-    if (!snap(window, snapped)) return false;
-    std::int64_t area = fixedArea(snapped);
-    if (area == 0) return false;
-    bool front = area < 0;
-    if (culled(cull, front)) return false;
-    const FixedTriangle f = fixedTriangle(snapped, front);
-    order[0] = int(front), order[1] = 1 - int(front), order[2] = 2;
-    if (!boundingBox(f, width, height, out)) return false;
-    for (int i = 0; i < 3; ++i) out.edge[i] = edgeFunction(f, i);
-    if (!coversAPixelCentre(out)) return false;
-    PlaneSetup s = planeSetup(window[order[0]], window[order[1]], window[order[2]]);
-    out.z = makePlane(s, window[order[0]].z, window[order[1]].z, window[order[2]].z);
-    out.front = front ? 1 : 0;
-    out.small = f.maxX - f.minX < 16 * kFixedOne && f.maxY - f.minY < 16 * kFixedOne;
-    return true;
+    return setup<false>(window, cull, width, height, out, order);
 }
-
-// [issue 17: MSAA] Samples lie at most 96/256 px (0.375) from the pixel centre on each axis.
-namespace {
-constexpr int kSampleReach = 96;
-
-bool msaaBoundingBox(const FixedTriangle& f, int width, int height, SetupTriangle& t) {
-    int x0 = (f.minX - kSampleReach + kFixedOne - 1) >> kFixedOrder, x1 = (f.maxX + kSampleReach - 1) >> kFixedOrder;
-    int y0 = (f.minY - kSampleReach + kFixedOne - 1) >> kFixedOrder, y1 = (f.maxY + kSampleReach - 1) >> kFixedOrder;
-    x0 = std::max(x0, 0), y0 = std::max(y0, 0);
-    x1 = std::min(x1, width - 1), y1 = std::min(y1, height - 1);
-    if (x0 > x1 || y0 > y1) return false;
-    t.minX = std::int16_t(x0), t.maxX = std::int16_t(x1), t.minY = std::int16_t(y0), t.maxY = std::int16_t(y1);
-    return true;
-}
-} // namespace
 
 bool setupTriangleMsaa(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]) {
-    SnappedVertices snapped;
-    if (!snap(window, snapped)) return false;
-    std::int64_t area = fixedArea(snapped);
-    if (area == 0) return false;
-    bool front = area < 0;
-    if (culled(cull, front)) return false;
-    const FixedTriangle f = fixedTriangle(snapped, front);
-    order[0] = int(front), order[1] = 1 - int(front), order[2] = 2;
-    if (!msaaBoundingBox(f, width, height, out)) return false;
-    for (int i = 0; i < 3; ++i) out.edge[i] = edgeFunction(f, i);
-    PlaneSetup s = planeSetup(window[order[0]], window[order[1]], window[order[2]]);
-    out.z = makePlane(s, window[order[0]].z, window[order[1]].z, window[order[2]].z);
-    out.front = front ? 1 : 0;
-    // Bounds up to 15 px + 2 × 0.375 wide stay within the 16 px the small paths handle.
-    out.small = f.maxX - f.minX < 15 * kFixedOne && f.maxY - f.minY < 15 * kFixedOne;
-    return true;
+    return setup<true>(window, cull, width, height, out, order);
 }
 
 PlaneSetup planeSetup(const glm::vec4& w0, const glm::vec4& w1, const glm::vec4& w2) {
