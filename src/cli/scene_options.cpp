@@ -155,8 +155,10 @@ int parseWhole(std::string_view flag, const std::string& text, int lo, int hi, s
 void applyQualityOptions(const SceneOptions& o, RenderOptions& r) {
     SceneFileQuality file = o.scene ? sceneFileQuality(*o.scene) : SceneFileQuality{};
     r.msaa = file.msaa.value_or(1);
-    if (o.msaa) r.msaa = parseWhole("--msaa", *o.msaa, 1, 4, "1 or 4");
-    if (r.msaa != 1 && r.msaa != 4) throw usageError("--msaa: expected 1 or 4, got '" + *o.msaa + "'");
+    if (o.msaa) {
+        r.msaa = parseWhole("--msaa", *o.msaa, 1, 4, "1 or 4");
+        if (r.msaa != 1 && r.msaa != 4) throw usageError("--msaa: expected 1 or 4, got '" + *o.msaa + "'");
+    }
     r.shadows = o.shadows || file.shadows.value_or(false);
     r.shadowSize = file.shadowSize.value_or(2048);
     if (o.shadowSize) r.shadowSize = parseWhole("--shadow-size", *o.shadowSize, 16, 8192, "16 to 8192");
