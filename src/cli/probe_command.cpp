@@ -68,8 +68,15 @@ json toJson(const soft::PixelProbe& p) {
     for (const soft::LightProbe& l : p.lights) {
         json t = terms(l.terms);
         t.erase("emissive");
-        lights.push_back({{"l", vec(l.l)}, {"r", vec(l.r)}, {"h", vec(l.h)}, {"n_dot_l", l.nDotL}, {"r_dot_v", l.rDotV},
-                          {"n_dot_h", l.nDotH}, {"attenuation", l.attenuation}, {"shadow", l.shadow}, {"terms", t}});
+        lights.push_back({{"l", vec(l.l)},
+                          {"r", vec(l.r)},
+                          {"h", vec(l.h)},
+                          {"n_dot_l", l.nDotL},
+                          {"r_dot_v", l.rDotV},
+                          {"n_dot_h", l.nDotH},
+                          {"attenuation", l.attenuation},
+                          {"shadow", l.shadow},
+                          {"terms", t}});
     }
     j["lights"] = lights;
     return j;

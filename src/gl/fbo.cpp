@@ -41,8 +41,10 @@ GLuint renderbuffer(GLenum format, int width, int height, int samples = 1) {
     GLuint name = 0;
     glGenRenderbuffers(1, &name);
     glBindRenderbuffer(GL_RENDERBUFFER, name);
-    if (samples > 1) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
-    else glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    if (samples > 1)
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+    else
+        glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
     return name;
 }
 
@@ -105,8 +107,8 @@ void Framebuffer::checkComplete(const char* what) {
     GLenum format = format_;
     release();
     std::string colour = format == GL_RGBA32F ? "RGBA32F" : "RGBA8";
-    throw backendError("gl: framebuffer (" + colour + " + DEPTH_COMPONENT24" + what + ") is incomplete: " +
-                       framebufferStatusName(status));
+    throw backendError("gl: framebuffer (" + colour + " + DEPTH_COMPONENT24" + what +
+                       ") is incomplete: " + framebufferStatusName(status));
 }
 
 void Framebuffer::readBack(Image& image) const {

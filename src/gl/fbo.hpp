@@ -38,7 +38,7 @@ class Framebuffer {
     GLuint fbo_ = 0;
     GLuint colour_ = 0;
     GLuint depth_ = 0;
-    GLuint resolveFbo_ = 0;    // samples_ > 1: the single-sample target of the resolve blit
+    GLuint resolveFbo_ = 0; // samples_ > 1: the single-sample target of the resolve blit
     GLuint resolveColour_ = 0;
     int samples_ = 1;
     GLenum format_ = GL_RGBA8;

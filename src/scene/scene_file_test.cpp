@@ -124,7 +124,8 @@ const BadScene kBadScenes[] = {
      "/objects/0/transform/scale: expected a number or [X, Y, Z], none of them 0"},
     {R"({"objects": [{"mesh": "builtin:teapot:0"}]})", "/objects/0/mesh: 'builtin:teapot:0': tessellation level must be 1..256"},
     {R"({"objects": [{"mesh": 3}]})", "/objects/0/mesh: expected a string"},
-    {R"({"objcts": []})", "/objcts: unknown key (accepted: $schema, size, background, camera, lights, objects, msaa, shadows, shadowSize)"},
+    {R"({"objcts": []})",
+     "/objcts: unknown key (accepted: $schema, size, background, camera, lights, objects, msaa, shadows, shadowSize)"},
     {R"([1, 2])", "expected an object"},
 };
 

@@ -213,7 +213,9 @@ void shadeFragment(PixelProbe& out, const Scene& scene, const ObjectShading& o, 
     const bool vertexLit = out.shading == Shading::Vertex; // which ignores the specular and emissive maps
     out.material.ms = vertexLit ? mat.specular : texelAt(o.specularMap, p, out.x, out.glY).x * mat.specular;
     out.material.me = vertexLit ? mat.emissive : texelAt(o.emissiveMap, p, out.x, out.glY) * mat.emissive;
-    lightFragment(out, scene, vertexLit ? std::span<const ShadowMap>() : shadows); // for vertex lighting: the vectors at the fragment, for the per-term images
+    // For vertex lighting: the vectors at the fragment, for the per-term images (no shadows:
+    // the colour is lit per vertex).
+    lightFragment(out, scene, vertexLit ? std::span<const ShadowMap>() : shadows);
     if (!vertexLit) return;
     out.vertexD = vec3At(p, back ? varying::dBack : varying::d, fx, fy);
     out.vertexS = vec3At(p, back ? varying::sBack : varying::s, fx, fy);
@@ -237,7 +239,8 @@ ProbeFrame::ProbeFrame(const Scene& scene, const RenderOptions& options) {
     FrameShading frame = frameShading(scene, options, g.vertices, g.meshes);
     std::vector<ShadowMap> shadows;
     if (options.shading == Shading::Fragment || options.shading == Shading::Flat) {
-        ThreadPool pool(std::clamp(options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()), 1, 64));
+        const int threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
+        ThreadPool pool(std::clamp(threads, 1, 64));
         shadows = renderShadowMaps(scene, g.meshes, options, pool);
     }
     state_.reset(new State{scene, options, std::move(g), std::move(frame), {}, std::move(shadows)});

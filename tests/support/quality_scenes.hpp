@@ -8,7 +8,8 @@
 namespace phong::testing {
 
 // A 10-unit cube resting on a 60-unit plane (its base touches the plane at y = 0), plain
-// materials, seen from above and to the side; the sun shines from (−0.7, 1, 0.6), so that the cube's shadow falls to its right.
+// materials, seen from above and to the side; the sun shines from (−0.7, 1, 0.6), so that the cube's shadow falls to
+// its right.
 Scene cubeOnPlaneUnderSun();
 // The same under a spot light above and beside the cube, its cone 25°..35°.
 Scene cubeOnPlaneUnderSpot();
