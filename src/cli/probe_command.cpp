@@ -43,6 +43,7 @@ void printLighting(std::ostream& out, const soft::PixelProbe& p) {
             << text(l.rDotV);
         if (p.blinn) out << "  h " << text(l.h) << "  n.h " << text(l.nDotH);
         if (l.attenuation != 1.0f) out << "  attenuation " << text(l.attenuation);
+        if (l.shadow != 1.0f) out << "  shadow " << text(l.shadow); // 1: lit, or no shadow map
         out << "\n    diffuse " << text(l.terms.diffuse) << "  specular " << text(l.terms.specular) << "  ambient "
             << text(l.terms.ambient) << "\n";
     }

@@ -68,6 +68,14 @@ PhongProgram& GlRenderer::program(const VariantKey& key) {
     return found->second;
 }
 
+bool GlRenderer::shadowsOn(const RenderOptions& options) const {
+    return shadowMaps_.any() && (options.shading == Shading::Fragment || options.shading == Shading::Flat);
+}
+
+void GlRenderer::renderShadowMaps(const Scene& scene, const RenderOptions& options) {
+    shadowMaps_.render(scene, options, [this](const Object& object) { meshFor(object, Shading::Fragment).draw(); });
+}
+
 void GlRenderer::beginFrame(const RenderOptions& options, const glm::vec4& clearColour) {
     glViewport(0, 0, options.width, options.height);
     glDisable(GL_DITHER); // both back ends round the same way (DESIGN.md §2)
@@ -101,6 +109,7 @@ void GlRenderer::useProgram(const PhongProgram& p, const Scene& scene, const Ren
     glUniform3fv(p.eyePos, 1, glm::value_ptr(scene.camera.eye));
     glUniform1f(p.cameraNear, scene.camera.near); // location -1 (ignored) but in per-term programs
     glUniform1f(p.cameraFar, scene.camera.far);
+    if (shadowsOn(options)) shadowMaps_.use(p);
     checkGl("setting the frame's uniforms");
 }
 
@@ -182,12 +191,14 @@ void GlRenderer::render(const Scene& scene, const RenderOptions& options, Image&
     makeCurrent();
     checkFramebufferSize("--size", options.width, options.height); // before GL allocates it
     checkTriangleCount(scene.objects);
-    framebuffer_.bind(options.width, options.height);
+    shadow::checkQualityOptions(options);
+    framebuffer_.bind(options.width, options.height, GL_RGBA8, options.msaa);
     drawFrame(scene, options);
     framebuffer_.readBack(target);
 }
 
 void GlRenderer::drawFrame(const Scene& scene, const RenderOptions& options) {
+    renderShadowMaps(scene, options);
     beginFrame(options, scene.background);
     drawScene(scene, options, {});
 }
@@ -215,6 +226,8 @@ std::vector<FloatImage> GlRenderer::renderAovs(const Scene& scene, const RenderO
                            " lacks; use --backend soft");
     checkFramebufferSize("--size", options.width, options.height);
     checkTriangleCount(scene.objects);
+    shadow::checkQualityOptions(options);
+    renderShadowMaps(scene, options); // per-term images are one sample per pixel
     std::vector<FloatImage> images;
     for (std::string_view aov : aovs) {
         aovFramebuffer_.bind(options.width, options.height, GL_RGBA32F);
@@ -227,7 +240,9 @@ std::vector<FloatImage> GlRenderer::renderAovs(const Scene& scene, const RenderO
 
 void GlRenderer::drawScene(const Scene& scene, const RenderOptions& options, std::string_view aov) {
     uploadLights(scene);
-    std::vector<Draw> draws = drawList(scene, VariantKey::forFrame(scene.lights, options, aov));
+    VariantKey frame = VariantKey::forFrame(scene.lights, options, aov);
+    frame.shadows = shadowsOn(options);
+    std::vector<Draw> draws = drawList(scene, frame);
     const PhongProgram* bound = nullptr;
     const Draw* last = nullptr; // the previous draw with the bound program
     for (const Draw& draw : draws) {

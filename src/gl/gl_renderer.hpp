@@ -10,6 +10,7 @@
 #include "gl/gpu_cache.hpp"
 #include "gl/mesh_buffers.hpp"
 #include "gl/program.hpp"
+#include "gl/shadow_pass.hpp"
 #include "gl/texture_upload.hpp"
 
 #include <phong/renderer.hpp>
@@ -74,6 +75,10 @@ class GlRenderer final : public Renderer {
     explicit GlRenderer(std::unique_ptr<EglPlatform> platform);
     void makeCurrent();
     PhongProgram& program(const VariantKey& key); // compiled on first use, then cached
+    // Whether this frame's programs read shadow maps: some light casts, and the mode lights
+    // per fragment (vertex lighting sums the lights per vertex; None has none).
+    bool shadowsOn(const RenderOptions& options) const;
+    void renderShadowMaps(const Scene& scene, const RenderOptions& options);
     void beginFrame(const RenderOptions& options, const glm::vec4& clearColour);
     // The frame's draws with the colour program, or the one writing the term `aov`.
     void drawScene(const Scene& scene, const RenderOptions& options, std::string_view aov);
@@ -95,6 +100,7 @@ class GlRenderer final : public Renderer {
     GpuCache<Mesh, GpuMesh> meshes_;
     GpuCache<Mesh, FlatMesh> flatMeshes_;
     GpuCache<Texture, GpuTexture> textures_;
+    ShadowMaps shadowMaps_; // issue 17: the casting lights' depth maps of the current frame
 };
 
 } // namespace phong::gl

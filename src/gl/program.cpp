@@ -4,6 +4,8 @@
 
 #include "gl/gl_error.hpp"
 #include "gl/shader_variants.hpp"
+#include "gl/shadow_pass.hpp"
+#include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
 
@@ -104,6 +106,13 @@ PhongProgram compilePhongProgram(const VariantKey& key) {
     glUniform1i(prog.uniform("colorMap"), GLint(kColorMapUnit));
     glUniform1i(prog.uniform("specularMap"), GLint(kSpecularMapUnit));
     glUniform1i(prog.uniform("emissiveMap"), GLint(kEmissiveMapUnit));
+    if (shadows) { // each light's map on its own unit: samplers of two types never share one
+        GLint units[shading::kMaxLights];
+        for (int i = 0; i < shading::kMaxLights; ++i) units[i] = GLint(kShadowMapUnit) + i;
+        glUniform1iv(prog.uniform("shadowMap"), shading::kMaxLights, units);
+        p.lightShadow = prog.uniform("lightShadow");
+        p.shadowMat = prog.uniform("shadowMat");
+    }
     glUseProgram(0);
     p.worldMat = prog.uniform("worldMat");
     p.viewMat = prog.uniform("viewMat");

@@ -48,6 +48,7 @@ struct PhongProgram {
     GLint worldMat = -1, viewMat = -1, projMat = -1, normalMat = -1, eyePos = -1;
     GLint matDiffuse = -1, matSpecular = -1, matAmbient = -1, matEmissive = -1, matShininess = -1;
     GLint cameraNear = -1, cameraFar = -1; // per-term images only
+    GLint lightShadow = -1, shadowMat = -1; // PHONG_SHADOWS programs only (shadow_pass.hpp)
 };
 
 PhongProgram compilePhongProgram(const VariantKey& key);

@@ -85,7 +85,7 @@ std::size_t VariantKeyHash::operator()(const VariantKey& key) const {
     mix(std::size_t(key.lightCount));
     for (int i = 0; i < key.lightCount; ++i) mix(std::size_t(key.lightTypes[std::size_t(i)]));
     mix(std::size_t(key.blinn) | std::size_t(key.twoSided) << 1 | std::size_t(key.colorMap) << 2 |
-        std::size_t(key.specularMap) << 3 | std::size_t(key.emissiveMap) << 4);
+        std::size_t(key.specularMap) << 3 | std::size_t(key.emissiveMap) << 4 | std::size_t(key.shadows) << 5);
     return h;
 }
 
@@ -135,6 +135,7 @@ std::string variantName(const VariantKey& key) {
     if (key.twoSided) name += ", two-sided";
     name += std::string(", maps:") + (key.colorMap ? " colour" : "") + (key.specularMap ? " specular" : "") +
             (key.emissiveMap ? " emissive" : "");
+    if (key.shadows) name += ", shadows";
     return name;
 }
 
@@ -143,7 +144,10 @@ std::string shaderVariant(std::string_view file, const VariantKey& key) {
     // GLSL ES requires #version to be the first line; the key's #defines go right after.
     if (!text.starts_with("#version"))
         throw backendError("gl: shader " + std::string(file) + " does not start with #version");
-    text.insert(text.find('\n') + 1, variantDefines(key));
+    std::string defines = variantDefines(key);
+    // Shadow maps are read per fragment only: the vertex stage never declares their samplers.
+    if (key.shadows && file == "phong.frag") defines += define("PHONG_SHADOWS", "1");
+    text.insert(text.find('\n') + 1, defines);
     return text;
 }
 

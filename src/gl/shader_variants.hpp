@@ -30,6 +30,7 @@ struct VariantKey {
     bool colorMap = true; // the object has the map: sampled, else its texel reads 1
     bool specularMap = false;
     bool emissiveMap = false;
+    bool shadows = false; // PHONG_SHADOWS in phong.frag: some light casts (shadow_pass.hpp)
 
     bool operator==(const VariantKey&) const = default;
     // The frame's part of the key: the light set, shading, specular model and sidedness.

@@ -46,7 +46,8 @@ json probeToJson(const soft::PixelProbe& p) {
         json t = terms(l.terms);
         t.erase("emissive");
         lights.push_back({{"l", vec(l.l)}, {"r", vec(l.r)}, {"h", vec(l.h)}, {"n_dot_l", l.nDotL}, {"r_dot_v", l.rDotV},
-                          {"n_dot_h", l.nDotH}, {"attenuation", l.attenuation}, {"terms", t}});
+                          {"n_dot_h", l.nDotH}, {"attenuation", l.attenuation}, {"shadow", l.shadow},
+                          {"terms", t}});
     }
     j["lights"] = lights;
     return j;

@@ -108,14 +108,14 @@ Light lightOf(const Value& v) {
     std::string type = v.get("type").string();
     Light l;
     if (type == "directional") {
-        v.onlyKeys({"type", "direction", "diffuse", "specular", "ambient"});
+        v.onlyKeys({"type", "direction", "diffuse", "specular", "ambient", "shadow"});
         l.type = LightType::Directional;
         if (auto x = v.find("direction")) l.direction = nonZero(*x);
     } else if (type == "point" || type == "spot") {
         if (type == "point") v.onlyKeys({"type", "position", "attenuation", "diffuse", "specular", "ambient"});
         else
             v.onlyKeys({"type", "position", "attenuation", "spotDirection", "innerAngle", "outerAngle", "diffuse",
-                        "specular", "ambient"});
+                        "specular", "ambient", "shadow"});
         l.type = type == "point" ? LightType::Point : LightType::Spot;
         if (auto x = v.find("position")) l.position = x->vec3();
         if (auto x = v.find("attenuation")) l.attenuation = attenuationOf(*x);
@@ -132,7 +132,25 @@ Light lightOf(const Value& v) {
     if (auto x = v.find("diffuse")) l.diffuse = x->colour();
     if (auto x = v.find("specular")) l.specular = x->colour();
     if (auto x = v.find("ambient")) l.ambient = x->colour();
+    if (auto x = v.find("shadow")) l.castsShadow = x->boolean(); // point lights have no such key
     return l;
+}
+
+// "msaa": 1 | 4, "shadows": bool, "shadowSize": 16..8192 — render options (issue 17).
+SceneFileQuality qualityOf(const Value& root) {
+    SceneFileQuality q;
+    if (auto v = root.find("msaa")) {
+        std::size_t n = v->index();
+        if (n != 1 && n != 4) throw v->error("expected 1 or 4");
+        q.msaa = int(n);
+    }
+    if (auto v = root.find("shadows")) q.shadows = v->boolean();
+    if (auto v = root.find("shadowSize")) {
+        std::size_t n = v->index();
+        if (n < 16 || n > 8192) throw v->error("expected an integer from 16 to 8192");
+        q.shadowSize = int(n);
+    }
+    return q;
 }
 
 glm::mat4 rotationOf(const Value& v) {
@@ -237,6 +255,7 @@ const LoadedAsset& meshOf(const Value& v, const std::string& folder, AssetCache&
 
 SceneFile readSceneRoot(const Value& root, const std::string& folder, AssetCache& assets) {
     SceneFile out;
+    out.quality = qualityOf(root);
     if (auto v = root.find("size")) out.size = sizeOf(*v);
     if (auto v = root.find("background")) out.scene.background = backgroundOf(*v), out.hasBackground = true;
     if (auto v = root.find("camera")) out.scene.camera = cameraOf(*v), out.hasCamera = true;
@@ -260,7 +279,7 @@ SceneFile readSceneFile(const std::string& path, AssetCache& assets) {
     if (!obj::readWholeFile(path, text, reason)) throw inputError(path, 0, "cannot open: " + reason);
     nlohmann::json document = json::parse(path, text);
     json::Value root(path, document);
-    root.onlyKeys({"$schema", "size", "background", "camera", "lights", "objects"});
+    root.onlyKeys({"$schema", "size", "background", "camera", "lights", "objects", "msaa", "shadows", "shadowSize"});
     return scene_document::readSceneRoot(root, std::filesystem::path(path).parent_path().string(), assets);
 }
 
@@ -276,6 +295,13 @@ std::optional<glm::ivec2> sceneFileSize(const std::string& path) {
     json::Value root(path, document);
     if (auto v = root.find("size")) return scene_document::sizeOf(*v);
     return std::nullopt;
+}
+
+SceneFileQuality sceneFileQuality(const std::string& path) {
+    std::string text, reason;
+    if (!obj::readWholeFile(path, text, reason)) throw inputError(path, 0, "cannot open: " + reason);
+    nlohmann::json document = json::parse(path, text);
+    return scene_document::qualityOf(json::Value(path, document));
 }
 
 } // namespace phong

@@ -13,8 +13,9 @@ namespace phong::soft {
 
 namespace {
 
-constexpr std::array<std::string_view, 12> kNames{"diffuse", "specular", "ambient", "emissive", "normal", "view",
-                                                  "reflect", "ndotl",    "rdotv",   "depth",    "uv",     "colour"};
+constexpr std::array<std::string_view, 13> kNames{"diffuse", "specular", "ambient", "emissive", "normal", "view",
+                                                  "reflect", "ndotl",    "rdotv",   "depth",    "uv",     "colour",
+                                                  "shadow"};
 
 bool isSignedVector(Aov a) { return a == Aov::Normal || a == Aov::View || a == Aov::Reflect; }
 
@@ -34,6 +35,7 @@ glm::vec3 valueOf(const PixelProbe& p, Aov aov, const Camera& camera) {
     case Aov::Uv: return {p.uv.x, p.uv.y, 0.0f};
     case Aov::Colour:
         return p.colour;
+    case Aov::Shadow: return glm::vec3(p.lights.empty() ? 1.0f : first.shadow);
     }
     return glm::vec3(0.0f);
 }

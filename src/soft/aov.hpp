@@ -14,6 +14,8 @@
 //   uv                                  (u, v, 0)
 //   colour                              the colour before clamping and quantization (the sum
 //                                       of the four terms): what EXR and 16-bit PNG output keep
+//   shadow                              the first light's shadow factor, in every channel
+//                                       (1: fully lit, or the light casts no shadow)
 //
 // PNG form: signed vectors mapped by v·0.5 + 0.5, everything clamped to [0, 1], then rounded
 // to 8 bits as the colour is. EXR keeps the values as they are (n·l may be negative).
@@ -30,9 +32,9 @@
 
 namespace phong::soft {
 
-enum class Aov { Diffuse, Specular, Ambient, Emissive, Normal, View, Reflect, NDotL, RDotV, Depth, Uv, Colour };
+enum class Aov { Diffuse, Specular, Ambient, Emissive, Normal, View, Reflect, NDotL, RDotV, Depth, Uv, Colour, Shadow };
 
-// "diffuse", ..., "uv", "colour", in the order of Aov.
+// "diffuse", ..., "uv", "colour", "shadow", in the order of Aov.
 std::span<const std::string_view> aovNames();
 
 using phong::FloatImage; // include/phong/image.hpp: the gl back end writes them too

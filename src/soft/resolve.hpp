@@ -1,0 +1,65 @@
+// Multisample shading and resolve (issue 17), pass 2 of a 4× tile: consumes the per-sample
+// triangle ids (rasterizer_msaa.hpp); produces the tile's resolved pixels in the framebuffer.
+//
+// As a GPU does without sample shading, each triangle is shaded once per pixel, at the pixel
+// centre (phong.frag's varyings are not `centroid`), whichever of the pixel's samples it won;
+// every sample it won takes that colour, stored as unorm8. The resolve is llvmpipe's
+// glBlitFramebuffer: u_blitter's msaa_resolve shader fetches the 4 samples (unorm8 → float as
+// u · float(1/255)), adds them in sample order to 0, multiplies by 1/4 and is written like any
+// fragment (clamp, · 255, round to nearest even).
+//
+// The fragment stage is reused as it is, on layers of id buffers: in each 2×2 quad the
+// triangles its 16 samples hold are ranked by first appearance, and the triangle of rank r
+// goes to layer r at every pixel of the quad where it holds a sample — so each (quad,
+// triangle) pair is shaded exactly once, as in a GPU's quad. Layer 0 is shaded straight into
+// the image, the others into one scratch image. A pixel whose 4 samples hold its layer-0
+// triangle (or none) keeps that colour, which is exactly its resolve (4 · u/255 · ¼ rounds
+// back to u); only the others ("edge pixels") are resolved from the samples' colours.
+#pragma once
+
+#include "soft/fragment_stage.hpp"
+#include "soft/rasterizer_msaa.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace phong::soft {
+
+// llvmpipe's resolve of one channel's 4 unorm8 samples.
+std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]);
+
+// At most one layer per sample of a quad.
+constexpr int kMaxLayers = 4 * kMsaaSamples;
+
+// Per-thread scratch of the 4× tile pass.
+class MsaaTile {
+  public:
+    MsaaTileBuffers samples;
+
+    // Shades the tile's layers and resolves its edge pixels into `fb`; `scratch` (the size of
+    // fb's image) receives the layers after the first.
+    void shadeAndResolve(FragmentStage& fragments, const FrameShading& frame, std::span<const TileTriangle> triangles,
+                         int tileX, int tileY, const Framebuffer& fb, Image& scratch);
+
+  private:
+    // A pixel whose samples need the resolve: where it is, and each sample's layer (kNone: the
+    // background) and colour.
+    struct EdgePixel {
+        std::uint16_t at;
+        std::uint16_t layers; // bit k: a sample is in layer k
+        std::uint8_t layer[kMsaaSamples];
+        std::uint8_t rgba[kMsaaSamples][4];
+    };
+    static constexpr std::uint8_t kNone = 0xFF;
+
+    void buildLayers();
+    void buildQuad(int pair, int lx);
+    void setLayer(int layer, int pair, std::size_t at, std::uint32_t id);
+    void capture(int layer, const Image& from, int tileX, int tileY);
+
+    std::vector<std::unique_ptr<TileBuffers>> layers_; // id and rowCovered only
+    int used_ = 0;                                     // layers holding a pixel in this tile
+    std::vector<EdgePixel> edges_;
+};
+
+} // namespace phong::soft
