@@ -55,7 +55,8 @@ BenchCommand::BenchCommand(CLI::App& app) {
         command_->add_option("--backends", backends_, "comma-separated: baseline,gl,soft [gl,soft; all with --suite]");
     suiteOption_ = command_
                        ->add_option("--suite", suite_,
-                                    "time the repository's scenes (all, or NAME,NAME...) at 1920x1080 unless --size")
+                                    "time the repository's scenes (all, or NAME,NAME...) at 1920x1080 unless --size; "
+                                    "each scene brings its mesh, lights and shading: only --size and --threads apply")
                        ->expected(0, 1);
     command_->add_flag("--json", json_, "print a JSON array instead of a table");
 }

@@ -60,7 +60,7 @@ TEST(GlRenderer, MeshesAreUploadedOncePerMeshAndDroppedWhenTheMeshDies) {
     renderer.render(scene, smallImage());
     renderer.render(scene, smallImage());
     EXPECT_EQ(renderer.cachedMeshes(), 1u);
-    EXPECT_EQ(renderer.cachedTextures(), 1u); // whiteTexture() for the null map
+    EXPECT_EQ(renderer.cachedTextures(), 0u); // a null map is not sampled, so nothing is uploaded
     // A new mesh replaces the old one, whose shared_ptr is gone: the old copy is evicted.
     scene.objects[0].mesh = triangle({-5, -5, 0}, {5, -5, 0}, {0, 5, 0}, {0, 0, 1});
     scene.background = {0, 0, 0, 1};
