@@ -5,10 +5,12 @@
 // `#include "phong_lighting.glsl"`.
 //
 // The program is compiled for the scene (src/gl/shader_variants.cpp defines, after #version):
-// PHONG_LIGHT_COUNT lights of the types PHONG_LIGHT_TYPES ("kDirectional, kPoint,"), and
-// PHONG_BLINN and PHONG_TWO_SIDED as true or false, so that the loop over the lights has a
-// constant count and each light's type is a constant: the compiler unrolls the loop and keeps
-// only the code of the types present, as phong.hpp's loop does for the scene it is given.
+// PHONG_LIGHT_COUNT lights of the types PHONG_LIGHT_TYPES ("kDirectional, kPoint,"),
+// PHONG_LIGHTS = "PHONG_LIGHT(0) PHONG_LIGHT(1) ...", one per light, and PHONG_BLINN and
+// PHONG_TWO_SIDED as true or false. phong.hpp's loop over the lights is thus written out by
+// the preprocessor, each light's type a constant, so only the code of its type runs (Mesa
+// 22.3 neither unrolled a constant-count loop nor folded the types away: on a full-frame
+// plane under 8 mixed lights that program took 1.2–1.35× as long).
 
 const int kDirectional = 0;
 const int kPoint = 1;
@@ -100,15 +102,19 @@ Terms lightTerms(vec3 n, vec3 v, vec3 worldPos, SurfaceColours m, Light light, i
     return t;
 }
 
+void addLight(inout Terms sum, Terms t) {
+    sum.diffuse += t.diffuse;
+    sum.specular += t.specular;
+    sum.ambient += t.ambient;
+}
+
 // The chapter's fragment shader: n and v already re-normalized.
 Terms phongTerms(vec3 n, vec3 v, vec3 worldPos, SurfaceColours m) {
     Terms sum = Terms(vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0));
-    for (int i = 0; i < PHONG_LIGHT_COUNT; ++i) {
-        Terms t = lightTerms(n, v, worldPos, m, lights[i], kLightType[i]);
-        sum.diffuse += t.diffuse;
-        sum.specular += t.specular;
-        sum.ambient += t.ambient;
-    }
+    // for each light i < PHONG_LIGHT_COUNT:
+#define PHONG_LIGHT(i) addLight(sum, lightTerms(n, v, worldPos, m, lights[i], kLightType[i]));
+    PHONG_LIGHTS
+#undef PHONG_LIGHT
     sum.emissive = m.me;
     return sum;
 }

@@ -108,9 +108,10 @@ TEST(GlslSpecializedVariant, TheKeyBecomesDefinesAndEveryFieldChangesTheKey) {
     options.specular = SpecularModel::Blinn;
     VariantKey key = VariantKey::forFrame(lights, options, {});
     std::string defines = variantDefines(key);
-    for (const char* line : {"#define PHONG_LIGHT_COUNT 2\n", "#define PHONG_LIGHT_TYPES kDirectional, kSpot,\n",
-                             "#define PHONG_BLINN true\n", "#define PHONG_TWO_SIDED false\n",
-                             "#define PHONG_COLOR_MAP 1\n", "#define PHONG_SPECULAR_MAP 0\n"})
+    for (const char* line :
+         {"#define PHONG_LIGHT_COUNT 2\n", "#define PHONG_LIGHT_TYPES kDirectional, kSpot,\n",
+          "#define PHONG_LIGHTS PHONG_LIGHT(0) PHONG_LIGHT(1)\n", "#define PHONG_BLINN true\n",
+          "#define PHONG_TWO_SIDED false\n", "#define PHONG_COLOR_MAP 1\n", "#define PHONG_SPECULAR_MAP 0\n"})
         EXPECT_NE(defines.find(line), std::string::npos) << line << " in\n" << defines;
     VariantKeyHash hash;
     std::vector<VariantKey> changed(7, key);

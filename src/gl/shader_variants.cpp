@@ -112,10 +112,15 @@ std::string define(std::string_view name, std::string_view value) {
 std::string variantDefines(const VariantKey& key) {
     std::string out = define(shadingDefine(key.shading), "1");
     if (!key.aov.empty()) out += define("PHONG_AOV", "1") + define(aovDefine(key.aov), "1");
-    std::string types;
-    for (int i = 0; i < key.lightCount; ++i) types += std::string(lightTypeName(key.lightTypes[std::size_t(i)])) + ", ";
+    std::string types, lights;
+    for (int i = 0; i < key.lightCount; ++i) {
+        types += std::string(lightTypeName(key.lightTypes[std::size_t(i)])) + ", ";
+        lights += "PHONG_LIGHT(" + std::to_string(i) + ") ";
+    }
+    auto trimmed = [](const std::string& list) { return list.empty() ? list : list.substr(0, list.size() - 1); };
     out += define("PHONG_LIGHT_COUNT", std::to_string(key.lightCount));
-    out += define("PHONG_LIGHT_TYPES", types.empty() ? "" : types.substr(0, types.size() - 1));
+    out += define("PHONG_LIGHT_TYPES", trimmed(types));
+    out += define("PHONG_LIGHTS", trimmed(lights));
     out += define("PHONG_BLINN", key.blinn ? "true" : "false");
     out += define("PHONG_TWO_SIDED", key.twoSided ? "true" : "false");
     out += define("PHONG_COLOR_MAP", key.colorMap ? "1" : "0");
