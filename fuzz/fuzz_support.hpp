@@ -2,6 +2,10 @@
 // from disk, and the rule that a phong::Error is an answer while anything else is a bug.
 #pragma once
 
+#include "scene/assets.hpp"
+
+#include <phong/error.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -42,6 +46,33 @@ inline bool namesOutsideFiles(std::string_view text) {
            text.find("/proc") != std::string_view::npos || text.find("/sys") != std::string_view::npos ||
            text.find(" /") != std::string_view::npos || text.find("\t/") != std::string_view::npos ||
            text.find("\"/") != std::string_view::npos || text.find("file:") != std::string_view::npos;
+}
+
+// The body of a mesh-file target (PLY, STL): writes the input as `m.EXT`, loads it leniently
+// or strictly (the first byte's parity picks), warnings discarded, and traps unless the
+// objects keep what every loader promises: whole triangles, indices in range, a normal per
+// position, uvs per position or none.
+template <class Load>
+int meshFileTarget(const char* name, const char* ext, Load load, const std::uint8_t* data, std::size_t size) {
+    const std::filesystem::path& dir = scratchDir(name);
+    std::filesystem::path file = dir / (std::string("m.") + ext);
+    writeFile(file, asText(data, size));
+    phong::LoadOptions options;
+    options.strict = size > 0 && (data[0] & 1);
+    options.onWarning = [](const std::string&) {};
+    try {
+        for (const phong::Object& object : load(file.string(), options)) {
+            const phong::Mesh& mesh = *object.mesh;
+            if (mesh.indices.size() % 3 != 0 || mesh.normals.size() != mesh.positions.size() ||
+                (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()))
+                __builtin_trap();
+            for (std::uint32_t i : mesh.indices)
+                if (i >= mesh.positions.size()) __builtin_trap();
+        }
+    } catch (const phong::Error&) {
+        // A refused file is the right answer.
+    }
+    return 0;
 }
 
 } // namespace phong::fuzz

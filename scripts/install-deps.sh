@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
   libfreetype-dev fonts-dejavu-core libgif-dev libopenexr-dev
   libglfw3-dev libimgui-dev
+  libtinyobjloader-dev # bench/load only: the speed reference for the OBJ loader, never linked into phong
 )
 packages+=(clang libclang-rt-14-dev llvm) # make fuzz (libFuzzer), llvm-symbolizer for sanitizer reports
 if [[ "${1:-}" == "--web" ]]; then

@@ -5,6 +5,7 @@
 #include "support/image_expect.hpp"
 #include "support/run_phong.hpp"
 
+#include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -8,7 +8,6 @@
 #include "image/png.hpp"
 #include "scene/assets.hpp"
 #include "scene/scene_file.hpp"
-
 #include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
@@ -21,8 +20,9 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("--scene", o.scene, "JSON scene file (docs/scene.schema.json); options given override it");
     app.add_flag("--allow-any-path", o.allowAnyPath, "let glTF files read buffers and images outside their folder");
     app.add_flag("--strict", o.strict, "refuse what loaders would skip or replace with a warning (exit 3)");
-    app.add_option("--size", o.size, "image size WxH [the scene file's, else 800x600]")
-        ->each([&o](const std::string&) { o.sizeGiven = true; });
+    app.add_option("--size", o.size, "image size WxH [the scene file's, else 800x600]")->each([&o](const std::string&) {
+        o.sizeGiven = true;
+    });
     app.add_option("--backend", o.backend, "auto|gl|soft (auto: gl on a hardware GPU, else soft)")
         ->capture_default_str();
     // An optional string option shown under `group` in --help.
@@ -57,8 +57,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     material("--mat-emissive", o.matEmissive, "me R,G,B [0,0,0]");
     material("--shininess", o.shininess, "sh, > 0 [3]");
     app.add_option("--shading", o.shading, "fragment|vertex|none|flat")->capture_default_str();
-    app.add_option("--specular", o.specular, "phong|blinn: (r.v)^sh or Blinn-Phong's (n.h)^sh")
-        ->capture_default_str();
+    app.add_option("--specular", o.specular, "phong|blinn: (r.v)^sh or Blinn-Phong's (n.h)^sh")->capture_default_str();
     app.add_option("--cull", o.cull, "none|back|front")->capture_default_str();
     app.add_flag("--two-sided", o.twoSided, "flip the normal toward the viewer on back faces");
     app.add_option("--background", o.background, "clear colour R,G,B[,A] [0.1,0.1,0.1,1]")
@@ -77,13 +76,16 @@ float aspectOf(const SceneOptions& o) {
 }
 
 // The camera options given, applied over `c` (the chapter's camera, or a scene file's).
+CameraRequest cameraRequest(const SceneOptions& o, CameraRequest r = {});
+
 Camera cameraFromOptions(const SceneOptions& o, Camera c = Camera{}) {
-    if (o.eye) c.eye = parseVector("--eye", *o.eye);
-    if (o.at) c.at = parseVector("--at", *o.at);
-    if (o.up) c.up = parseVector("--up", *o.up);
-    if (o.fovy) c.fovy = parseNumber("--fovy", *o.fovy);
-    if (o.near) c.near = parseNumber("--near", *o.near);
-    if (o.far) c.far = parseNumber("--far", *o.far);
+    CameraRequest given = cameraRequest(o);
+    c.eye = given.eye.value_or(c.eye);
+    c.at = given.at.value_or(c.at);
+    c.up = given.up.value_or(c.up);
+    c.fovy = given.fovy.value_or(c.fovy);
+    c.near = given.near.value_or(c.near);
+    c.far = given.far.value_or(c.far);
     if (!(c.fovy > 0.0f && c.fovy < 180.0f)) throw usageError("--fovy: expected degrees in (0,180)");
     if (!(c.near > 0.0f)) throw usageError("--near: expected a distance > 0");
     if (!(c.far > c.near)) throw usageError("--far: expected a distance > --near");
@@ -95,7 +97,7 @@ Camera cameraFromOptions(const SceneOptions& o, Camera c = Camera{}) {
 }
 
 // The camera options given, for framing a loaded mesh (what is not given is derived).
-CameraRequest cameraRequest(const SceneOptions& o, CameraRequest r = {}) {
+CameraRequest cameraRequest(const SceneOptions& o, CameraRequest r) {
     if (o.eye) r.eye = parseVector("--eye", *o.eye);
     if (o.at) r.at = parseVector("--at", *o.at);
     if (o.up) r.up = parseVector("--up", *o.up);

@@ -128,7 +128,7 @@ Camera frameObjects(const std::vector<Object>& objects, const CameraRequest& giv
     double far = given.far ? double(*given.far) : std::max(zMax + margin, given.near ? double(*given.near) * 2.0 : 0.0);
     if (far <= 0.0) far = radius * 4.0; // the model is behind the eye: anything sensible
     // The eye inside the model (zMin ≤ 0): near as small as depth precision allows.
-    double near = given.near ? double(*given.near) : std::max(zMin - margin, far * 1e-4);
+    double near = given.near ? double(*given.near) : zMin - margin > 0.0 ? zMin - margin : far * 1e-4;
     if (!given.near && near >= far) near = far * 1e-4;
     if (!(near > 0.0)) throw usageError("--near: expected a distance > 0");
     if (!(far > near))

@@ -19,7 +19,9 @@
 //   All vertices of one face use the same form: a face with uvs on some corners only has no
 //   sensible texture mapping. Convex polygons become triangle fans (0, i, i+1), concave ones
 //   are ear-clipped in their plane (polygon.hpp).
-// - Vertices are de-duplicated per (v, vt, vn) triple, per object.
+// - Vertices are de-duplicated per (v, vt, vn) triple, per object: a table indexed by the
+//   position holds the first vertex made from it, and only a position with several (vt, vn)
+//   pairs (a uv or normal seam) goes on to a hash map — no hash lookup per corner.
 // - Normals: a vertex without vn (or whose vn is zero) gets the area-weighted smooth normal
 //   of computeSmoothNormals over *all* the object's triangles around its OBJ position index.
 //   Welding by position index, not by (v, vt), keeps uv seams from showing as normal seams;
@@ -80,7 +82,8 @@ struct ObjectBuilder {
     std::string materialName; // empty: the default material
     int usemtlLine = 0;       // where materialName was first used, for the warning if no library has it
     Mesh mesh;
-    std::unordered_map<Corner, std::uint32_t, CornerHash> vertexOf;
+    std::unordered_map<Corner, std::uint32_t, CornerHash> seamVertexOf; // vertices not in ObjReader::firstOf_
+    std::vector<Corner> cornerOf;  // per mesh vertex: the (v, vt, vn) it was made from
     std::vector<int> positionOf;   // per mesh vertex: its OBJ position index
     std::vector<bool> needsNormal; // per mesh vertex: no usable vn
 };
@@ -115,11 +118,19 @@ class ObjReader {
     std::vector<ObjectBuilder> objects_;
     std::string material_; // the current `usemtl`; empty = default
     int usemtlLine_ = 0;
-    ObjectBuilder* object_ = nullptr;     // material_'s builder; null after usemtl (so before any emplace_back)
-    std::vector<float> numbers_;          // the current statement's, reused
-    std::size_t triangles_ = 0;           // in all objects, against kMaxTriangles
-    std::vector<std::uint32_t> vertices_; // the current face's mesh vertices
-    std::vector<glm::vec3> polygon_;      // and positions, for triangulate
+    ObjectBuilder* object_ = nullptr; // material_'s builder; null after usemtl (so before any emplace_back)
+    std::vector<float> numbers_;      // the current statement's, reused
+    std::size_t triangles_ = 0;       // in all objects, against kMaxTriangles
+    // Per OBJ position: the first mesh vertex made from it, and in which object. One table for
+    // the file (not one per object: a file of many materials would multiply it).
+    struct First {
+        static constexpr std::uint32_t kNone = ~0u;
+        std::uint32_t object = kNone, vertex = 0;
+    };
+    std::vector<First> firstOf_;
+    std::vector<Corner> corners_;                            // the current face's corners
+    std::vector<std::uint32_t> vertices_;                    // and mesh vertices
+    std::vector<glm::vec3> polygon_;                         // and positions, for triangulate
     std::vector<std::array<std::uint32_t, 3>> triangles_of_; // its triangles, as corner numbers
 };
 
@@ -230,8 +241,17 @@ Corner ObjReader::corner(const Statement& s, std::string_view token) {
 }
 
 std::uint32_t ObjReader::meshVertex(const Statement& s, ObjectBuilder& object, const Corner& c) {
-    auto [it, added] = object.vertexOf.try_emplace(c, std::uint32_t(object.mesh.positions.size()));
-    if (!added) return it->second;
+    if (std::size_t(c.v) >= firstOf_.size()) firstOf_.resize(positions_.size(), First{});
+    First& first = firstOf_[std::size_t(c.v)];
+    std::uint32_t objectIndex = std::uint32_t(&object - objects_.data());
+    std::uint32_t next = std::uint32_t(object.mesh.positions.size());
+    if (first.object == First::kNone) {
+        first = {objectIndex, next};
+    } else {
+        if (first.object == objectIndex && object.cornerOf[first.vertex] == c) return first.vertex;
+        auto [it, added] = object.seamVertexOf.try_emplace(c, next);
+        if (!added) return it->second;
+    }
     if (object.mesh.positions.size() >= std::numeric_limits<std::uint32_t>::max())
         throw in_.error(s, "more vertices than 32-bit indices can address");
     bool hasNormal = c.vn >= 0 && normals_[std::size_t(c.vn)] != glm::vec3(0.0f);
@@ -239,16 +259,18 @@ std::uint32_t ObjReader::meshVertex(const Statement& s, ObjectBuilder& object, c
     object.mesh.uvs.push_back(c.vt >= 0 ? uvs_[std::size_t(c.vt)] : glm::vec2(0.0f));
     object.mesh.normals.push_back(hasNormal ? normals_[std::size_t(c.vn)] : glm::vec3(0.0f));
     object.positionOf.push_back(c.v);
+    object.cornerOf.push_back(c);
     object.needsNormal.push_back(!hasNormal);
-    return it->second;
+    return next;
 }
 
 void ObjReader::face(const Statement& s) {
     if (s.args.size() < 3) throw in_.error(s, "'f' needs at least 3 vertices, got " + std::to_string(s.args.size()));
-    std::vector<Corner> corners;
+    std::vector<Corner>& corners = corners_;
+    corners.clear();
     for (std::string_view token : s.args) {
         corners.push_back(corner(s, token));
-        if (formOf(corners.back()) != formOf(corners.front()))
+        if ((corners.back().vt < 0) != (corners.front().vt < 0) || (corners.back().vn < 0) != (corners.front().vn < 0))
             throw in_.error(s, "face mixes vertex forms '" + formOf(corners.front()) + "' and '" +
                                    formOf(corners.back()) + "'");
     }
@@ -292,7 +314,11 @@ void ObjReader::materialLibraries(const Statement& s) {
         if (std::find(librariesRead_.begin(), librariesRead_.end(), path) != librariesRead_.end()) continue;
         std::string text, reason;
         librariesRead_.push_back(path);
-        if (!obj::readWholeFile(path, text, reason)) {
+        bool missing =
+            !std::filesystem::exists(path, ec); // a file that is there but unreadable or too big stays an error
+        if (!obj::readWholeFile(path, text, reason) && !missing)
+            throw in_.error(s, "cannot open material library '" + std::string(name) + "': " + reason);
+        if (missing) {
             warnings_.warn(in_.path(), s.line, "missing mtllib",
                            "cannot open material library '" + std::string(name) + "': " + reason +
                                "; its materials are drawn with the default material");
