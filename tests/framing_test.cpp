@@ -121,3 +121,30 @@ TEST(Framing, DefaultSunLetsABoxsFacesReadApart) {
 
 } // namespace
 } // namespace phong::testing
+
+namespace phong::testing {
+namespace {
+
+// What used to be refused loads on the command line with its warning on stderr (exit 0), and
+// --strict makes it the exit-3 error it was.
+TEST(LenientCli, WarningsByDefaultAndStrictFails) {
+    auto dir = freshTempDir("lenient-cli");
+    std::string obj = (dir / "m.obj").string(), out = (dir / "o.png").string();
+    writeFile(obj, "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl None\nf 1 2 3\n");
+    RunResult lenient = runPhong("render --backend soft --size 32x24 " + obj + " -o " + out);
+    EXPECT_EQ(lenient.exitCode, 0) << lenient.err;
+    EXPECT_EQ(lenient.err,
+              obj +
+                  ":1: warning: cannot open material library 'gone.mtl': No such file or directory; its "
+                  "materials are drawn with the default material\n" +
+                  obj + ":5: warning: unknown material 'None' (in no mtllib); drawn with the default material\n");
+    std::filesystem::remove(out);
+    RunResult strict = runPhong("render --backend soft --size 32x24 --strict " + obj + " -o " + out);
+    EXPECT_EQ(strict.exitCode, 3);
+    EXPECT_EQ(strict.err, "phong: " + obj + ":1: cannot open material library 'gone.mtl': No such file or directory; its materials "
+                                "are drawn with the default material\n");
+    EXPECT_FALSE(std::filesystem::exists(out)); // no output on an error
+}
+
+} // namespace
+} // namespace phong::testing

@@ -149,9 +149,10 @@ Light framedSun(const Camera& camera) {
     dvec3 toEye = unit(dvec3(camera.eye) - dvec3(camera.at));
     Frame f = frameOf(-toEye, unit(dvec3(camera.up)));
     Light sun;
-    // Half way up and a third to the right of the eye: three faces of a box get n·l of
-    // about 0.5, 0.8 and 0.3 instead of 0.58 each.
-    sun.direction = glm::vec3(unit(toEye + 0.5 * f.up + 0.35 * f.right));
+    // Up by 0.4 and right by 0.2 of the eye's distance: a box seen along (1,1,1) gets n·l of
+    // about 0.51, 0.83 and 0.25 on its three faces instead of 0.58 on each, and a face turned
+    // to the eye is still lit.
+    sun.direction = glm::vec3(unit(toEye + 0.4 * f.up + 0.2 * f.right));
     return sun;
 }
 

@@ -62,3 +62,42 @@ TEST(LoadGltfSparse, MalformedBlocksAreErrors) {
 
 } // namespace
 } // namespace phong
+
+namespace phong {
+namespace {
+
+// Morph targets at the mesh's default weights: POSITION += Σ weight · delta.
+TEST(LoadGltfMorph, TargetsApplyAtTheMeshsDefaultWeights) {
+    GltfBuilder b = testing::triangleGltf();
+    std::vector<float> up{0, 0, 1, 0, 0, 1, 0, 0, 1}, right{1, 0, 0, 0, 0, 0, 0, 0, 0};
+    std::size_t t0 = b.data(up, 5126, "VEC3"), t1 = b.data(right, 5126, "VEC3");
+    b.json["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", t0}}, {{"POSITION", t1}}};
+    b.json["meshes"][0]["weights"] = {0.5, 2.0};
+    LoadedAsset asset = loadGltf(write(b, "gltf-morph"));
+    EXPECT_EQ(asset.objects.at(0).mesh->positions, (std::vector<glm::vec3>{{2, 0, 0.5f}, {1, 0, 0.5f}, {0, 1, 0.5f}}));
+}
+
+// A camera node: eye at its origin looking down its −Z, +Y up; yfov in radians → fovy degrees.
+TEST(LoadGltfCameras, ACameraNodeGivesEyeDirectionUpFovyAndClipPlanes) {
+    GltfBuilder b = testing::triangleGltf();
+    b.json["cameras"] = {
+        {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"zfar", 50}}}},
+        {{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 5}}}}};
+    b.node({{"camera", 0}, {"translation", {0, 0, 5}}});
+    b.node({{"camera", 1}});
+    b.scene({0, 1, 2});
+    LoadedAsset asset = loadGltf(write(b, "gltf-camera"));
+    ASSERT_EQ(asset.cameras.size(), 2u);
+    ASSERT_TRUE(asset.cameras[0].has_value());
+    const CameraRequest& c = *asset.cameras[0];
+    EXPECT_EQ(*c.eye, glm::vec3(0, 0, 5));
+    EXPECT_EQ(*c.at, glm::vec3(0, 0, 4));
+    EXPECT_EQ(*c.up, glm::vec3(0, 1, 0));
+    EXPECT_FLOAT_EQ(*c.fovy, float(glm::degrees(0.5)));
+    EXPECT_FLOAT_EQ(*c.near, 0.1f);
+    EXPECT_FLOAT_EQ(*c.far, 50.0f);
+    EXPECT_FALSE(asset.cameras[1].has_value()); // orthographic: not drawn
+}
+
+} // namespace
+} // namespace phong
