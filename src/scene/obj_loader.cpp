@@ -90,8 +90,8 @@ struct ObjectBuilder {
 
 class ObjReader {
   public:
-    ObjReader(const std::string& path, std::string text, LoadWarnings& warnings)
-        : in_(path, std::move(text)), warnings_(warnings) {}
+    ObjReader(const std::string& path, std::string_view text, LoadWarnings& warnings)
+        : in_(path, text), warnings_(warnings) {}
     std::vector<Object> read();
 
   private:
@@ -361,10 +361,11 @@ void ObjReader::bakeUvTransform(Mesh& mesh, const obj::MtlEntry& entry) {
 } // namespace
 
 std::vector<Object> loadObj(const std::string& path, const LoadOptions& options) {
-    std::string text, reason;
-    if (!obj::readWholeFile(path, text, reason)) throw inputError(path, 0, "cannot open: " + reason);
+    obj::FileText file;
+    std::string reason;
+    if (!file.open(path, reason)) throw inputError(path, 0, "cannot open: " + reason);
     LoadWarnings warnings(options);
-    return ObjReader(path, std::move(text), warnings).read();
+    return ObjReader(path, file.text(), warnings).read();
 }
 
 } // namespace phong

@@ -9,8 +9,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <memory>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace phong::obj {
 namespace {
@@ -68,16 +71,43 @@ bool readWholeFile(const std::string& path, std::string& text, std::string& reas
     return true;
 }
 
-StatementReader::StatementReader(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {
+StatementReader::StatementReader(std::string path, std::string text)
+    : path_(std::move(path)), owned_(std::move(text)), text_(owned_) {
     bom_ = text_.starts_with("\xEF\xBB\xBF");
     pos_ = bom_ ? 3 : 0;
+}
+
+StatementReader::StatementReader(std::string path, std::string_view text) : path_(std::move(path)), text_(text) {
+    bom_ = text_.starts_with("\xEF\xBB\xBF");
+    pos_ = bom_ ? 3 : 0;
+}
+
+FileText::~FileText() {
+    if (map_) munmap(map_, size_);
+}
+
+bool FileText::open(const std::string& path, std::string& reason) {
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat info {};
+    bool regular = fd >= 0 && fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0 &&
+                   std::uint64_t(info.st_size) <= kMaxFileBytes;
+    if (regular) {
+        void* map = mmap(nullptr, std::size_t(info.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+        if (map != MAP_FAILED) map_ = map, size_ = std::size_t(info.st_size);
+    }
+    if (fd >= 0) ::close(fd);
+    return map_ ? true : readWholeFile(path, read_, reason); // and its messages for every other case
+}
+
+std::string_view FileText::text() const {
+    return map_ ? std::string_view(static_cast<const char*>(map_), size_) : std::string_view(read_);
 }
 
 bool StatementReader::nextPhysicalLine(std::string_view& line) {
     if (pos_ >= text_.size()) return false;
     std::size_t end = text_.find('\n', pos_);
     if (end == std::string::npos) end = text_.size();
-    line = std::string_view(text_).substr(pos_, end - pos_);
+    line = text_.substr(pos_, end - pos_);
     pos_ = end + 1;
     ++lineNumber_;
     if (std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);

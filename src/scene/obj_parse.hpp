@@ -26,11 +26,32 @@ struct Statement {
 // Reads the whole file into `text`; on failure returns false and says why (strerror).
 bool readWholeFile(const std::string& path, std::string& text, std::string& reason);
 
+// A file's bytes for parsing, within kMaxFileBytes: a regular file is mapped read-only (no
+// copy: reading a 100 MB OBJ into a string spent half of the load in memmove and the page
+// faults of fresh memory); anything else (a pipe, a device) is read as readWholeFile reads.
+class FileText {
+  public:
+    FileText() = default;
+    ~FileText();
+    FileText(const FileText&) = delete;
+    FileText& operator=(const FileText&) = delete;
+    bool open(const std::string& path, std::string& reason); // false: `reason` says why
+    std::string_view text() const;
+
+  private:
+    void* map_ = nullptr;
+    std::size_t size_ = 0;
+    std::string read_;
+};
+
 class StatementReader {
   public:
     // A UTF-8 byte-order mark at the start (Windows editors write one) is skipped; the
     // reader's owner decides whether to warn (hadByteOrderMark).
-    StatementReader(std::string path, std::string text);
+    StatementReader(std::string path, std::string text);      // owns the text
+    StatementReader(std::string path, std::string_view text); // the caller keeps it alive
+    StatementReader(const StatementReader&) = delete;
+    StatementReader& operator=(const StatementReader&) = delete;
     bool hadByteOrderMark() const { return bom_; }
 
     // The next non-empty statement; false at the end. Views stay valid until the next call.
@@ -48,7 +69,8 @@ class StatementReader {
     bool nextPhysicalLine(std::string_view& line);
 
     std::string path_;
-    std::string text_;
+    std::string owned_;
+    std::string_view text_; // owned_, or the caller's
     std::size_t pos_ = 0;
     int lineNumber_ = 0;
     bool bom_ = false;
