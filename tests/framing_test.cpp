@@ -2,6 +2,7 @@
 // command line: whatever camera options are given, the model fills most of the image's
 // shorter side without being clipped, and the default sun lets a box's faces read apart.
 #include "image/png.hpp"
+#include "scene/gltf_test_files.hpp"
 #include "support/image_expect.hpp"
 #include "support/run_phong.hpp"
 
@@ -141,9 +142,37 @@ TEST(LenientCli, WarningsByDefaultAndStrictFails) {
     std::filesystem::remove(out);
     RunResult strict = runPhong("render --backend soft --size 32x24 --strict " + obj + " -o " + out);
     EXPECT_EQ(strict.exitCode, 3);
-    EXPECT_EQ(strict.err, "phong: " + obj + ":1: cannot open material library 'gone.mtl': No such file or directory; its materials "
-                                "are drawn with the default material\n");
+    EXPECT_EQ(strict.err, "phong: " + obj +
+                              ":1: cannot open material library 'gone.mtl': No such file or directory; its materials "
+                              "are drawn with the default material\n");
     EXPECT_FALSE(std::filesystem::exists(out)); // no output on an error
+}
+
+} // namespace
+} // namespace phong::testing
+
+namespace phong::testing {
+namespace {
+
+// --camera N frames with the glTF file's camera; an index the file lacks is a usage error.
+TEST(CameraCli, FileCameraIsUsedAndAMissingOneNamesTheFlag) {
+    GltfBuilder b = triangleGltf();
+    // Looking down −z at the triangle from z = 5, 60° vertical field of view: the unit
+    // triangle covers a small part of the image in its upper right quadrant.
+    b.json["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 1.0472}, {"znear", 0.1}}}}};
+    b.node({{"camera", 0}, {"translation", {0, 0, 5}}});
+    b.scene({0, 1});
+    auto dir = freshTempDir("camera-cli");
+    std::string gltf = b.write(dir, "c.gltf", Container::DataUri), out = (dir / "o.png").string();
+    RunResult r = runPhong("render --backend soft --size 160x120 --background 0,0,0 --camera 0 " + gltf + " -o " + out);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    Coverage c = coverage(readPng(out));
+    EXPECT_GE(c.minX, 80); // right of the centre column: x ≥ 0 in the camera's view
+    EXPECT_LE(c.maxY, 60); // above the centre row
+    EXPECT_GT(c.pixels, 50);
+    RunResult bad = runPhong("render --backend soft --camera 5 " + gltf + " -o " + out);
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--camera: expected 0..0"), std::string::npos) << bad.err;
 }
 
 } // namespace

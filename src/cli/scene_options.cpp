@@ -8,6 +8,7 @@
 #include "image/png.hpp"
 #include "scene/assets.hpp"
 #include "scene/scene_file.hpp"
+
 #include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
@@ -20,9 +21,8 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("--scene", o.scene, "JSON scene file (docs/scene.schema.json); options given override it");
     app.add_flag("--allow-any-path", o.allowAnyPath, "let glTF files read buffers and images outside their folder");
     app.add_flag("--strict", o.strict, "refuse what loaders would skip or replace with a warning (exit 3)");
-    app.add_option("--size", o.size, "image size WxH [the scene file's, else 800x600]")->each([&o](const std::string&) {
-        o.sizeGiven = true;
-    });
+    app.add_option("--size", o.size, "image size WxH [the scene file's, else 800x600]")
+        ->each([&o](const std::string&) { o.sizeGiven = true; });
     app.add_option("--backend", o.backend, "auto|gl|soft (auto: gl on a hardware GPU, else soft)")
         ->capture_default_str();
     // An optional string option shown under `group` in --help.
@@ -57,7 +57,8 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
     material("--mat-emissive", o.matEmissive, "me R,G,B [0,0,0]");
     material("--shininess", o.shininess, "sh, > 0 [3]");
     app.add_option("--shading", o.shading, "fragment|vertex|none|flat")->capture_default_str();
-    app.add_option("--specular", o.specular, "phong|blinn: (r.v)^sh or Blinn-Phong's (n.h)^sh")->capture_default_str();
+    app.add_option("--specular", o.specular, "phong|blinn: (r.v)^sh or Blinn-Phong's (n.h)^sh")
+        ->capture_default_str();
     app.add_option("--cull", o.cull, "none|back|front")->capture_default_str();
     app.add_flag("--two-sided", o.twoSided, "flip the normal toward the viewer on back faces");
     app.add_option("--background", o.background, "clear colour R,G,B[,A] [0.1,0.1,0.1,1]")
@@ -75,9 +76,9 @@ float aspectOf(const SceneOptions& o) {
     return float(r.width) / float(r.height);
 }
 
-// The camera options given, applied over `c` (the chapter's camera, or a scene file's).
 CameraRequest cameraRequest(const SceneOptions& o, CameraRequest r = {});
 
+// The camera options given, applied over `c` (the chapter's camera, or a scene file's).
 Camera cameraFromOptions(const SceneOptions& o, Camera c = Camera{}) {
     CameraRequest given = cameraRequest(o);
     c.eye = given.eye.value_or(c.eye);
@@ -203,6 +204,7 @@ Scene sceneFromMesh(const SceneOptions& o, const LoadOptions& load) {
 
 // --scene FILE: the file's scene, with each option that is given laid over it.
 Scene sceneFromFile(const SceneOptions& o, const LoadOptions& load) {
+    if (o.camera) throw usageError("--camera: only with a glTF MESH, not with --scene");
     SceneFile file = loadSceneFile(*o.scene, load);
     Scene scene = std::move(file.scene);
     if (anyCameraOption(o) || file.hasCamera)
