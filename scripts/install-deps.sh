@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
   libfreetype-dev fonts-dejavu-core libgif-dev libopenexr-dev
   libglfw3-dev libimgui-dev
+  libtinyobjloader-dev # bench/load only: the speed reference for the OBJ loader, never linked into phong
 )
 # The Python module (PHONG_PYTHON), its tests and examples; help2man writes the man page.
 packages+=(python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib help2man)

@@ -2,9 +2,11 @@
 // command line: whatever camera options are given, the model fills most of the image's
 // shorter side without being clipped, and the default sun lets a box's faces read apart.
 #include "image/png.hpp"
+#include "scene/gltf_test_files.hpp"
 #include "support/image_expect.hpp"
 #include "support/run_phong.hpp"
 
+#include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -116,6 +118,61 @@ TEST(Framing, DefaultSunLetsABoxsFacesReadApart) {
     // sh 1000: no highlight blends them; the faces' n·l differ by ≥ 0.1 (≈ 23 levels of 0.9 · 255).
     EXPECT_GE(faces[1] - faces[0], 20);
     EXPECT_GE(faces[2] - faces[1], 20);
+}
+
+} // namespace
+} // namespace phong::testing
+
+namespace phong::testing {
+namespace {
+
+// What used to be refused loads on the command line with its warning on stderr (exit 0), and
+// --strict makes it the exit-3 error it was.
+TEST(LenientCli, WarningsByDefaultAndStrictFails) {
+    auto dir = freshTempDir("lenient-cli");
+    std::string obj = (dir / "m.obj").string(), out = (dir / "o.png").string();
+    writeFile(obj, "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl None\nf 1 2 3\n");
+    RunResult lenient = runPhong("render --backend soft --size 32x24 " + obj + " -o " + out);
+    EXPECT_EQ(lenient.exitCode, 0) << lenient.err;
+    EXPECT_EQ(lenient.err,
+              obj +
+                  ":1: warning: cannot open material library 'gone.mtl': No such file or directory; its "
+                  "materials are drawn with the default material\n" +
+                  obj + ":5: warning: unknown material 'None' (in no mtllib); drawn with the default material\n");
+    std::filesystem::remove(out);
+    RunResult strict = runPhong("render --backend soft --size 32x24 --strict " + obj + " -o " + out);
+    EXPECT_EQ(strict.exitCode, 3);
+    EXPECT_EQ(strict.err, "phong: " + obj +
+                              ":1: cannot open material library 'gone.mtl': No such file or directory; its materials "
+                              "are drawn with the default material\n");
+    EXPECT_FALSE(std::filesystem::exists(out)); // no output on an error
+}
+
+} // namespace
+} // namespace phong::testing
+
+namespace phong::testing {
+namespace {
+
+// --camera N frames with the glTF file's camera; an index the file lacks is a usage error.
+TEST(CameraCli, FileCameraIsUsedAndAMissingOneNamesTheFlag) {
+    GltfBuilder b = triangleGltf();
+    // Looking down −z at the triangle from z = 5, 60° vertical field of view: the unit
+    // triangle covers a small part of the image in its upper right quadrant.
+    b.json["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 1.0472}, {"znear", 0.1}}}}};
+    b.node({{"camera", 0}, {"translation", {0, 0, 5}}});
+    b.scene({0, 1});
+    auto dir = freshTempDir("camera-cli");
+    std::string gltf = b.write(dir, "c.gltf", Container::DataUri), out = (dir / "o.png").string();
+    RunResult r = runPhong("render --backend soft --size 160x120 --background 0,0,0 --camera 0 " + gltf + " -o " + out);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    Coverage c = coverage(readPng(out));
+    EXPECT_GE(c.minX, 80); // right of the centre column: x ≥ 0 in the camera's view
+    EXPECT_LE(c.maxY, 60); // above the centre row
+    EXPECT_GT(c.pixels, 50);
+    RunResult bad = runPhong("render --backend soft --camera 5 " + gltf + " -o " + out);
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--camera: expected 0..0"), std::string::npos) << bad.err;
 }
 
 } // namespace

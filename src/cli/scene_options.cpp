@@ -84,14 +84,17 @@ float aspectOf(const SceneOptions& o) {
     return float(r.width) / float(r.height);
 }
 
+CameraRequest cameraRequest(const SceneOptions& o, CameraRequest r = {});
+
 // The camera options given, applied over `c` (the chapter's camera, or a scene file's).
 Camera cameraFromOptions(const SceneOptions& o, Camera c = Camera{}) {
-    if (o.eye) c.eye = parseVector("--eye", *o.eye);
-    if (o.at) c.at = parseVector("--at", *o.at);
-    if (o.up) c.up = parseVector("--up", *o.up);
-    if (o.fovy) c.fovy = parseNumber("--fovy", *o.fovy);
-    if (o.near) c.near = parseNumber("--near", *o.near);
-    if (o.far) c.far = parseNumber("--far", *o.far);
+    CameraRequest given = cameraRequest(o);
+    c.eye = given.eye.value_or(c.eye);
+    c.at = given.at.value_or(c.at);
+    c.up = given.up.value_or(c.up);
+    c.fovy = given.fovy.value_or(c.fovy);
+    c.near = given.near.value_or(c.near);
+    c.far = given.far.value_or(c.far);
     if (!(c.fovy > 0.0f && c.fovy < 180.0f)) throw usageError("--fovy: expected degrees in (0,180)");
     if (!(c.near > 0.0f)) throw usageError("--near: expected a distance > 0");
     if (!(c.far > c.near)) throw usageError("--far: expected a distance > --near");
@@ -103,7 +106,7 @@ Camera cameraFromOptions(const SceneOptions& o, Camera c = Camera{}) {
 }
 
 // The camera options given, for framing a loaded mesh (what is not given is derived).
-CameraRequest cameraRequest(const SceneOptions& o, CameraRequest r = {}) {
+CameraRequest cameraRequest(const SceneOptions& o, CameraRequest r) {
     if (o.eye) r.eye = parseVector("--eye", *o.eye);
     if (o.at) r.at = parseVector("--at", *o.at);
     if (o.up) r.up = parseVector("--up", *o.up);
@@ -241,6 +244,7 @@ Scene sceneFromMesh(const SceneOptions& o, const LoadOptions& load) {
 
 // --scene FILE: the file's scene, with each option that is given laid over it.
 Scene sceneFromFile(const SceneOptions& o, const LoadOptions& load) {
+    if (o.camera) throw usageError("--camera: only with a glTF MESH, not with --scene");
     SceneFile file = loadSceneFile(*o.scene, load);
     Scene scene = std::move(file.scene);
     if (anyCameraOption(o) || file.hasCamera)
