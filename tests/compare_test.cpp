@@ -1,6 +1,7 @@
 // `phong compare`: one panel per variant of the slide plus the heat map, each picture the
 // render of its variant, a label drawn in every label strip, the colour scale under the heat
 // map only, and a usage error for an unknown slide.
+#include "image/compare.hpp"
 #include "image/compose.hpp"
 #include "image/png.hpp"
 #include "support/image_expect.hpp"
@@ -68,6 +69,23 @@ TEST(Compare, LightingIsTexturingOnlyBesideLit) {
 
 TEST(Compare, ShadingIsPerVertexPerFragmentAndFlat) {
     expectFigure("shading", "", {"--shading vertex", "--shading fragment", "--shading flat"});
+}
+
+// The chapter's point — per-vertex lighting loses the highlight of a coarse mesh — must be
+// plain in `compare --what shading` as it comes: on the teapot at sh = 3 it was 53 dB.
+TEST(Compare, ShadingWithoutAMeshShowsACoarseSphereWherePerVertexLosesTheHighlight) {
+    std::filesystem::path dir = freshTempDir("compare-shading-default");
+    const std::string view = " --backend soft --size 96x72 --eye 20,18,20";
+    std::string grid = (dir / "grid.png").string(), vertex = (dir / "v.png").string();
+    RunResult r = runPhong("compare --what shading" + view + " -o " + grid);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    ASSERT_EQ(runPhong("render builtin:sphere:8 --shininess 40 --shading vertex" + view + " -o " + vertex).exitCode, 0);
+    Image figure = readPng(grid);
+    const FigureLayout l;
+    EXPECT_TRUE(imagesMatch(pictureOf(figure, l, 0), readPng(vertex), Tolerance{99.0, 0, 1.0}, "compare-default"));
+    double psnr = compare(pictureOf(figure, l, 0), pictureOf(figure, l, 1)).psnr;
+    EXPECT_LT(psnr, 34.0) << "per-vertex and per-fragment differ plainly";
+    EXPECT_GT(psnr, 20.0) << "and still show the same sphere";
 }
 
 TEST(Compare, SpecularIsPhongBesideBlinnPhong) {

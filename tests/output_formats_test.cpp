@@ -78,14 +78,14 @@ TEST(OutputFormats, SixteenBitPngHoldsMoreThanEightBits) {
 
 TEST(OutputFormats, DashWritesPngToStandardOutput) {
     fs::path dir = freshTempDir("out-stdout");
-    RunResult r = runPhong("render " + kScene + " -o - > " + (dir / "piped.png").string());
+    RunResult r = runPhong("render " + kScene + " -o -");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     ASSERT_EQ(runPhong("render " + kScene + " -o " + (dir / "a.png").string()).exitCode, 0);
-    EXPECT_EQ(readFile((dir / "piped.png").string()), readFile((dir / "a.png").string()));
+    EXPECT_EQ(r.out, readFile((dir / "a.png").string())) << "the same PNG bytes on stdout";
     EXPECT_FALSE(fs::exists("-")) << "no file named '-'";
-    RunResult compare = runPhong("compare " + kScene + " -o - > " + (dir / "c.png").string());
+    RunResult compare = runPhong("compare " + kScene + " -o -");
     ASSERT_EQ(compare.exitCode, 0) << compare.err;
-    EXPECT_EQ(readPng((dir / "c.png").string()).height > 48, true);
+    EXPECT_EQ(compare.out.substr(0, 8), "\x89PNG\r\n\x1A\n");
 }
 
 TEST(OutputFormats, OtherNamesAreUsageErrorsNamingTheAcceptedExtensions) {

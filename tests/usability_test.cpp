@@ -90,26 +90,6 @@ TEST(Usability, HelpCommandAndExitCodesInHelp) {
     EXPECT_FALSE(has(bench.out, "--backend ")) << "bench times --backends";
 }
 
-// The chapter's point — per-vertex lighting loses the highlight of a coarse mesh — must be
-// plain in `compare --what shading` as it comes: the teapot at sh = 3 gave 53 dB.
-TEST(Usability, CompareShadingDefaultShowsThePerVertexLoss) {
-    fs::path dir = freshTempDir("usability-shading");
-    std::string figure = (dir / "c.png").string();
-    RunResult r = runPhong("compare --what shading --backend soft --size 160x120 -o " + figure);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    Image f = readPng(figure);
-    // The composition: panels of 160x120 side by side; the first two are vertex and fragment.
-    ASSERT_GT(f.width, 3 * 160);
-    RunResult v = runPhong("render builtin:sphere:8 --shininess 40 --shading vertex --backend soft --size 160x120 -o " +
-                           (dir / "v.png").string());
-    RunResult p =
-        runPhong("render builtin:sphere:8 --shininess 40 --backend soft --size 160x120 -o " + (dir / "p.png").string());
-    ASSERT_EQ(v.exitCode + p.exitCode, 0) << v.err << p.err;
-    double psnr = compare(readPng((dir / "v.png").string()), readPng((dir / "p.png").string())).psnr;
-    EXPECT_LT(psnr, 36.0) << "per-vertex and per-fragment differ plainly";
-    EXPECT_GT(psnr, 25.0) << "and are still the same scene";
-}
-
 TEST(Usability, DoctorNamesEveryLibraryAndSaysHowToFixWhatFails) {
     RunResult r = runPhong("doctor");
     ASSERT_EQ(r.exitCode, 0) << r.err;

@@ -52,9 +52,10 @@ std::vector<Variant> variantsFor(std::size_t what, const RenderOptions& base) {
 // The slide's own defaults for what the user did not give: `shading` needs a coarse mesh and
 // a narrow highlight for per-vertex interpolation to lose it (the chapter's point), which the
 // teapot at sh = 3 hardly shows (53 dB); an 8-ring sphere at sh = 40 shows it at 33 dB.
+// A MESH or --scene of the user's is shown with the user's (or render's) values.
 void applySlideDefaults(std::size_t what, SceneOptions& scene) {
-    if (what != 1) return;
-    if (!scene.meshGiven && !scene.scene) scene.mesh = kShadingSlideMesh;
+    if (what != 1 || scene.meshGiven || scene.scene) return;
+    scene.mesh = kShadingSlideMesh;
     if (!scene.shininess) scene.shininess = kShadingSlideShininess;
 }
 
