@@ -18,6 +18,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace phong::testing {
@@ -62,11 +64,31 @@ class WebPage : public ::testing::Test {
         else if (!fs::exists(fs::path(PHONG_SOURCE_DIR) / "node_modules/playwright-core"))
             skip_ = "no node_modules/playwright-core (npm ci in the source folder)";
         if (!skip_.empty()) return;
-        // ctest runs each test in its own process, maybe at once: one folder per process.
-        out_ = freshTempDir("web_page_" + std::to_string(getpid()));
-        std::string command = "node '" PHONG_SOURCE_DIR "/tests/web/viewer_page.mjs' '" PHONG_WEB_DIR "' '" +
-                              out_.string() + "' 2>&1";
-        status_ = std::system(command.c_str());
+        // ctest runs each test in its own process, maybe two at once. The page is driven once
+        // per build of it: the first process runs the script under a lock, the others wait
+        // for it and judge the same captures (each run of the page takes ~30 s).
+        out_ = fs::path(PHONG_WEB_DIR).parent_path() / "web-page-test";
+        int lock = ::open((out_.string() + ".lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+        if (lock >= 0) ::flock(lock, LOCK_EX);
+        if (!capturesAreFresh()) {
+            fs::remove_all(out_);
+            fs::create_directories(out_);
+            std::string command = "node '" PHONG_SOURCE_DIR "/tests/web/viewer_page.mjs' '" PHONG_WEB_DIR "' '" +
+                                  out_.string() + "' 2>&1";
+            writeFile((out_ / "status").string(), std::to_string(std::system(command.c_str())));
+        }
+        status_ = std::stoi("0" + readFile((out_ / "status").string()));
+        if (lock >= 0) ::close(lock); // releases the lock
+    }
+    // Captures made after the page, its script and the test program last changed.
+    static bool capturesAreFresh() {
+        std::error_code ec;
+        auto made = fs::last_write_time(out_ / "status", ec);
+        if (ec) return false;
+        for (fs::path input : {fs::path(PHONG_WEB_DIR) / "index.html", fs::path(PHONG_WEB_DIR) / "index.wasm",
+                               fs::path(PHONG_SOURCE_DIR) / "tests/web/viewer_page.mjs", fs::path("/proc/self/exe")})
+            if (fs::last_write_time(fs::canonical(input, ec), ec) > made || ec) return false;
+        return true;
     }
     void SetUp() override {
         if (!skip_.empty()) GTEST_SKIP() << skip_;
