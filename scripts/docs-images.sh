@@ -19,6 +19,6 @@ done
 "$phong" compare "${view[@]}" --size 320x240 --what specular --shininess 20 -o "$out/compare-specular.png"
 "$phong" render "${view[@]}" --size 320x240 --aov diffuse,specular,ambient,normal,view,reflect,ndotl,rdotv,depth,uv \
   -o "$out/aov.png"
-"$phong" probe "${view[@]}" --size 320x240 --pixel 170,120 > docs/probe-example.txt
+"$phong" probe --eye 20,18,20 --size 320x240 --pixel 170,120 > docs/probe-example.txt # always soft's rules
 "$phong" turntable "${view[@]}" --size 200x150 --frames 72 --fps 12 -o "$out/turntable.gif"
 echo "phong: wrote the images in $out/ and docs/probe-example.txt"
