@@ -102,8 +102,8 @@ TEST(Turntable, GifPaletteIsTheAnimationsOwnAndTheStoredRateIsSaid) {
     ASSERT_EQ(plain.frames.size(), 3u);
     EXPECT_EQ(plain.delays[0], 8);
     double psnr = compare(plain.frames[0], frame0).psnr;
-    EXPECT_GE(psnr, 38.0) << "the animation's own 256 colours";
-    EXPECT_GE(compare(dithered.frames[0], frame0).psnr, 33.0) << "dithering adds noise, not posterisation";
+    EXPECT_GE(psnr, 45.0) << "the animation's own 256 colours (52.7 dB; the cube gave 33.6)";
+    EXPECT_GE(compare(dithered.frames[0], frame0).psnr, 40.0) << "dithering adds noise, not posterisation";
     EXPECT_NE(compare(dithered.frames[0], plain.frames[0]).maxDiff, 0) << "--dither changes the pixels";
     RunResult ten =
         runPhong("turntable --backend soft --size 32x24 --frames 1 --fps 10 -o " + (dir / "b.gif").string());
