@@ -83,11 +83,13 @@ void cpuSection(std::ostream& out) {
     feature("avx2", __builtin_cpu_supports("avx2"));
     feature("fma", __builtin_cpu_supports("fma"));
     feature("avx512f", __builtin_cpu_supports("avx512f"));
-    // AVX-512 CPUs run the AVX2 builds: nothing of soft's is written for 512-bit vectors.
     out << "  soft uses: "
         << (soft::avx2Available() ? "avx2 + fma (vertex stage, setup, small-triangle rasterizer, sampler, fragment "
                                     "shader), sse2 for the rest"
                                   : "sse2 everywhere (no avx2 + fma on this cpu)")
+        << (soft::avx512Available() ? "; avx-512 f/dq/bw/vl (fragment shader 4 quads wide, 8x2 spans, 4-quad sampler, "
+                                      "covered-block depth test)"
+                                    : "")
         << "\n";
 }
 

@@ -122,7 +122,7 @@ public:
     using Renderer::render;
     void render(const Scene& scene, const RenderOptions& options, Image& target) override;
     std::string description() const override {
-        return std::string("soft: ") + (avx2Available() ? "avx2, " : "sse2, ") + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
+        return std::string("soft: ") + (avx512Available() ? "avx512, " : avx2Available() ? "avx2, " : "sse2, ") + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads");
     }
 
     RenderStats lastStats() const override { return stats_; }

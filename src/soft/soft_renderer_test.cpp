@@ -118,7 +118,7 @@ TEST(SoftRenderer, DescriptionNamesSimdAndThreads) {
     r->render(scene, o);
     EXPECT_NE(r->description().find("soft: "), std::string::npos);
     EXPECT_NE(r->description().find("2 threads"), std::string::npos);
-    EXPECT_NE(r->description().find(soft::avx2Available() ? "avx2" : "sse2"), std::string::npos) << r->description();
+    EXPECT_NE(r->description().find(soft::avx512Available() ? "avx512" : soft::avx2Available() ? "avx2" : "sse2"), std::string::npos) << r->description();
 }
 
 // The AVX2 build fuses a·b + c; the SSE2 build rounds each step. Both must stay well inside
