@@ -324,9 +324,11 @@ TEST(SamplerTest, FourQuadAvx512PathMatchesTheAvx2PathBitForBit) {
                     detail::QuadsRgb got;
                     detail::sampleQuadsAvx512(tex, s, t, got);
                     for (int q = 0; q < 4; ++q) {
-                        ASSERT_EQ(std::memcmp(got.r + 4 * q, want[q].r, sizeof want[q].r), 0) << w << "x" << h << " case " << i << " wrap " << int(wrap) << " filter " << int(filter) << " quad " << q << " " << got.r[4 * q] * 255 << " " << want[q].r[0] * 255 << " lod " << quadLod(tex, QuadCoords{{s[4 * q], s[4 * q + 1], s[4 * q + 2], s[4 * q + 3]}, {t[4 * q], t[4 * q + 1], t[4 * q + 2], t[4 * q + 3]}});
-                        ASSERT_EQ(std::memcmp(got.g + 4 * q, want[q].g, sizeof want[q].g), 0) << w << "x" << h << " case " << i;
-                        ASSERT_EQ(std::memcmp(got.b + 4 * q, want[q].b, sizeof want[q].b), 0) << w << "x" << h << " case " << i;
+                        const bool same = std::memcmp(got.r + 4 * q, want[q].r, sizeof want[q].r) == 0 &&
+                                          std::memcmp(got.g + 4 * q, want[q].g, sizeof want[q].g) == 0 &&
+                                          std::memcmp(got.b + 4 * q, want[q].b, sizeof want[q].b) == 0;
+                        ASSERT_TRUE(same) << w << "x" << h << " wrap " << int(wrap) << " filter " << int(filter)
+                                          << " case " << i << " quad " << q;
                     }
                 }
             }
