@@ -203,8 +203,11 @@ void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const Tile
                                  const TileBuffers& buffers, int ly, int w, int tileX, int tileY, const Framebuffer& fb) {
     const std::uint32_t* row0 = &buffers.id[ly * kTileSize];
     const std::uint32_t* row1 = row0 + kTileSize;
+    // Spans only inside the image: both rows and all 8 columns (a 4×4 block may mark a row
+    // past an odd-height image's last one).
+    const bool spans = batch_ == 4 && tileY + ly + 1 < fb.image->height;
     for (int lx = 0; lx < w; lx += 2) {
-        if (batch_ == 4 && lx + 8 <= w)
+        if (spans && lx + 8 <= w)
             if (std::uint32_t id = spanId(buffers, lx, ly)) {
                 shadeSpanAvx512(frame, interpolants(frame, triangles[id - 1], id - 1), tileX + lx, tileY + ly, fb);
                 lx += 6;
