@@ -9,7 +9,9 @@ find_package(pybind11 CONFIG REQUIRED)
 
 set(PHONG_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-pybind11_add_module(phong_python MODULE ${binding_sources})
+# NO_EXTRAS: no LTO (it doubles this folder's build time on a 2-core machine, and the frame
+# time is spent in libphong, not here) and no strip (symbols for a debugger).
+pybind11_add_module(phong_python MODULE NO_EXTRAS ${binding_sources})
 # Only the public API (include/phong/) and the shared library: the module is a C++ user like any.
 target_link_libraries(phong_python PRIVATE phong::phong phong_warnings)
 set_target_properties(phong_python PROPERTIES OUTPUT_NAME _phong LIBRARY_OUTPUT_DIRECTORY ${PHONG_PYTHON_DIR}/phong)
