@@ -31,7 +31,12 @@ def figure(scene, width, height, renderer):
         if name == "ndotl":
             ax.imshow(np.where(values[..., 3] > 0, values[..., 0], np.nan), cmap="coolwarm", vmin=-1, vmax=1)
         else:
-            ax.imshow(np.clip(values[..., :3], 0, 1))
+            rgb = values[..., :3]
+            peak = float(rgb.max())
+            if 0 < peak < 0.5:  # a faint term (ambient is sa·ma = 0.04): stretched to be seen
+                rgb = rgb / peak
+                formula += f"  (×{1 / peak:.0f})"
+            ax.imshow(np.clip(rgb, 0, 1))
         ax.set_title(f"{name}\n{formula}", fontsize=9)
     for ax in axes:
         ax.axis("off")

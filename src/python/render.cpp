@@ -1,13 +1,16 @@
 // phong.Renderer (a back end kept across frames), phong.probe and the image files. Frames come
 // back as numpy arrays over phong's own Image (no copy). The GIL is released while a frame is
 // drawn, so Python threads render in parallel on separate Renderers; one Renderer used by
-// several threads draws their frames one at a time (a GL context is current on one thread).
+// several threads draws their frames one at a time. A gl Renderer does all its GL work on a
+// thread of its own (render_thread.hpp), so any Python thread may create it and draw with it.
 #include "bindings.hpp"
 
 #include <phong/aov.hpp>
 #include <phong/backend.hpp>
 #include <phong/error.hpp>
 #include <phong/load.hpp>
+
+#include "render_thread.hpp"
 
 #include <mutex>
 
@@ -16,16 +19,41 @@ namespace phong::python {
 namespace {
 
 struct PyRenderer {
+    std::unique_ptr<RenderThread> thread; // gl: the thread its context lives on; null for soft
     std::unique_ptr<Renderer> renderer;
     std::string backend;
     int threads = 0;
     std::mutex drawing; // held (without the GIL) while a frame is drawn
 
+    ~PyRenderer() { close(); }
     Renderer& get() {
         if (!renderer) throw usageError("Renderer: closed");
         return *renderer;
     }
+    // Runs `f` where the renderer lives: its own thread for gl, the caller's for soft.
+    template <class F> auto call(F f) -> decltype(f()) { return thread ? thread->run(std::move(f)) : f(); }
+    void close() {
+        if (thread) thread->run([this] { renderer.reset(); }); // GL objects go with their context current
+        renderer.reset();
+        thread.reset();
+    }
 };
+
+std::unique_ptr<PyRenderer> makePyRenderer(const std::string& backend, int threads) {
+    if (threads < 0 || threads > 1024) throw usageError("threads: expected 0 (all cores) to 1024");
+    auto r = std::make_unique<PyRenderer>();
+    r->threads = threads;
+    py::gil_scoped_release released; // making a GL context takes a while
+    if (backend == "soft") {
+        r->renderer = makeRenderer(backend);
+    } else {
+        r->thread = std::make_unique<RenderThread>();
+        r->renderer = r->thread->run([&backend] { return makeRenderer(backend); });
+    }
+    r->backend = r->renderer->description().rfind("gl", 0) == 0 ? "gl" : "soft";
+    if (r->backend == "soft") r->thread.reset(); // auto chose soft: no context to keep on a thread
+    return r;
+}
 
 // The options every drawing call takes, in one place (render, aovs, probe).
 #define PHONG_RENDER_ARGS                                                                                             \
@@ -41,7 +69,7 @@ py::array render(PyRenderer& self, const Scene& scene, int width, int height, co
     {
         py::gil_scoped_release released;
         std::lock_guard<std::mutex> lock(self.drawing);
-        renderer.render(frame, options, *image);
+        self.call([&] { renderer.render(frame, options, *image); });
     }
     return imageArray(std::move(image));
 }
@@ -55,7 +83,7 @@ py::dict aovs(PyRenderer& self, const Scene& scene, const std::vector<std::strin
     {
         py::gil_scoped_release released;
         std::lock_guard<std::mutex> lock(self.drawing);
-        images = renderAovs(renderer, frame, options, names);
+        images = self.call([&] { return renderAovs(renderer, frame, options, names); });
     }
     py::dict out;
     for (std::size_t i = 0; i < images.size(); ++i)
@@ -88,15 +116,7 @@ Renderer(backend="auto", threads=0): backend soft | gl | auto (gl on a hardware 
 soft CPU pipeline, which beats llvmpipe); threads: the soft back end's threads, 0 = every core.
 Raises phong.BackendError when "gl" cannot be had. Use it as a context manager, or call
 close(), to free the GL context early.)")
-        .def(py::init([](const std::string& backend, int threads) {
-                 if (threads < 0 || threads > 1024) throw usageError("threads: expected 0 (all cores) to 1024");
-                 auto r = std::make_unique<PyRenderer>();
-                 r->renderer = makeRenderer(backend);
-                 r->backend = r->renderer->description().rfind("gl", 0) == 0 ? "gl" : "soft";
-                 r->threads = threads;
-                 return r;
-             }),
-             py::arg("backend") = "auto", py::arg("threads") = 0)
+        .def(py::init(&makePyRenderer), py::arg("backend") = "auto", py::arg("threads") = 0)
         .def("render", &render, py::arg("scene"), PHONG_RENDER_ARGS, kRenderDoc)
         .def("aovs", &aovs, py::arg("scene"), py::arg("names"), PHONG_RENDER_ARGS, kAovsDoc)
         .def_property_readonly("backend", [](const PyRenderer& r) { return r.backend; }, "gl or soft: what auto chose")
@@ -106,10 +126,14 @@ close(), to free the GL context early.)")
         .def("close", [](PyRenderer& r) {
             py::gil_scoped_release released;
             std::lock_guard<std::mutex> lock(r.drawing);
-            r.renderer.reset();
+            r.close();
         }, "Free the back end now (its GL context, threads); the Renderer cannot draw afterwards.")
         .def("__enter__", [](py::object self) { return self; })
-        .def("__exit__", [](PyRenderer& r, py::args) { r.renderer.reset(); })
+        .def("__exit__", [](PyRenderer& r, py::args) {
+            py::gil_scoped_release released;
+            std::lock_guard<std::mutex> lock(r.drawing);
+            r.close();
+        })
         .def("__repr__", [](PyRenderer& r) { return "<phong.Renderer " + (r.renderer ? r.renderer->description() : std::string("closed")) + ">"; });
 }
 

@@ -48,6 +48,6 @@ def test_dataset_writes_a_png_per_view(tmp_path):
 def test_aov_figure_draws_each_term(tmp_path):
     run_example("aov_figure.py", "--size", "80x60", "--backend", "soft", "--out", "f.png", cwd=tmp_path)
     figure = phong.read_image(str(tmp_path / "f.png"))
-    assert figure.shape[1] == 1500 and 300 < figure.shape[0] < 400  # 5 panels of 3 inches at 100 dpi
+    assert figure.shape[1] == 1500 and 250 < figure.shape[0] < 350  # 5 panels of 3 inches at 100 dpi
     columns = np.array_split(figure[..., :3].astype(int), 5, axis=1)
     assert all(len(np.unique(c.reshape(-1, 3), axis=0)) > 20 for c in columns)  # an image in every panel

@@ -9,10 +9,10 @@ import phong
 
 # A square pyramid with its own normals and uvs, one OBJ vertex per (v, vt, vn) triple, in the
 # order the loader meets them, so that the loaded arrays are these arrays.
-POSITIONS = np.array([[-8, 0, -8], [8, 0, -8], [8, 0, 8], [-8, 0, 8], [0, 12, 0]], np.float32)
-NORMALS = np.array([[-1, 0.2, -1], [1, 0.2, -1], [1, 0.2, 1], [-1, 0.2, 1], [0, 1, 0]], np.float32)
-UVS = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5]], np.float32)
-INDICES = np.array([[0, 4, 1], [1, 4, 2], [2, 4, 3], [3, 4, 0], [0, 1, 2], [0, 2, 3]], np.uint32)
+POSITIONS = np.array([[-8, 0, -8], [0, 12, 0], [8, 0, -8], [8, 0, 8], [-8, 0, 8]], np.float32)
+NORMALS = np.array([[-1, 0.2, -1], [0, 1, 0], [1, 0.2, -1], [1, 0.2, 1], [-1, 0.2, 1]], np.float32)
+UVS = np.array([[0, 0], [0.5, 0.5], [1, 0], [1, 1], [0, 1]], np.float32)
+INDICES = np.array([[0, 1, 2], [2, 1, 3], [3, 1, 4], [4, 1, 0], [0, 2, 3], [0, 3, 4]], np.uint32)
 
 
 def write_obj(path):

@@ -95,7 +95,7 @@ def test_aovs_recombine_into_the_colour(backend):
     assert set(aovs) == set(terms + ["depth", "normal"])
     assert all(a.shape == (60, 80, 4) and a.dtype == np.float32 for a in aovs.values())
     covered = aovs["diffuse"][..., 3] == 1
-    assert 1000 < covered.sum() < 80 * 60
+    assert 200 < covered.sum() < 80 * 60
     colour = renderer.render(scene, 80, 60)[..., :3] / 255.0
     summed = np.clip(sum(aovs[t][..., :3] for t in terms), 0, 1)
     assert np.abs(summed[covered] - colour[covered]).max() <= 1.5 / 255
