@@ -1,9 +1,14 @@
 #!/usr/bin/env python3
 """Speed from Python: the teapot at 256x256, frames through `import phong` (one reused
 Renderer, a new numpy array per frame) vs the same frames as `phong render` subprocesses, and
-the module's overhead per frame over the C++ render itself (`phong bench`, in-process, same
-back end, size and threads). The module and `phong bench` run in alternating rounds so that the
-machine's load hits both alike; each side's number is its median frame.
+the module's overhead per frame over the C++ render.
+
+The overhead is measured on the same frames: each frame's time through the module (the Python
+call, argument checks, the scene copy, the GIL released and taken back, the image and its numpy
+array) minus the time the back end's C++ render() took for that frame in the same process
+(Renderer.last_render_ms), so that the load of a shared machine, which moves frame times by
+tens of percent from one second to the next, cancels. `phong bench` (the C++ frame loop, its
+own process) runs in alternating rounds with the module as a second reference.
 
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python_bench.py \
         --phong build/release/phong --frames 1000 --backend soft --threads 2
@@ -23,12 +28,12 @@ SIZE = 256
 
 
 def module_frames(renderer, scene, frames):
-    """Per-frame seconds of renderer.render(): the call, the frame drawn and its numpy array."""
+    """(seconds of renderer.render(), seconds of its C++ render()) per frame."""
     times = []
     for _ in range(frames):
         start = time.perf_counter()
         renderer.render(scene, SIZE, SIZE)
-        times.append(time.perf_counter() - start)
+        times.append((time.perf_counter() - start, renderer.last_render_ms / 1000))
     return times
 
 
@@ -75,23 +80,28 @@ def main():
         cpp.append(cpp_median(args.phong, args.backend, args.threads, per_round))
     cli = cli_frames(args.phong, args.backend, args.threads, args.frames)
 
+    overhead = [total - inside for total, inside in module]
     result = {
         "backend": renderer.description, "size": f"{SIZE}x{SIZE}", "frames": len(module),
-        "module_median_ms": statistics.median(module) * 1000,
-        "cpp_median_ms": statistics.median(cpp) * 1000,
+        "module_median_ms": statistics.median(t for t, _ in module) * 1000,
+        "module_cpp_render_median_ms": statistics.median(c for _, c in module) * 1000,
+        "module_overhead_median_ms": statistics.median(overhead) * 1000,
+        "phong_bench_median_ms": statistics.median(cpp) * 1000,
         "cli_median_ms": statistics.median(cli) * 1000,
     }
-    result["module_overhead_percent"] = 100 * (result["module_median_ms"] / result["cpp_median_ms"] - 1)
+    result["module_overhead_percent"] = 100 * result["module_overhead_median_ms"] / result["module_cpp_render_median_ms"]
     result["cli_over_module"] = result["cli_median_ms"] / result["module_median_ms"]
     if args.json:
         print(json.dumps(result, indent=2))
         return
     print(f"{result['backend']}, teapot {SIZE}x{SIZE}, {len(module)} frames per side (medians)")
-    print(f"  phong module (reused Renderer)  {result['module_median_ms']:8.3f} ms/frame")
-    print(f"  C++ render (phong bench)        {result['cpp_median_ms']:8.3f} ms/frame")
-    print(f"  phong render subprocesses       {result['cli_median_ms']:8.3f} ms/frame")
-    print(f"  module overhead over C++        {result['module_overhead_percent']:+7.2f} %")
-    print(f"  subprocesses / module           {result['cli_over_module']:8.1f} x")
+    print(f"  phong module, renderer.render()       {result['module_median_ms']:8.3f} ms/frame")
+    print(f"    of which the C++ render()           {result['module_cpp_render_median_ms']:8.3f} ms/frame")
+    print(f"    the module's own work               {result['module_overhead_median_ms']:8.3f} ms/frame"
+          f"  ({result['module_overhead_percent']:.2f} % of the C++ render)")
+    print(f"  phong bench (C++ loop, alternating)   {result['phong_bench_median_ms']:8.3f} ms/frame")
+    print(f"  phong render subprocesses             {result['cli_median_ms']:8.3f} ms/frame"
+          f"  ({result['cli_over_module']:.0f}x the module)")
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@
 
 #include "render_thread.hpp"
 
+#include <chrono>
 #include <mutex>
 
 namespace phong::python {
@@ -23,7 +24,8 @@ struct PyRenderer {
     std::unique_ptr<Renderer> renderer;
     std::string backend;
     int threads = 0;
-    std::mutex drawing; // held (without the GIL) while a frame is drawn
+    double lastRenderMs = 0.0; // the back end's render() of the last frame alone (bench/python_bench.py)
+    std::mutex drawing;        // held (without the GIL) while a frame is drawn
 
     ~PyRenderer() { close(); }
     Renderer& get() {
@@ -68,8 +70,15 @@ py::array render(PyRenderer& self, const Scene& scene, int width, int height, co
     auto image = std::make_unique<Image>();
     {
         py::gil_scoped_release released;
+        // The new frame's memory is the module's cost, not the back end's: allocated here, outside
+        // last_render_ms (render() keeps storage of the right size, as phong bench's loop does).
+        image->resize(options.width, options.height);
         std::lock_guard<std::mutex> lock(self.drawing);
-        self.call([&] { renderer.render(frame, options, *image); });
+        self.call([&] {
+            auto start = std::chrono::steady_clock::now();
+            renderer.render(frame, options, *image);
+            self.lastRenderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        });
     }
     return imageArray(std::move(image));
 }
@@ -121,6 +130,9 @@ close(), to free the GL context early.)")
         .def("aovs", &aovs, py::arg("scene"), py::arg("names"), PHONG_RENDER_ARGS, kAovsDoc)
         .def_property_readonly("backend", [](const PyRenderer& r) { return r.backend; }, "gl or soft: what auto chose")
         .def_property_readonly("threads", [](const PyRenderer& r) { return r.threads; })
+        .def_property_readonly("last_render_ms", [](const PyRenderer& r) { return r.lastRenderMs; },
+                               "milliseconds the back end's C++ render() took for the last frame of render(), "
+                               "without the module's own work (for measuring the module's overhead)")
         .def_property_readonly("description", [](PyRenderer& r) { return r.get().description(); },
                                "\"gl: <GL_RENDERER>\" or \"soft: <SIMD>, N threads\"")
         .def("close", [](PyRenderer& r) {
