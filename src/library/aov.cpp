@@ -1,12 +1,12 @@
 // renderAovs / probeJson of include/phong/aov.hpp: names → the back end's per-term images, and
 // the pixel probe as `phong probe --json` prints it.
-#include <phong/aov.hpp>
+#include "soft/aov.hpp"
 
 #include "gl/gl_renderer.hpp"
 #include "library/probe_json.hpp"
-#include "soft/aov.hpp"
 #include "soft/probe.hpp"
 
+#include <phong/aov.hpp>
 #include <phong/error.hpp>
 
 #include <string_view>

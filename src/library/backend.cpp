@@ -1,8 +1,7 @@
 // makeRenderer of include/phong/backend.hpp: a back end by name, `auto` decided by the EGL probe.
-#include <phong/backend.hpp>
-
 #include "gl/probe.hpp"
 
+#include <phong/backend.hpp>
 #include <phong/error.hpp>
 
 namespace phong {

@@ -1,12 +1,11 @@
 // loadScene / builtinScene of include/phong/load.hpp: consumes a MESH spec or a scene file;
 // produces the Scene `phong render SPEC` draws when no other option is given.
-#include <phong/load.hpp>
-
 #include "scene/assets.hpp"
 #include "scene/scene_file.hpp"
 #include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
+#include <phong/load.hpp>
 
 namespace phong {
 
@@ -38,8 +37,9 @@ Scene loadScene(const std::string& spec, float aspect, bool allowAnyPath) {
     LoadOptions load{allowAnyPath};
     Scene scene = endsWith(spec, ".json") ? sceneFromFile(spec, aspect, load) : sceneFromAsset(spec, aspect, load);
     if (scene.lights.size() > std::size_t(shading::kMaxLights))
-        throw inputError(spec, 0, "the scene has " + std::to_string(scene.lights.size()) + " lights; at most " +
-                                      std::to_string(shading::kMaxLights));
+        throw inputError(spec, 0,
+                         "the scene has " + std::to_string(scene.lights.size()) + " lights; at most " +
+                             std::to_string(shading::kMaxLights));
     return scene;
 }
 

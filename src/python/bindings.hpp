@@ -7,14 +7,13 @@
 #include <phong/renderer.hpp>
 #include <phong/scene.hpp>
 
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
-
 #include <glm/glm.hpp>
 
 #include <initializer_list>
 #include <memory>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 #include <string>
 #include <vector>
 
@@ -82,8 +81,8 @@ RenderOptions renderOptions(int width, int height, const std::string& shading, c
                             const std::string& cull, bool twoSided, int threads);
 
 void bindErrors(py::module_& m);
-void bindMesh(py::module_& m);    // Mesh, Texture
-void bindScene(py::module_& m);   // Material, Light, Camera, Object, Scene, load, builtin
-void bindRender(py::module_& m);  // Renderer, probe, aov_names, read_image, write_png
+void bindMesh(py::module_& m);   // Mesh, Texture
+void bindScene(py::module_& m);  // Material, Light, Camera, Object, Scene, load, builtin
+void bindRender(py::module_& m); // Renderer, probe, aov_names, read_image, write_png
 
 } // namespace phong::python

@@ -16,7 +16,8 @@ template <class T, class Pixels> py::array ownedArray(std::unique_ptr<T> image, 
     py::capsule owner(image.get(), [](void* p) { delete static_cast<T*>(p); });
     T* raw = image.release(); // the capsule owns it from here on
     std::vector<py::ssize_t> shape = {raw->height, raw->width, 4};
-    std::vector<py::ssize_t> strides = {py::ssize_t(sizeof(Pixels)) * raw->width * 4, 4 * sizeof(Pixels), sizeof(Pixels)};
+    std::vector<py::ssize_t> strides = {py::ssize_t(sizeof(Pixels)) * raw->width * 4, 4 * sizeof(Pixels),
+                                        sizeof(Pixels)};
     return py::array_t<Pixels>(shape, strides, data, owner);
 }
 
@@ -128,7 +129,8 @@ RenderOptions renderOptions(int width, int height, const std::string& shading, c
                             const std::string& cull, bool twoSided, int threads) {
     RenderOptions o;
     if (width < 1 || height < 1 || width > 16384 || height > 16384)
-        throw usageError("width, height: expected 1..16384, got " + std::to_string(width) + "x" + std::to_string(height));
+        throw usageError("width, height: expected 1..16384, got " + std::to_string(width) + "x" +
+                         std::to_string(height));
     checkFramebufferSize("width, height", width, height);
     o.width = width;
     o.height = height;

@@ -42,13 +42,15 @@ std::vector<glm::vec<N, float>> floatRows(const std::string& what, const py::han
     py::array any = rows(what, object, N, "fiu", "float32 values");
     auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(any);
     if (std::size_t(a.shape(0)) > kMaxVertices)
-        throw usageError(what + ": more than the limit of " + std::to_string(kMaxVertices) + " vertices (kMaxVertices)");
+        throw usageError(what + ": more than the limit of " + std::to_string(kMaxVertices) +
+                         " vertices (kMaxVertices)");
     auto in = a.unchecked<2>();
     std::vector<glm::vec<N, float>> out(std::size_t(a.shape(0)));
     for (py::ssize_t i = 0; i < a.shape(0); ++i)
         for (glm::length_t c = 0; c < N; ++c) {
             float x = in(i, c);
-            if (!std::isfinite(x)) throw usageError(what + ": row " + std::to_string(i) + " is not finite (NaN or infinity)");
+            if (!std::isfinite(x))
+                throw usageError(what + ": row " + std::to_string(i) + " is not finite (NaN or infinity)");
             out[std::size_t(i)][c] = x;
         }
     return out;
@@ -58,7 +60,8 @@ std::vector<std::uint32_t> indexRows(const py::handle& object, std::size_t verti
     py::array any = rows("Mesh: indices", object, 3, "iu", "uint32 indices (an integer dtype)");
     auto a = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(any);
     if (std::size_t(a.shape(0)) > kMaxTriangles)
-        throw usageError("Mesh: indices: more than the limit of " + std::to_string(kMaxTriangles) + " triangles (kMaxTriangles)");
+        throw usageError("Mesh: indices: more than the limit of " + std::to_string(kMaxTriangles) +
+                         " triangles (kMaxTriangles)");
     auto in = a.unchecked<2>();
     std::vector<std::uint32_t> out;
     out.reserve(std::size_t(a.shape(0)) * 3);
@@ -96,16 +99,19 @@ std::shared_ptr<Mesh> makeMesh(const py::handle& positions, const py::object& no
     }
     if (!uvs.is_none()) {
         mesh->uvs = floatRows<2>("Mesh: uvs", uvs);
-        if (mesh->uvs.size() != n) throw usageError("Mesh: uvs: expected one row per position (" + std::to_string(n) + ")");
+        if (mesh->uvs.size() != n)
+            throw usageError("Mesh: uvs: expected one row per position (" + std::to_string(n) + ")");
     }
     if (normals.is_none()) {
         computeSmoothNormals(*mesh);
         return mesh;
     }
     mesh->normals = floatRows<3>("Mesh: normals", normals);
-    if (mesh->normals.size() != n) throw usageError("Mesh: normals: expected one row per position (" + std::to_string(n) + ")");
+    if (mesh->normals.size() != n)
+        throw usageError("Mesh: normals: expected one row per position (" + std::to_string(n) + ")");
     for (std::size_t i = 0; i < n; ++i) {
-        if (glm::length(mesh->normals[i]) == 0.0f) throw usageError("Mesh: normals: row " + std::to_string(i) + " is zero");
+        if (glm::length(mesh->normals[i]) == 0.0f)
+            throw usageError("Mesh: normals: row " + std::to_string(i) + " is zero");
         mesh->normals[i] = glm::normalize(mesh->normals[i]);
     }
     return mesh;
@@ -141,19 +147,28 @@ void bindMesh(py::module_& m) {
     py::class_<Mesh, std::shared_ptr<Mesh>>(m, "Mesh", kMeshDoc)
         .def(py::init(&makeMesh), py::arg("positions"), py::arg("normals") = py::none(), py::arg("uvs") = py::none(),
              py::arg("indices") = py::none(), py::arg("name") = "")
-        .def_property_readonly("positions", [](const Mesh& s) { return vectorArray(s.positions); },
-                               "(N, 3) float32 copy of the object-space positions")
-        .def_property_readonly("normals", [](const Mesh& s) { return vectorArray(s.normals); },
-                               "(N, 3) float32 copy of the unit normals")
-        .def_property_readonly("uvs", [](const Mesh& s) { return vectorArray(s.uvs); },
-                               "(N, 2) float32 copy of the texture coordinates ((0, 2) when the mesh has none)")
-        .def_property_readonly("indices", [](const Mesh& s) { return indexArray(s.indices); },
-                               "(M, 3) uint32 copy of the triangles' vertex indices")
-        .def_property_readonly("name", [](const Mesh& s) { return s.name; }, "where the mesh came from")
+        .def_property_readonly(
+            "positions", [](const Mesh& s) { return vectorArray(s.positions); },
+            "(N, 3) float32 copy of the object-space positions")
+        .def_property_readonly(
+            "normals", [](const Mesh& s) { return vectorArray(s.normals); }, "(N, 3) float32 copy of the unit normals")
+        .def_property_readonly(
+            "uvs", [](const Mesh& s) { return vectorArray(s.uvs); },
+            "(N, 2) float32 copy of the texture coordinates ((0, 2) when the mesh has none)")
+        .def_property_readonly(
+            "indices", [](const Mesh& s) { return indexArray(s.indices); },
+            "(M, 3) uint32 copy of the triangles' vertex indices")
+        .def_property_readonly(
+            "name", [](const Mesh& s) { return s.name; }, "where the mesh came from")
         .def_property_readonly("vertex_count", [](const Mesh& s) { return s.positions.size(); })
         .def_property_readonly("triangle_count", &Mesh::triangleCount)
-        .def("bounds", [](const Mesh& s) { Bounds b = bounds(s); return py::make_tuple(b.min, b.max); },
-             "The object-space bounding box as (min, max), each (x, y, z).")
+        .def(
+            "bounds",
+            [](const Mesh& s) {
+                Bounds b = bounds(s);
+                return py::make_tuple(b.min, b.max);
+            },
+            "The object-space bounding box as (min, max), each (x, y, z).")
         .def("__repr__", [](const Mesh& s) {
             return "<phong.Mesh '" + s.name + "': " + std::to_string(s.positions.size()) + " vertices, " +
                    std::to_string(s.triangleCount()) + " triangles>";
@@ -166,7 +181,8 @@ Texture(array, wrap="repeat", filter="trilinear", name="")
 array: (H, W, 3) or (H, W, 4) uint8, top row first (alpha 255 where there are 3 channels);
 other dtypes raise TypeError, other shapes phong.UsageError. wrap: repeat|clamp; filter:
 trilinear|bilinear|nearest. The mip chain is Mesa's glGenerateMipmap's, as for files.)")
-        .def(py::init([](const py::handle& array, const std::string& wrap, const std::string& filter, const std::string& name) {
+        .def(py::init([](const py::handle& array, const std::string& wrap, const std::string& filter,
+                         const std::string& name) {
                  Image base = imageFromArray("Texture: array", array);
                  auto t = std::make_shared<Texture>(Texture::fromImage(std::move(base), name.empty() ? "array" : name));
                  t->wrap = Wrap(parseChoice("Texture: wrap", wrap, {"repeat", "clamp"}));
@@ -174,16 +190,23 @@ trilinear|bilinear|nearest. The mip chain is Mesa's glGenerateMipmap's, as for f
                  return t;
              }),
              py::arg("array"), py::arg("wrap") = "repeat", py::arg("filter") = "trilinear", py::arg("name") = "")
-        .def_static("load", [](const std::string& path) { return std::make_shared<Texture>(Texture::fromImage(readImage(path), path)); },
-                    py::arg("path"), "A PNG or JPEG file as a texture (phong.InputError for a bad file).")
+        .def_static(
+            "load",
+            [](const std::string& path) {
+                return std::make_shared<Texture>(Texture::fromImage(readImage(path), path));
+            },
+            py::arg("path"), "A PNG or JPEG file as a texture (phong.InputError for a bad file).")
         .def_property_readonly("width", &Texture::width)
         .def_property_readonly("height", &Texture::height)
-        .def_property_readonly("levels", [](const Texture& t) { return t.levels.size(); }, "the mip chain's length")
+        .def_property_readonly(
+            "levels", [](const Texture& t) { return t.levels.size(); }, "the mip chain's length")
         .def_property_readonly("name", [](const Texture& t) { return t.name; })
-        .def_property_readonly("array", [](const Texture& t) { return imageArray(std::make_unique<Image>(t.levels.at(0))); },
-                               "(H, W, 4) uint8 copy of the base level")
+        .def_property_readonly(
+            "array", [](const Texture& t) { return imageArray(std::make_unique<Image>(t.levels.at(0))); },
+            "(H, W, 4) uint8 copy of the base level")
         .def("__repr__", [](const Texture& t) {
-            return "<phong.Texture '" + t.name + "' " + std::to_string(t.width()) + "x" + std::to_string(t.height()) + ">";
+            return "<phong.Texture '" + t.name + "' " + std::to_string(t.width()) + "x" + std::to_string(t.height()) +
+                   ">";
         });
 }
 

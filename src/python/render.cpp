@@ -4,13 +4,12 @@
 // several threads draws their frames one at a time. A gl Renderer does all its GL work on a
 // thread of its own (render_thread.hpp), so any Python thread may create it and draw with it.
 #include "bindings.hpp"
+#include "render_thread.hpp"
 
 #include <phong/aov.hpp>
 #include <phong/backend.hpp>
 #include <phong/error.hpp>
 #include <phong/load.hpp>
-
-#include "render_thread.hpp"
 
 #include <chrono>
 #include <mutex>
@@ -58,9 +57,9 @@ std::unique_ptr<PyRenderer> makePyRenderer(const std::string& backend, int threa
 }
 
 // The options every drawing call takes, in one place (render, aovs, probe).
-#define PHONG_RENDER_ARGS                                                                                             \
-    py::arg("width") = 800, py::arg("height") = 600, py::kw_only(), py::arg("shading") = "fragment",                 \
-        py::arg("specular") = "phong", py::arg("cull") = "none", py::arg("two_sided") = false
+#define PHONG_RENDER_ARGS                                                                                              \
+    py::arg("width") = 800, py::arg("height") = 600, py::kw_only(), py::arg("shading") = "fragment",                   \
+    py::arg("specular") = "phong", py::arg("cull") = "none", py::arg("two_sided") = false
 
 py::array render(PyRenderer& self, const Scene& scene, int width, int height, const std::string& shading,
                  const std::string& specular, const std::string& cull, bool twoSided) {
@@ -77,7 +76,8 @@ py::array render(PyRenderer& self, const Scene& scene, int width, int height, co
         self.call([&] {
             auto start = std::chrono::steady_clock::now();
             renderer.render(frame, options, *image);
-            self.lastRenderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            self.lastRenderMs =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         });
     }
     return imageArray(std::move(image));
@@ -128,25 +128,34 @@ close(), to free the GL context early.)")
         .def(py::init(&makePyRenderer), py::arg("backend") = "auto", py::arg("threads") = 0)
         .def("render", &render, py::arg("scene"), PHONG_RENDER_ARGS, kRenderDoc)
         .def("aovs", &aovs, py::arg("scene"), py::arg("names"), PHONG_RENDER_ARGS, kAovsDoc)
-        .def_property_readonly("backend", [](const PyRenderer& r) { return r.backend; }, "gl or soft: what auto chose")
+        .def_property_readonly(
+            "backend", [](const PyRenderer& r) { return r.backend; }, "gl or soft: what auto chose")
         .def_property_readonly("threads", [](const PyRenderer& r) { return r.threads; })
-        .def_property_readonly("last_render_ms", [](const PyRenderer& r) { return r.lastRenderMs; },
-                               "milliseconds the back end's C++ render() took for the last frame of render(), "
-                               "without the module's own work (for measuring the module's overhead)")
-        .def_property_readonly("description", [](PyRenderer& r) { return r.get().description(); },
-                               "\"gl: <GL_RENDERER>\" or \"soft: <SIMD>, N threads\"")
-        .def("close", [](PyRenderer& r) {
-            py::gil_scoped_release released;
-            std::lock_guard<std::mutex> lock(r.drawing);
-            r.close();
-        }, "Free the back end now (its GL context, threads); the Renderer cannot draw afterwards.")
+        .def_property_readonly(
+            "last_render_ms", [](const PyRenderer& r) { return r.lastRenderMs; },
+            "milliseconds the back end's C++ render() took for the last frame of render(), "
+            "without the module's own work (for measuring the module's overhead)")
+        .def_property_readonly(
+            "description", [](PyRenderer& r) { return r.get().description(); },
+            "\"gl: <GL_RENDERER>\" or \"soft: <SIMD>, N threads\"")
+        .def(
+            "close",
+            [](PyRenderer& r) {
+                py::gil_scoped_release released;
+                std::lock_guard<std::mutex> lock(r.drawing);
+                r.close();
+            },
+            "Free the back end now (its GL context, threads); the Renderer cannot draw afterwards.")
         .def("__enter__", [](py::object self) { return self; })
-        .def("__exit__", [](PyRenderer& r, py::args) {
-            py::gil_scoped_release released;
-            std::lock_guard<std::mutex> lock(r.drawing);
-            r.close();
-        })
-        .def("__repr__", [](PyRenderer& r) { return "<phong.Renderer " + (r.renderer ? r.renderer->description() : std::string("closed")) + ">"; });
+        .def("__exit__",
+             [](PyRenderer& r, py::args) {
+                 py::gil_scoped_release released;
+                 std::lock_guard<std::mutex> lock(r.drawing);
+                 r.close();
+             })
+        .def("__repr__", [](PyRenderer& r) {
+            return "<phong.Renderer " + (r.renderer ? r.renderer->description() : std::string("closed")) + ">";
+        });
 }
 
 } // namespace
@@ -155,8 +164,8 @@ void bindRender(py::module_& m) {
     bindRenderer(m);
     m.def(
         "_probe_json",
-        [](const Scene& scene, int x, int y, int width, int height, const std::string& shading, const std::string& specular,
-           const std::string& cull, bool twoSided) {
+        [](const Scene& scene, int x, int y, int width, int height, const std::string& shading,
+           const std::string& specular, const std::string& cull, bool twoSided) {
             RenderOptions options = renderOptions(width, height, shading, specular, cull, twoSided, 1);
             Scene frame = scene;
             py::gil_scoped_release released;
@@ -164,15 +173,18 @@ void bindRender(py::module_& m) {
         },
         py::arg("scene"), py::arg("x"), py::arg("y"), PHONG_RENDER_ARGS, "phong.probe's JSON text (use phong.probe).");
     m.def("aov_names", &aovNames, "The names renderer.aovs() accepts.");
-    m.def("read_image", [](const std::string& path) { return imageArray(std::make_unique<Image>(readImage(path))); },
-          py::arg("path"), "A PNG or JPEG file as an (H, W, 4) uint8 array (phong.InputError for a bad file).");
-    m.def("write_png", [](const py::handle& array, const std::string& path) {
-              Image image = imageFromArray("write_png: array", array);
-              py::gil_scoped_release released;
-              writePng(image, path);
-          },
-          py::arg("array"), py::arg("path"),
-          "Write an (H, W, 3|4) uint8 array as a PNG, atomically (temporary file + rename), as `phong render` does.");
+    m.def(
+        "read_image", [](const std::string& path) { return imageArray(std::make_unique<Image>(readImage(path))); },
+        py::arg("path"), "A PNG or JPEG file as an (H, W, 4) uint8 array (phong.InputError for a bad file).");
+    m.def(
+        "write_png",
+        [](const py::handle& array, const std::string& path) {
+            Image image = imageFromArray("write_png: array", array);
+            py::gil_scoped_release released;
+            writePng(image, path);
+        },
+        py::arg("array"), py::arg("path"),
+        "Write an (H, W, 3|4) uint8 array as a PNG, atomically (temporary file + rename), as `phong render` does.");
 }
 
 } // namespace phong::python

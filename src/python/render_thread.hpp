@@ -15,7 +15,7 @@
 namespace phong::python {
 
 class RenderThread {
-public:
+  public:
     RenderThread() : thread_([this] { loop(); }) {}
     ~RenderThread() {
         {
@@ -40,7 +40,7 @@ public:
         return result.get();
     }
 
-private:
+  private:
     void loop() {
         std::unique_lock<std::mutex> lock(mutex_);
         for (;;) {

@@ -7,9 +7,8 @@
 #include <phong/error.hpp>
 #include <phong/load.hpp>
 
-#include <pybind11/stl_bind.h>
-
 #include <cmath>
+#include <pybind11/stl_bind.h>
 
 namespace phong::python {
 
@@ -42,15 +41,17 @@ map's texel), ms, ma, me and sh. Colours are (r, g, b) >= 0; shininess > 0.)");
               mat.specular = checkColour("Material.specular", specular);
               mat.ambient = checkColour("Material.ambient", ambient);
               mat.emissive = checkColour("Material.emissive", emissive);
-              if (!(shininess > 0.0f) || !std::isfinite(shininess)) throw usageError("Material.shininess: expected a number > 0");
+              if (!(shininess > 0.0f) || !std::isfinite(shininess))
+                  throw usageError("Material.shininess: expected a number > 0");
               mat.shininess = shininess;
               mat.diffuseMap = diffuseMap, mat.specularMap = specularMap, mat.emissiveMap = emissiveMap;
               return mat;
           }),
-          py::arg("diffuse") = glm::vec3(1.0f), py::arg("specular") = glm::vec3(1.0f), py::arg("ambient") = glm::vec3(0.2f),
-          py::arg("emissive") = glm::vec3(0.0f), py::arg("shininess") = 3.0f, py::arg("diffuse_map") = nullptr,
-          py::arg("specular_map") = nullptr, py::arg("emissive_map") = nullptr);
-    vec3Property(c, "diffuse", &Material::diffuse, checkColour, "md factor (MTL Kd), multiplies the colour map's texel");
+          py::arg("diffuse") = glm::vec3(1.0f), py::arg("specular") = glm::vec3(1.0f),
+          py::arg("ambient") = glm::vec3(0.2f), py::arg("emissive") = glm::vec3(0.0f), py::arg("shininess") = 3.0f,
+          py::arg("diffuse_map") = nullptr, py::arg("specular_map") = nullptr, py::arg("emissive_map") = nullptr);
+    vec3Property(c, "diffuse", &Material::diffuse, checkColour,
+                 "md factor (MTL Kd), multiplies the colour map's texel");
     vec3Property(c, "specular", &Material::specular, checkColour, "ms (MTL Ks)");
     vec3Property(c, "ambient", &Material::ambient, checkColour, "ma (MTL Ka)");
     vec3Property(c, "emissive", &Material::emissive, checkColour, "me (MTL Ke)");
@@ -85,8 +86,9 @@ Make one with Light.directional(), Light.point() or Light.spot().)");
             l.ambient = checkColour("Light.ambient", ambient);
             return l;
         },
-        py::arg("direction") = glm::vec3(1.0f), py::arg("diffuse") = glm::vec3(0.9f), py::arg("specular") = glm::vec3(1.0f),
-        py::arg("ambient") = glm::vec3(0.2f), "A light at infinity; direction points *to* the light (l = normalize(direction)).");
+        py::arg("direction") = glm::vec3(1.0f), py::arg("diffuse") = glm::vec3(0.9f),
+        py::arg("specular") = glm::vec3(1.0f), py::arg("ambient") = glm::vec3(0.2f),
+        "A light at infinity; direction points *to* the light (l = normalize(direction)).");
     c.def_static(
         "point",
         [](glm::vec3 position, glm::vec3 diffuse, glm::vec3 specular, glm::vec3 ambient, glm::vec3 attenuation) {
@@ -123,8 +125,15 @@ Make one with Light.directional(), Light.point() or Light.spot().)");
         "A point light in a cone: full inside `inner`, none outside `outer` (half-angles in degrees, as "
         "`--light spot:cone=inner,outer`), smoothstep between.");
     c.def_property(
-        "type", [](const Light& l) { return std::string(l.type == LightType::Directional ? "directional" : l.type == LightType::Point ? "point" : "spot"); },
-        [](Light& l, const std::string& t) { l.type = LightType(parseChoice("Light.type", t, {"directional", "point", "spot"})); },
+        "type",
+        [](const Light& l) {
+            return std::string(l.type == LightType::Directional ? "directional"
+                               : l.type == LightType::Point     ? "point"
+                                                                : "spot");
+        },
+        [](Light& l, const std::string& t) {
+            l.type = LightType(parseChoice("Light.type", t, {"directional", "point", "spot"}));
+        },
         "directional|point|spot");
     vec3Property(c, "direction", &Light::direction, checkDirection, "directional: the direction *to* the light");
     vec3Property(c, "position", &Light::position, checkFinite, "point, spot: world-space position");
@@ -135,7 +144,8 @@ Make one with Light.directional(), Light.point() or Light.spot().)");
     vec3Property(c, "spot_direction", &Light::spotDirection, checkDirection, "spot: the direction the light shines");
     c.def_readwrite("cos_inner", &Light::cosInner, "spot: cosine of the full-intensity half-angle");
     c.def_readwrite("cos_outer", &Light::cosOuter, "spot: cosine of the cut-off half-angle");
-    c.def("__repr__", [](const Light& l) { return "<phong.Light " + py::str(py::cast(l).attr("type")).cast<std::string>() + ">"; });
+    c.def("__repr__",
+          [](const Light& l) { return "<phong.Light " + py::str(py::cast(l).attr("type")).cast<std::string>() + ">"; });
 }
 
 void bindCamera(py::module_& m) {
@@ -143,19 +153,28 @@ void bindCamera(py::module_& m) {
 fovy vertical in degrees; the chapter's sample camera by default. Checked when rendering:
 eye != at, up not parallel to the view, 0 < fovy < 180, 0 < near < far.)");
     c.def(py::init([](glm::vec3 eye, glm::vec3 at, glm::vec3 up, float fovy, float near, float far) {
-              return Camera{checkFinite("Camera.eye", eye), checkFinite("Camera.at", at), checkDirection("Camera.up", up), fovy, near, far};
+              return Camera{checkFinite("Camera.eye", eye),
+                            checkFinite("Camera.at", at),
+                            checkDirection("Camera.up", up),
+                            fovy,
+                            near,
+                            far};
           }),
-          py::arg("eye") = glm::vec3(30.0f), py::arg("at") = glm::vec3(0.0f), py::arg("up") = glm::vec3(0.0f, 1.0f, 0.0f),
-          py::arg("fovy") = 60.0f, py::arg("near") = 5.0f, py::arg("far") = 300.0f);
+          py::arg("eye") = glm::vec3(30.0f), py::arg("at") = glm::vec3(0.0f),
+          py::arg("up") = glm::vec3(0.0f, 1.0f, 0.0f), py::arg("fovy") = 60.0f, py::arg("near") = 5.0f,
+          py::arg("far") = 300.0f);
     vec3Property(c, "eye", &Camera::eye, checkFinite, "EYE, the camera's position");
     vec3Property(c, "at", &Camera::at, checkFinite, "the point looked at");
     vec3Property(c, "up", &Camera::up, checkDirection, "the up vector");
     c.def_readwrite("fovy", &Camera::fovy, "vertical field of view, degrees");
     c.def_readwrite("near", &Camera::near);
     c.def_readwrite("far", &Camera::far);
-    c.def("view", [](const Camera& s) { return matrixArray(s.view()); }, "viewMat as a (4, 4) array (row-major maths order)");
-    c.def("projection", [](const Camera& s, float aspect) { return matrixArray(s.projection(aspect)); }, py::arg("aspect"),
-          "projMat for aspect = width / height as a (4, 4) array");
+    c.def(
+        "view", [](const Camera& s) { return matrixArray(s.view()); },
+        "viewMat as a (4, 4) array (row-major maths order)");
+    c.def(
+        "projection", [](const Camera& s, float aspect) { return matrixArray(s.projection(aspect)); },
+        py::arg("aspect"), "projMat for aspect = width / height as a (4, 4) array");
 }
 
 // scene.objects = [...] and scene.lights = [...] take any iterable.
@@ -190,23 +209,26 @@ void bindObjectAndScene(py::module_& m) {
 
     py::class_<Scene>(m, "Scene", R"(What one frame draws: objects, lights, camera and the background
 colour (r, g, b, a). Every attribute can be changed between frames.)")
-        .def(py::init([](const py::object& objects, const py::object& lights, const Camera& camera, glm::vec4 background) {
-                 Scene s;
-                 if (!objects.is_none()) s.objects = listOf<Object>(objects);
-                 if (!lights.is_none()) s.lights = listOf<Light>(lights);
-                 s.camera = camera;
-                 s.background = background;
-                 return s;
-             }),
+        .def(py::init(
+                 [](const py::object& objects, const py::object& lights, const Camera& camera, glm::vec4 background) {
+                     Scene s;
+                     if (!objects.is_none()) s.objects = listOf<Object>(objects);
+                     if (!lights.is_none()) s.lights = listOf<Light>(lights);
+                     s.camera = camera;
+                     s.background = background;
+                     return s;
+                 }),
              py::arg("objects") = py::none(), py::arg("lights") = py::none(), py::arg("camera") = Camera{},
              py::arg("background") = glm::vec4(0.1f, 0.1f, 0.1f, 1.0f),
              "Scene(objects=None, lights=None, camera=Camera(), background=(0.1, 0.1, 0.1, 1)); lights=None: the sun.")
         .def_property(
             "objects", [](Scene& s) -> std::vector<Object>& { return s.objects; },
-            [](Scene& s, const py::iterable& items) { s.objects = listOf<Object>(items); }, py::return_value_policy::reference_internal)
+            [](Scene& s, const py::iterable& items) { s.objects = listOf<Object>(items); },
+            py::return_value_policy::reference_internal)
         .def_property(
             "lights", [](Scene& s) -> std::vector<Light>& { return s.lights; },
-            [](Scene& s, const py::iterable& items) { s.lights = listOf<Light>(items); }, py::return_value_policy::reference_internal)
+            [](Scene& s, const py::iterable& items) { s.lights = listOf<Light>(items); },
+            py::return_value_policy::reference_internal)
         .def_readwrite("camera", &Scene::camera)
         .def_property(
             "background", [](const Scene& s) { return s.background; },
@@ -215,9 +237,11 @@ colour (r, g, b, a). Every attribute can be changed between frames.)")
                 s.background = b;
             },
             "the clear colour (r, g, b, a)")
-        .def("copy", [](const Scene& s) { return Scene(s); }, "A copy that shares the meshes and textures.")
+        .def(
+            "copy", [](const Scene& s) { return Scene(s); }, "A copy that shares the meshes and textures.")
         .def("__repr__", [](const Scene& s) {
-            return "<phong.Scene: " + std::to_string(s.objects.size()) + " objects, " + std::to_string(s.lights.size()) + " lights>";
+            return "<phong.Scene: " + std::to_string(s.objects.size()) + " objects, " +
+                   std::to_string(s.lights.size()) + " lights>";
         });
 }
 
