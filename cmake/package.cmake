@@ -38,8 +38,9 @@ set_target_properties(phong_shared PROPERTIES OUTPUT_NAME phong EXPORT_NAME phon
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # The man page, from `phong --help` (help2man); the build goes on without it where it is missing.
+# Not in sanitizer builds, where running the program at build time would need ASAN_OPTIONS.
 find_program(PHONG_HELP2MAN help2man)
-if(PHONG_HELP2MAN)
+if(PHONG_HELP2MAN AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(PHONG_MAN_PAGE ${CMAKE_BINARY_DIR}/man/phong.1)
   add_custom_command(OUTPUT ${PHONG_MAN_PAGE}
                      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man

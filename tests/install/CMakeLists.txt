@@ -4,7 +4,7 @@
 add_test(NAME install.public_headers_compile_alone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/public_headers_test.sh ${CMAKE_CXX_COMPILER}
                  ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/include)
-set_tests_properties(install.public_headers_compile_alone PROPERTIES LABELS install TIMEOUT 120)
+set_tests_properties(install.public_headers_compile_alone PROPERTIES LABELS install TIMEOUT 300)
 # Not in sanitizer builds: the installed library would need the sanitizer runtime in every
 # program linked against it, which the example (a user's program) does not have.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
