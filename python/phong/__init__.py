@@ -18,11 +18,9 @@ from .errors import BackendError, Error, InputError, UsageError
 from ._phong import (
     Camera,
     Light,
-    LightList,
     Material,
     Mesh,
     Object,
-    ObjectList,
     Renderer,
     Scene,
     Texture,
@@ -48,7 +46,6 @@ def probe(scene, x, y, width=800, height=600, *, shading="fragment", specular="p
 
 
 __all__ = [
-    "BackendError", "Camera", "Error", "InputError", "Light", "LightList", "Material", "Mesh", "Object",
-    "ObjectList", "Renderer", "Scene", "Texture", "UsageError", "__version__", "aov_names", "builtin", "load",
+    "BackendError", "Camera", "Error", "InputError", "Light", "Material", "Mesh", "Object", "Renderer", "Scene", "Texture", "UsageError", "__version__", "aov_names", "builtin", "load",
     "probe", "read_image", "write_png",
 ]

@@ -17,11 +17,6 @@
 #include <string>
 #include <vector>
 
-// Scene.objects and Scene.lights are the C++ vectors themselves (bound as ObjectList and
-// LightList), so that scene.objects[0].material.shininess = 8 changes the scene.
-PYBIND11_MAKE_OPAQUE(std::vector<phong::Object>)
-PYBIND11_MAKE_OPAQUE(std::vector<phong::Light>)
-
 namespace pybind11::detail {
 
 // glm::vec2/3/4 ↔ a sequence of N numbers (tuple, list, numpy array); out as a tuple.
@@ -56,6 +51,20 @@ template <glm::length_t N> struct type_caster<glm::vec<N, float, glm::defaultp>>
 namespace phong::python {
 
 namespace py = pybind11;
+
+// phong.Scene. Its objects and lights are Python lists of phong.Object and phong.Light, each
+// its own C++ object: `o = scene.objects[0]` stays valid whatever the list does afterwards
+// (a bound std::vector would hand out references into its storage, left dangling when it grows),
+// and scene.objects[0].material.shininess = 8 changes the scene. frame() makes the C++ Scene.
+struct PyScene {
+    py::list objects;
+    py::list lights;
+    Camera camera;
+    glm::vec4 background{0.1f, 0.1f, 0.1f, 1.0f};
+
+    Scene frame() const; // TypeError naming the list when an item is not an Object / a Light
+    static PyScene from(Scene scene);
+};
 
 // A (H, W, 4) uint8 array over the image's own pixels: the array's base owns the Image.
 py::array imageArray(std::unique_ptr<Image> image);

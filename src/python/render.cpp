@@ -61,11 +61,11 @@ std::unique_ptr<PyRenderer> makePyRenderer(const std::string& backend, int threa
     py::arg("width") = 800, py::arg("height") = 600, py::kw_only(), py::arg("shading") = "fragment",                   \
     py::arg("specular") = "phong", py::arg("cull") = "none", py::arg("two_sided") = false
 
-py::array render(PyRenderer& self, const Scene& scene, int width, int height, const std::string& shading,
+py::array render(PyRenderer& self, const PyScene& scene, int width, int height, const std::string& shading,
                  const std::string& specular, const std::string& cull, bool twoSided) {
     RenderOptions options = renderOptions(width, height, shading, specular, cull, twoSided, self.threads);
     Renderer& renderer = self.get();
-    Scene frame = scene; // other Python threads may change `scene` while this frame is drawn
+    Scene frame = scene.frame(); // a copy: other Python threads may change `scene` while it is drawn
     auto image = std::make_unique<Image>();
     {
         py::gil_scoped_release released;
@@ -83,11 +83,11 @@ py::array render(PyRenderer& self, const Scene& scene, int width, int height, co
     return imageArray(std::move(image));
 }
 
-py::dict aovs(PyRenderer& self, const Scene& scene, const std::vector<std::string>& names, int width, int height,
+py::dict aovs(PyRenderer& self, const PyScene& scene, const std::vector<std::string>& names, int width, int height,
               const std::string& shading, const std::string& specular, const std::string& cull, bool twoSided) {
     RenderOptions options = renderOptions(width, height, shading, specular, cull, twoSided, self.threads);
     Renderer& renderer = self.get();
-    Scene frame = scene;
+    Scene frame = scene.frame();
     std::vector<FloatImage> images;
     {
         py::gil_scoped_release released;
@@ -164,10 +164,10 @@ void bindRender(py::module_& m) {
     bindRenderer(m);
     m.def(
         "_probe_json",
-        [](const Scene& scene, int x, int y, int width, int height, const std::string& shading,
+        [](const PyScene& scene, int x, int y, int width, int height, const std::string& shading,
            const std::string& specular, const std::string& cull, bool twoSided) {
             RenderOptions options = renderOptions(width, height, shading, specular, cull, twoSided, 1);
-            Scene frame = scene;
+            Scene frame = scene.frame();
             py::gil_scoped_release released;
             return probeJson(frame, options, x, y);
         },

@@ -8,7 +8,7 @@
 #include <phong/load.hpp>
 
 #include <cmath>
-#include <pybind11/stl_bind.h>
+#include <type_traits>
 
 namespace phong::python {
 
@@ -177,10 +177,18 @@ eye != at, up not parallel to the view, 0 < fovy < 180, 0 < near < far.)");
         py::arg("aspect"), "projMat for aspect = width / height as a (4, 4) array");
 }
 
-// scene.objects = [...] and scene.lights = [...] take any iterable.
-template <class T> std::vector<T> listOf(const py::iterable& items) {
-    std::vector<T> out;
-    for (py::handle item : items) out.push_back(item.cast<T>());
+template <class T> void checkItems(const char* what, const py::list& items) {
+    for (py::handle item : items)
+        if (!py::isinstance<T>(item))
+            throw py::type_error(std::string(what) + ": expected phong." +
+                                 (std::is_same_v<T, Object> ? "Object" : "Light") + " items, got " +
+                                 std::string(py::str(py::type::of(item).attr("__name__"))));
+}
+
+// A new list of copies of the items (the meshes and textures shared).
+template <class T> py::list copies(const py::list& items) {
+    py::list out;
+    for (py::handle item : items) out.append(py::cast(item.cast<T>()));
     return out;
 }
 
@@ -204,16 +212,16 @@ void bindObjectAndScene(py::module_& m) {
             [](Object& o, const py::handle& w) { o.world = matrixFromArray("Object.world", w); },
             "worldMat as a (4, 4) array, row-major maths order (world[:3, 3] is the translation)");
 
-    py::bind_vector<std::vector<Object>>(m, "ObjectList", "Scene.objects: a list of phong.Object, changed in place");
-    py::bind_vector<std::vector<Light>>(m, "LightList", "Scene.lights: a list of phong.Light, changed in place");
-
-    py::class_<Scene>(m, "Scene", R"(What one frame draws: objects, lights, camera and the background
-colour (r, g, b, a). Every attribute can be changed between frames.)")
+    py::class_<PyScene>(m, "Scene", R"(What one frame draws: objects (a list of phong.Object), lights (a list
+of phong.Light), camera and the background colour (r, g, b, a). Every attribute, and every
+item of the lists, can be changed between frames; renderers read the scene when they draw.)")
         .def(py::init(
                  [](const py::object& objects, const py::object& lights, const Camera& camera, glm::vec4 background) {
-                     Scene s;
-                     if (!objects.is_none()) s.objects = listOf<Object>(objects);
-                     if (!lights.is_none()) s.lights = listOf<Light>(lights);
+                     PyScene s;
+                     if (!objects.is_none()) s.objects = py::list(objects);
+                     s.lights = lights.is_none() ? py::list(py::make_tuple(Light{})) : py::list(lights);
+                     checkItems<Object>("Scene.objects", s.objects);
+                     checkItems<Light>("Scene.lights", s.lights);
                      s.camera = camera;
                      s.background = background;
                      return s;
@@ -222,24 +230,39 @@ colour (r, g, b, a). Every attribute can be changed between frames.)")
              py::arg("background") = glm::vec4(0.1f, 0.1f, 0.1f, 1.0f),
              "Scene(objects=None, lights=None, camera=Camera(), background=(0.1, 0.1, 0.1, 1)); lights=None: the sun.")
         .def_property(
-            "objects", [](Scene& s) -> std::vector<Object>& { return s.objects; },
-            [](Scene& s, const py::iterable& items) { s.objects = listOf<Object>(items); },
-            py::return_value_policy::reference_internal)
+            "objects", [](const PyScene& s) { return s.objects; },
+            [](PyScene& s, const py::iterable& items) {
+                py::list list(items);
+                checkItems<Object>("Scene.objects", list);
+                s.objects = list;
+            },
+            "the list of phong.Object to draw (append, remove, change them in place)")
         .def_property(
-            "lights", [](Scene& s) -> std::vector<Light>& { return s.lights; },
-            [](Scene& s, const py::iterable& items) { s.lights = listOf<Light>(items); },
-            py::return_value_policy::reference_internal)
-        .def_readwrite("camera", &Scene::camera)
+            "lights", [](const PyScene& s) { return s.lights; },
+            [](PyScene& s, const py::iterable& items) {
+                py::list list(items);
+                checkItems<Light>("Scene.lights", list);
+                s.lights = list;
+            },
+            "the list of phong.Light (at most 8)")
+        .def_readwrite("camera", &PyScene::camera, "the Camera (changed in place)")
         .def_property(
-            "background", [](const Scene& s) { return s.background; },
-            [](Scene& s, glm::vec4 b) {
+            "background", [](const PyScene& s) { return s.background; },
+            [](PyScene& s, glm::vec4 b) {
                 checkColour("Scene.background", glm::vec3(b));
                 s.background = b;
             },
             "the clear colour (r, g, b, a)")
         .def(
-            "copy", [](const Scene& s) { return Scene(s); }, "A copy that shares the meshes and textures.")
-        .def("__repr__", [](const Scene& s) {
+            "copy",
+            [](const PyScene& s) {
+                PyScene c = s;
+                c.objects = copies<Object>(s.objects);
+                c.lights = copies<Light>(s.lights);
+                return c;
+            },
+            "A copy with its own objects and lights (the meshes and textures shared).")
+        .def("__repr__", [](const PyScene& s) {
             return "<phong.Scene: " + std::to_string(s.objects.size()) + " objects, " +
                    std::to_string(s.lights.size()) + " lights>";
         });
@@ -247,17 +270,45 @@ colour (r, g, b, a). Every attribute can be changed between frames.)")
 
 } // namespace
 
+Scene PyScene::frame() const {
+    Scene s;
+    checkItems<Object>("Scene.objects", objects);
+    checkItems<Light>("Scene.lights", lights);
+    for (py::handle item : objects) s.objects.push_back(item.cast<const Object&>());
+    s.lights.clear();
+    for (py::handle item : lights) s.lights.push_back(item.cast<const Light&>());
+    s.camera = camera;
+    s.background = background;
+    return s;
+}
+
+PyScene PyScene::from(Scene scene) {
+    PyScene s;
+    for (Object& o : scene.objects) s.objects.append(py::cast(std::move(o)));
+    for (Light& l : scene.lights) s.lights.append(py::cast(l));
+    s.camera = scene.camera;
+    s.background = scene.background;
+    return s;
+}
+
 void bindScene(py::module_& m) {
     bindMaterial(m);
     bindLight(m);
     bindCamera(m);
     bindObjectAndScene(m);
-    m.def("load", &loadScene, py::arg("path"), py::arg("aspect") = 4.0f / 3.0f, py::arg("allow_any_path") = false,
-          R"(The Scene `phong render PATH` draws: PATH is an .obj, .gltf/.glb, scene .json file or
+    m.def(
+        "load",
+        [](const std::string& path, float aspect, bool allowAnyPath) {
+            return PyScene::from(loadScene(path, aspect, allowAnyPath));
+        },
+        py::arg("path"), py::arg("aspect") = 4.0f / 3.0f, py::arg("allow_any_path") = false,
+        R"(The Scene `phong render PATH` draws: PATH is an .obj, .gltf/.glb, scene .json file or
 builtin:NAME[:LEVEL]. A mesh file is framed for `aspect` (width / height) and lit by the sun
 (or its own glTF lights). Raises phong.InputError (with .file and .line) for a bad file.)");
-    m.def("builtin", &builtinScene, py::arg("name") = "teapot", py::arg("level") = 0,
-          R"(A built-in as a Scene with the chapter's camera and the sun: "teapot" (level = segments
+    m.def(
+        "builtin", [](const std::string& name, int level) { return PyScene::from(builtinScene(name, level)); },
+        py::arg("name") = "teapot", py::arg("level") = 0,
+        R"(A built-in as a Scene with the chapter's camera and the sun: "teapot" (level = segments
 per patch side, default 16), "sphere" (rings, default 64), "cube", "plane"; level 0 = default.)");
 }
 

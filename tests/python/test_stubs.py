@@ -15,9 +15,6 @@ def stub_names():
         if isinstance(node, ast.ClassDef):
             top.add(node.name)
             names = members.setdefault(node.name, set())
-            for base in node.bases:  # inherited from a stub base such as _BoundList[T]
-                base_name = base.value.id if isinstance(base, ast.Subscript) else getattr(base, "id", "")
-                names |= members.get(base_name, set())
             for item in node.body:
                 if isinstance(item, (ast.FunctionDef, ast.AsyncFunctionDef)):
                     names.add(item.name)
