@@ -145,3 +145,23 @@ def test_docstrings_everywhere():
             assert item.__doc__ and len(item.__doc__) > 20, name
     assert "owns the frame's memory" in phong.Renderer.render.__doc__
     assert "shading" in phong.Renderer.render.__doc__ and "(self: phong._phong.Renderer, scene" in phong.Renderer.render.__doc__
+
+
+def test_scene_lists_are_plain_lists_whose_items_stay_valid():
+    scene = phong.builtin("cube")
+    first = scene.objects[0]
+    for _ in range(100):  # a bound C++ vector would move its items here, leaving `first` dangling
+        scene.objects.append(phong.Object(first.mesh, phong.Material(diffuse=(0, 0, 1))))
+    first.material.diffuse = (1, 0, 0)
+    del scene.objects[1:]
+    red = phong.Renderer("soft").render(scene, 32, 32)
+    r, g, b = (int(c) for c in red[16, 16, :3])
+    assert r > 3 * g and g == b  # md = red: the change reached the scene (g, b: the ambient term alone)
+    copy = scene.copy()
+    copy.objects[0].material.diffuse = (0, 1, 0)
+    assert scene.objects[0].material.diffuse == (1, 0, 0)  # copies own their objects
+    scene.objects.append("not an object")
+    with pytest.raises(TypeError, match="Scene.objects: expected phong.Object items, got str"):
+        phong.Renderer("soft").render(scene, 8, 8)
+    with pytest.raises(TypeError, match="Scene.lights"):
+        scene.lights = [phong.Light(), 3]
