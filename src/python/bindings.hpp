@@ -7,21 +7,15 @@
 #include <phong/renderer.hpp>
 #include <phong/scene.hpp>
 
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
-
 #include <glm/glm.hpp>
 
 #include <initializer_list>
 #include <memory>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 #include <string>
 #include <vector>
-
-// Scene.objects and Scene.lights are the C++ vectors themselves (bound as ObjectList and
-// LightList), so that scene.objects[0].material.shininess = 8 changes the scene.
-PYBIND11_MAKE_OPAQUE(std::vector<phong::Object>)
-PYBIND11_MAKE_OPAQUE(std::vector<phong::Light>)
 
 namespace pybind11::detail {
 
@@ -58,6 +52,20 @@ namespace phong::python {
 
 namespace py = pybind11;
 
+// phong.Scene. Its objects and lights are Python lists of phong.Object and phong.Light, each
+// its own C++ object: `o = scene.objects[0]` stays valid whatever the list does afterwards
+// (a bound std::vector would hand out references into its storage, left dangling when it grows),
+// and scene.objects[0].material.shininess = 8 changes the scene. frame() makes the C++ Scene.
+struct PyScene {
+    py::list objects;
+    py::list lights;
+    Camera camera;
+    glm::vec4 background{0.1f, 0.1f, 0.1f, 1.0f};
+
+    Scene frame() const; // TypeError naming the list when an item is not an Object / a Light
+    static PyScene from(Scene scene);
+};
+
 // A (H, W, 4) uint8 array over the image's own pixels: the array's base owns the Image.
 py::array imageArray(std::unique_ptr<Image> image);
 // A (H, W, 4) float32 array over the float image's values, owning it likewise.
@@ -82,8 +90,8 @@ RenderOptions renderOptions(int width, int height, const std::string& shading, c
                             const std::string& cull, bool twoSided, int threads);
 
 void bindErrors(py::module_& m);
-void bindMesh(py::module_& m);    // Mesh, Texture
-void bindScene(py::module_& m);   // Material, Light, Camera, Object, Scene, load, builtin
-void bindRender(py::module_& m);  // Renderer, probe, aov_names, read_image, write_png
+void bindMesh(py::module_& m);   // Mesh, Texture
+void bindScene(py::module_& m);  // Material, Light, Camera, Object, Scene, load, builtin
+void bindRender(py::module_& m); // Renderer, probe, aov_names, read_image, write_png
 
 } // namespace phong::python
