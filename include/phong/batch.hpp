@@ -105,7 +105,8 @@ bool writeFailedJobs(const Summary& summary, const std::string& path);
 
 // The temporaries a killed run left beside the jobs' outputs (`OUT.png.tmp.PID.*` of a process
 // that no longer runs on this machine) are removed, so that a killed run, once resumed, leaves
-// only whole files. Returns how many were removed.
-std::size_t removeStaleTemporaries(const std::vector<Job>& jobs);
+// only whole files. Returns how many were removed. anyOwner: whatever process (on whatever
+// machine) left them — right only once no run writes these outputs (a Dask run that is over).
+std::size_t removeStaleTemporaries(const std::vector<Job>& jobs, bool anyOwner = false);
 
 } // namespace phong::batch

@@ -173,7 +173,7 @@ bool writeFailedJobs(const Summary& summary, const std::string& path) {
     return true;
 }
 
-std::size_t removeStaleTemporaries(const std::vector<Job>& jobs) {
+std::size_t removeStaleTemporaries(const std::vector<Job>& jobs, bool anyOwner) {
     std::set<std::filesystem::path> folders;
     for (const Job& job : jobs) folders.insert(std::filesystem::path(job.output).parent_path());
     std::size_t removed = 0;
@@ -181,7 +181,7 @@ std::size_t removeStaleTemporaries(const std::vector<Job>& jobs) {
         std::error_code error;
         for (const auto& entry : std::filesystem::directory_iterator(folder.empty() ? "." : folder, error)) {
             long pid = temporaryOwner(entry.path().filename().string());
-            if (pid <= 0 || processRuns(pid)) continue;
+            if (pid <= 0 || (!anyOwner && processRuns(pid))) continue;
             std::error_code ignored; // another run may have removed it first
             removed += std::filesystem::remove(entry.path(), ignored) ? 1 : 0;
         }
