@@ -18,8 +18,9 @@ namespace phong::soft {
 
 void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::Interpolants* const in[4], const int x[4],
                       const int y[4], QuadColour out[4]) {
+    const bool oneTriangle = in[1] == in[0] && in[2] == in[0] && in[3] == in[0]; // then planes are broadcast
     fragment::QuadBatch<simd::F16> batch{
-        {in[0], in[1], in[2], in[3]}, {x[0], x[1], x[2], x[3]}, {y[0], y[1], y[2], y[3]}};
+        {in[0], in[1], in[2], in[3]}, {x[0], x[1], x[2], x[3]}, {y[0], y[1], y[2], y[3]}, oneTriangle};
     fragment::shadeQuads(frame, batch, out);
 }
 
