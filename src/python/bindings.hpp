@@ -73,6 +73,9 @@ py::array floatImageArray(std::unique_ptr<FloatImage> image);
 // An (H, W, 3|4) uint8 array → a phong::Image (alpha 255 where there are 3 channels).
 Image imageFromArray(const char* what, const py::handle& array);
 
+// "(H, W, C)": an array's shape as numpy prints it, for messages.
+std::string shapeText(const py::array& a);
+
 // glm::mat4 ↔ a (4, 4) float32 array in row-major maths order: a[i, j] = m[j][i] (row i, column j).
 py::array matrixArray(const glm::mat4& m);
 glm::mat4 matrixFromArray(const char* what, const py::handle& array);

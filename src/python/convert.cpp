@@ -21,13 +21,13 @@ template <class T, class Pixels> py::array ownedArray(std::unique_ptr<T> image, 
     return py::array_t<Pixels>(shape, strides, data, owner);
 }
 
+} // namespace
+
 std::string shapeText(const py::array& a) {
     std::string s = "(";
     for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
     return s + (a.ndim() == 1 ? ",)" : ")");
 }
-
-} // namespace
 
 py::array imageArray(std::unique_ptr<Image> image) {
     std::uint8_t* data = image->pixels.data();

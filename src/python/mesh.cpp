@@ -18,12 +18,6 @@ namespace phong::python {
 
 namespace {
 
-std::string shapeOf(const py::array& a) {
-    std::string s = "(";
-    for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
-    return s + (a.ndim() == 1 ? ",)" : ")");
-}
-
 // `object` as a 2-D array of `columns` columns whose dtype kind is one of `kinds` ("fiu": real
 // numbers, "iu": integers); TypeError naming `what` and `expected` otherwise.
 py::array rows(const std::string& what, const py::handle& object, py::ssize_t columns, const char* kinds,
@@ -33,7 +27,7 @@ py::array rows(const std::string& what, const py::handle& object, py::ssize_t co
     if (std::string(kinds).find(a.dtype().kind()) == std::string::npos)
         throw py::type_error(what + ": expected " + expected + ", got dtype " + std::string(py::str(a.dtype())));
     if (a.ndim() != 2 || a.shape(1) != columns)
-        throw usageError(what + ": expected shape (N, " + std::to_string(columns) + "), got " + shapeOf(a));
+        throw usageError(what + ": expected shape (N, " + std::to_string(columns) + "), got " + shapeText(a));
     return a;
 }
 
