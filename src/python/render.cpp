@@ -64,7 +64,6 @@ std::unique_ptr<PyRenderer> makePyRenderer(const std::string& backend, int threa
 py::array render(PyRenderer& self, const PyScene& scene, int width, int height, const std::string& shading,
                  const std::string& specular, const std::string& cull, bool twoSided) {
     RenderOptions options = renderOptions(width, height, shading, specular, cull, twoSided, self.threads);
-    Renderer& renderer = self.get();
     Scene frame = scene.frame(); // a copy: other Python threads may change `scene` while it is drawn
     auto image = std::make_unique<Image>();
     {
@@ -73,6 +72,7 @@ py::array render(PyRenderer& self, const PyScene& scene, int width, int height, 
         // last_render_ms (render() keeps storage of the right size, as phong bench's loop does).
         image->resize(options.width, options.height);
         std::lock_guard<std::mutex> lock(self.drawing);
+        Renderer& renderer = self.get(); // under the lock: another thread may have closed it
         self.call([&] {
             auto start = std::chrono::steady_clock::now();
             renderer.render(frame, options, *image);
@@ -86,12 +86,12 @@ py::array render(PyRenderer& self, const PyScene& scene, int width, int height, 
 py::dict aovs(PyRenderer& self, const PyScene& scene, const std::vector<std::string>& names, int width, int height,
               const std::string& shading, const std::string& specular, const std::string& cull, bool twoSided) {
     RenderOptions options = renderOptions(width, height, shading, specular, cull, twoSided, self.threads);
-    Renderer& renderer = self.get();
     Scene frame = scene.frame();
     std::vector<FloatImage> images;
     {
         py::gil_scoped_release released;
         std::lock_guard<std::mutex> lock(self.drawing);
+        Renderer& renderer = self.get();
         images = self.call([&] { return renderAovs(renderer, frame, options, names); });
     }
     py::dict out;

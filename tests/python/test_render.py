@@ -165,3 +165,10 @@ def test_scene_lists_are_plain_lists_whose_items_stay_valid():
         phong.Renderer("soft").render(scene, 8, 8)
     with pytest.raises(TypeError, match="Scene.lights"):
         scene.lights = [phong.Light(), 3]
+
+
+def test_a_closed_renderer_says_so(backend):
+    with phong.Renderer(backend) as renderer:
+        assert renderer.backend == backend and renderer.render(phong.builtin("cube"), 8, 8).shape == (8, 8, 4)
+    with pytest.raises(phong.UsageError, match="^Renderer: closed$"):
+        renderer.render(phong.builtin("cube"), 8, 8)
