@@ -106,7 +106,7 @@ PhongProgram compilePhongProgram(const VariantKey& key) {
     glUniform1i(prog.uniform("colorMap"), GLint(kColorMapUnit));
     glUniform1i(prog.uniform("specularMap"), GLint(kSpecularMapUnit));
     glUniform1i(prog.uniform("emissiveMap"), GLint(kEmissiveMapUnit));
-    if (shadows) { // each light's map on its own unit: samplers of two types never share one
+    if (key.shadows) { // each light's map on its own unit: samplers of two types never share one
         GLint units[shading::kMaxLights];
         for (int i = 0; i < shading::kMaxLights; ++i) units[i] = GLint(kShadowMapUnit) + i;
         glUniform1iv(prog.uniform("shadowMap"), shading::kMaxLights, units);
