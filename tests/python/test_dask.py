@@ -24,7 +24,7 @@ def eye(i):
 
 
 def jobs_of(n):
-    return [{"mesh": "builtin:teapot", "size": "48x48", "backend": "soft", "camera": {"eye": eye(i)},
+    return [{"mesh": "builtin:teapot", "size": "32x32", "backend": "soft", "camera": {"eye": eye(i)},
              "output": "out/%03d.png" % i} for i in range(n)]
 
 
@@ -46,7 +46,7 @@ def reference(tmp_path_factory):
     os.makedirs(folder / "render")
 
     def render(i):
-        run_phong("render", "builtin:teapot", "--size", "48x48", "--backend", "soft", "--eye",
+        run_phong("render", "builtin:teapot", "--size", "32x32", "--backend", "soft", "--eye",
                   ",".join(map(str, eye(i))), "-o", str(folder / "render" / ("%03d.png" % i)))
 
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
@@ -113,13 +113,13 @@ def test_a_missing_mesh_fails_its_job_only(client, tmp_path):
     assert (tmp_path / "jobs.failed.jsonl").read_text() == bad + "\n"
 
 
-def test_the_command_line_runs_a_local_cluster(tmp_path):
+def test_the_command_line_runs_on_a_scheduler(client, tmp_path):
     import subprocess
     import sys
 
     write_jobs(tmp_path / "jobs.jsonl", jobs_of(10))
-    done = subprocess.run([sys.executable, "-m", "phong.dask", str(tmp_path / "jobs.jsonl"), "--local", "1",
-                           "--gather"], capture_output=True, text=True, timeout=RUN_TIMEOUT)
+    done = subprocess.run([sys.executable, "-m", "phong.dask", str(tmp_path / "jobs.jsonl"), "--scheduler",
+                           client.scheduler.address, "--gather"], capture_output=True, text=True, timeout=RUN_TIMEOUT)
     assert done.returncode == 0, done.stderr
     assert "10 jobs: 10 rendered, 0 skipped, 0 failed" in done.stdout
     assert len(os.listdir(tmp_path / "out")) == 10
