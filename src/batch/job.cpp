@@ -67,7 +67,7 @@ float aspectOf(const RenderOptions& o) { return float(o.width) / float(o.height)
 // validating: there is nothing loaded to frame).
 Camera framed(const Scene& scene, const RenderOptions& o) {
     if (scene.objects.empty()) return Camera{};
-    return frameBounds(bounds(scene.objects), 60.0f, aspectOf(o));
+    return frameObjects(scene.objects, {}, aspectOf(o));
 }
 
 // "mesh": as `phong render MESH`: the chapter's camera for a built-in, else framing; a glTF's
@@ -81,10 +81,13 @@ void meshScene(const Value& root, const Value& mesh, const std::string& folder, 
     else if (!asset.lights.empty())
         scene.lights = asset.lights;
     if (auto v = root.find("background")) scene.background = doc::backgroundOf(*v);
+    bool builtin = mesh.string().rfind("builtin:", 0) == 0;
     if (auto v = root.find("camera"))
         scene.camera = doc::cameraOf(*v);
-    else if (mesh.string().rfind("builtin:", 0) != 0)
+    else if (!builtin)
         scene.camera = framed(scene, plan.options);
+    // As `phong render MESH`: a loaded mesh without lights of its own gets the framed sun.
+    if (!builtin && !root.find("lights") && asset.lights.empty()) scene.lights = {framedSun(scene.camera)};
 }
 
 // "scene": as `phong render --scene FILE` with the job's keys as the options given.

@@ -19,14 +19,18 @@ Scene sceneFromAsset(const std::string& spec, float aspect, const LoadOptions& l
     Scene scene;
     LoadedAsset asset = loadAsset(spec, load);
     scene.objects = std::move(asset.objects);
-    if (!asset.lights.empty()) scene.lights = std::move(asset.lights);
-    if (spec.rfind("builtin:", 0) != 0) scene.camera = frameBounds(bounds(scene.objects), 60.0f, aspect);
+    const bool ownLights = !asset.lights.empty();
+    if (ownLights) scene.lights = std::move(asset.lights);
+    if (spec.rfind("builtin:", 0) != 0) { // framed and lit as `phong render MESH` does
+        scene.camera = frameObjects(scene.objects, {}, aspect);
+        if (!ownLights) scene.lights = {framedSun(scene.camera)};
+    }
     return scene;
 }
 
 Scene sceneFromFile(const std::string& path, float aspect, const LoadOptions& load) {
     SceneFile file = loadSceneFile(path, load);
-    if (!file.hasCamera) file.scene.camera = frameBounds(bounds(file.scene.objects), 60.0f, aspect);
+    if (!file.hasCamera) file.scene.camera = frameObjects(file.scene.objects, {}, aspect);
     return std::move(file.scene);
 }
 

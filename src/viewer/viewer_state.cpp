@@ -19,7 +19,9 @@ void loadObjects(ViewerState& state, const std::string& spec) {
     state.object = 0;
     if (spec.rfind("builtin:", 0) != 0) {
         float aspect = float(state.options.width) / float(state.options.height);
-        state.scene.camera = frameBounds(bounds(state.scene.objects), state.scene.camera.fovy, aspect);
+        CameraRequest given;
+        given.fovy = state.scene.camera.fovy;
+        state.scene.camera = frameObjects(state.scene.objects, given, aspect); // as `phong render MESH`
     }
     state.status = "loaded " + spec;
 }

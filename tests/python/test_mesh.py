@@ -33,8 +33,8 @@ def test_numpy_mesh_equals_obj_mesh(tmp_path):
         assert np.array_equal(getattr(ours, field), getattr(from_file, field)), field
     assert ours.triangle_count == 6 and ours.vertex_count == 5
     assert np.allclose(np.linalg.norm(ours.normals, axis=1), 1)  # normalized, like the loader's
-    # The same frame from either mesh, with the file's material and camera.
-    scene = phong.Scene([phong.Object(ours, loaded.objects[0].material)], camera=loaded.camera)
+    # The same frame from either mesh, with the file's material, camera and framed sun.
+    scene = phong.Scene([phong.Object(ours, loaded.objects[0].material)], lights=loaded.lights, camera=loaded.camera)
     renderer = phong.Renderer("soft")
     assert np.array_equal(renderer.render(scene, 96, 72), renderer.render(loaded, 96, 72))
 
