@@ -75,6 +75,8 @@ Image imageFromArray(const char* what, const py::handle& array);
 
 // "(H, W, C)": an array's shape as numpy prints it, for messages.
 std::string shapeText(const py::array& a);
+// TypeError naming `what` unless `a` is C-contiguous (strided views are refused, not copied).
+void requireContiguous(const std::string& what, const py::array& a);
 
 // glm::mat4 ↔ a (4, 4) float32 array in row-major maths order: a[i, j] = m[j][i] (row i, column j).
 py::array matrixArray(const glm::mat4& m);

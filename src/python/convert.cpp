@@ -39,6 +39,13 @@ py::array floatImageArray(std::unique_ptr<FloatImage> image) {
     return ownedArray(std::move(image), data);
 }
 
+void requireContiguous(const std::string& what, const py::array& a) {
+    // A strided view (a[:, ::2], a[::-1], Fortran order) is refused rather than copied behind
+    // the caller's back: the arrays phong reads are C-contiguous, as the API promises.
+    if (!(a.flags() & py::array::c_style))
+        throw py::type_error(what + ": expected a C-contiguous array (numpy.ascontiguousarray(a) makes one)");
+}
+
 Image imageFromArray(const char* what, const py::handle& object) {
     py::array any = py::array::ensure(object);
     if (!any) throw py::type_error(std::string(what) + ": expected a numpy array of shape (H, W, 3|4)");
@@ -50,6 +57,7 @@ Image imageFromArray(const char* what, const py::handle& object) {
     // The readers' texture limit (16384 per side, 64 Mi texels), for arrays as for files.
     if (any.shape(0) > 16384 || any.shape(1) > 16384 || any.shape(0) * any.shape(1) > 64LL * 1024 * 1024)
         throw usageError(std::string(what) + ": " + shapeText(any) + " is over the texture limit of 16384 per side");
+    requireContiguous(what, any);
     auto a = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(any); // any strides
     auto view = a.unchecked<3>();
     Image image(int(a.shape(1)), int(a.shape(0)));

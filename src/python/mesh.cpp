@@ -1,5 +1,5 @@
-// phong.Mesh and phong.Texture from numpy arrays. Consumes arrays of any strides (they are
-// copied into phong's own storage, so a slice costs nothing extra); converts real-number dtypes
+// phong.Mesh and phong.Texture from numpy arrays. Consumes C-contiguous arrays (a strided
+// view is a TypeError, never read with the wrong strides), copied into phong's own storage; converts real-number dtypes
 // to float32 and integer ones to uint32; refuses other dtypes with TypeError and bad shapes,
 // non-finite values or out-of-range indices with phong.UsageError (a ValueError), before anything
 // reaches a renderer.
@@ -28,6 +28,7 @@ py::array rows(const std::string& what, const py::handle& object, py::ssize_t co
         throw py::type_error(what + ": expected " + expected + ", got dtype " + std::string(py::str(a.dtype())));
     if (a.ndim() != 2 || a.shape(1) != columns)
         throw usageError(what + ": expected shape (N, " + std::to_string(columns) + "), got " + shapeText(a));
+    requireContiguous(what, a);
     return a;
 }
 
@@ -132,7 +133,8 @@ smooth normals); uvs: (N, 2), t = 0 is the texture's top row (None: (0, 0)); ind
 uint32, counter-clockwise = front (None: positions are a triangle list, 3 per triangle).
 Any real dtype is converted to float32 and any integer dtype to uint32; other dtypes raise
 TypeError. A wrong shape, NaN or infinity, a zero normal or an index out of range raises
-phong.UsageError (a ValueError). Arrays of any strides are accepted (the data is copied).
+phong.UsageError (a ValueError). Arrays must be C-contiguous (a strided view such as
+a[:, ::2] raises TypeError; numpy.ascontiguousarray makes one); the data is copied.
 A Mesh is immutable: its properties return copies.)";
 
 } // namespace

@@ -47,12 +47,16 @@ def test_dtypes_are_converted_where_exact():
         assert np.array_equal(getattr(reference, field), getattr(converted, field)), field
 
 
-def test_non_contiguous_arrays_are_copied():
+def test_non_contiguous_arrays_are_refused():
     wide = np.zeros((5, 6), np.float32)
     wide[:, ::2] = POSITIONS  # every other column: strided
     fortran = np.asfortranarray(INDICES)
-    mesh = phong.Mesh(wide[:, ::2], indices=fortran)
     assert not wide[:, ::2].flags.c_contiguous and not fortran.flags.c_contiguous
+    with pytest.raises(TypeError, match="positions: expected a C-contiguous array"):
+        phong.Mesh(wide[:, ::2], indices=INDICES)
+    with pytest.raises(TypeError, match="indices: expected a C-contiguous array"):
+        phong.Mesh(POSITIONS, indices=fortran)
+    mesh = phong.Mesh(np.ascontiguousarray(wide[:, ::2]), indices=np.ascontiguousarray(fortran))
     assert np.array_equal(mesh.positions, POSITIONS) and np.array_equal(mesh.indices, INDICES)
 
 
@@ -126,6 +130,8 @@ def test_bad_texture_arrays_raise(array, error, message):
         phong.Texture(array)
 
 
-def test_non_contiguous_texture_is_copied():
+def test_non_contiguous_texture_is_refused():
     rgba = np.arange(8 * 6 * 4, dtype=np.uint8).reshape(8, 6, 4)
-    assert np.array_equal(phong.Texture(rgba[::-1]).array, rgba[::-1])
+    with pytest.raises(TypeError, match="expected a C-contiguous array"):
+        phong.Texture(rgba[::-1])
+    assert np.array_equal(phong.Texture(np.ascontiguousarray(rgba[::-1])).array, rgba[::-1])
