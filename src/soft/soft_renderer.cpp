@@ -161,7 +161,7 @@ private:
     // Kept from frame to frame so that their memory is reused, not faulted in again.
     std::vector<VertexBuffer> vertices_;
     std::vector<TriangleChunk> chunks_;
-    std::vector<std::uint32_t> tileCount_, tileOrder_;
+    std::vector<std::uint32_t> tileCount_;
     RenderStats stats_;
     Image msaaLayers_;                  // --msaa 4: the fragment stage's layers after the first (resolve.hpp)
     std::vector<ShadowMap> shadowMaps_; // per light, this frame's (shadow_map.hpp)
@@ -227,20 +227,16 @@ void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mes
 
 void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
                             const Framebuffer& fb, int samples) {
-    // Tiles are handed out busiest first (by their triangle count), so that the few heavy
-    // tiles of an object in mid-frame start early and the empty ones fill in at the end.
+    // Tiles go in row order: each thread starts on its own band of rows and steals from the
+    // far end of another's (thread_pool.hpp), so two threads never write neighbouring tiles
+    // but at the very end. (Handing out the busiest tiles first put two threads side by side
+    // for the whole frame, each a third slower: docs/design-notes.md, thread scaling.)
     const std::size_t tiles = std::size_t(grid.count());
     tileCount_.assign(tiles, 0);
     for (const TriangleChunk& chunk : chunks)
         for (std::size_t t = 0; t < tiles; ++t) tileCount_[t] += chunk.binStart[t + 1] - chunk.binStart[t];
-    tileOrder_.resize(tiles);
-    for (std::size_t t = 0; t < tiles; ++t) tileOrder_[t] = std::uint32_t(t);
-    if (threads_ > 1)
-        std::stable_sort(tileOrder_.begin(), tileOrder_.end(),
-                         [&](std::uint32_t a, std::uint32_t b) { return tileCount_[a] > tileCount_[b]; });
     const bool avx2 = avx2Available(), avx512 = avx512Available();
-    pool_->parallelFor(tiles, [&](std::size_t job, int thread) {
-        const std::size_t tile = tileOrder_[job];
+    pool_->parallelFor(tiles, [&](std::size_t tile, int thread) {
         TileScratch& s = scratch_[std::size_t(thread)];
         int tileX = int(tile % std::size_t(grid.tilesX)) * kTileSize, tileY = int(tile / std::size_t(grid.tilesX)) * kTileSize;
         s.triangles.clear();

@@ -1,16 +1,42 @@
-// Thread pool: persistent workers that sleep between frames and share one job counter.
+// Thread pool: persistent workers that sleep between parallelFors; each thread takes jobs from
+// the front of its own share and then steals from the back of others'.
 #include "soft/thread_pool.hpp"
 
-#include <atomic>
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
 
 namespace phong::soft {
 
 namespace {
-// The shared counter: a plain size_t updated through std::atomic_ref so the pool stays movable-free.
-std::size_t takeNext(std::size_t& next) { return std::atomic_ref<std::size_t>(next).fetch_add(1); }
+
+std::uint32_t front(std::uint64_t span) { return std::uint32_t(span); }
+std::uint32_t back(std::uint64_t span) { return std::uint32_t(span >> 32); }
+std::uint64_t spanOf(std::uint64_t front, std::uint64_t back) { return front | back << 32; }
+
+bool takeFront(std::atomic<std::uint64_t>& span, std::size_t& job) {
+    std::uint64_t s = span.load(std::memory_order_relaxed);
+    while (front(s) < back(s))
+        if (span.compare_exchange_weak(s, s + 1, std::memory_order_relaxed)) {
+            job = front(s);
+            return true;
+        }
+    return false;
+}
+
+bool takeBack(std::atomic<std::uint64_t>& span, std::size_t& job) {
+    std::uint64_t s = span.load(std::memory_order_relaxed);
+    while (front(s) < back(s))
+        if (span.compare_exchange_weak(s, s - (std::uint64_t(1) << 32), std::memory_order_relaxed)) {
+            job = back(s) - 1;
+            return true;
+        }
+    return false;
+}
+
 } // namespace
 
-ThreadPool::ThreadPool(int threads) {
+ThreadPool::ThreadPool(int threads) : shares_(std::make_unique<Share[]>(std::size_t(std::max(threads, 1)))) {
     for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { workerLoop(t); });
 }
 
@@ -23,8 +49,26 @@ ThreadPool::~ThreadPool() {
     for (std::thread& w : workers_) w.join();
 }
 
+// The thread's own share front to back, then the back of whichever share has most left: a
+// thief starts as far as it can from the share's owner, and they meet at its last jobs.
+std::size_t ThreadPool::take(int thread) {
+    std::size_t job = 0;
+    if (takeFront(shares_[std::size_t(thread)].span, job)) return job;
+    for (;;) {
+        Share* victim = nullptr;
+        std::uint32_t most = 0;
+        for (int t = 0; t < size(); ++t) {
+            std::uint64_t s = shares_[std::size_t(t)].span.load(std::memory_order_relaxed);
+            if (front(s) < back(s) && back(s) - front(s) > most)
+                most = back(s) - front(s), victim = &shares_[std::size_t(t)];
+        }
+        if (!victim) return count_;
+        if (takeBack(victim->span, job)) return job;
+    }
+}
+
 void ThreadPool::runJobs(int thread) {
-    for (std::size_t i = takeNext(next_); i < count_; i = takeNext(next_)) {
+    for (std::size_t i = take(thread); i < count_; i = take(thread)) {
         try {
             (*job_)(i, thread);
         } catch (...) {
@@ -34,36 +78,44 @@ void ThreadPool::runJobs(int thread) {
     }
 }
 
+// False when the pool is stopping.
+bool ThreadPool::waitForWork(std::size_t seen) {
+    std::unique_lock lock(mutex_);
+    wake_.wait(lock, [&] { return stop_ || generation_.load(std::memory_order_relaxed) != seen; });
+    return !stop_;
+}
+
 void ThreadPool::workerLoop(int thread) {
-    std::size_t seen = 0;
-    for (;;) {
-        {
-            std::unique_lock lock(mutex_);
-            wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-            if (stop_) return;
-            seen = generation_;
-        }
+    for (std::size_t seen = 0; waitForWork(seen);) {
+        seen = generation_.load(std::memory_order_acquire);
         runJobs(thread);
-        std::lock_guard lock(mutex_);
-        if (--busy_ == 0) done_.notify_all();
+        if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+            std::lock_guard lock(mutex_); // the caller checks busy_ under it before sleeping
+            done_.notify_all();
+        }
     }
 }
 
 void ThreadPool::parallelFor(std::size_t count, const std::function<void(std::size_t, int)>& job) {
     if (count == 0) return;
+    if (count >= std::numeric_limits<std::uint32_t>::max()) throw std::length_error("ThreadPool: too many jobs");
+    const std::size_t n = std::size_t(size());
     {
         std::lock_guard lock(mutex_);
         job_ = &job;
         count_ = count;
-        next_ = 0;
         error_ = nullptr;
-        busy_ = int(workers_.size());
-        ++generation_;
+        for (std::size_t t = 0; t < std::size_t(size()); ++t)
+            shares_[t].span.store(spanOf(count * t / n, count * (t + 1) / n), std::memory_order_relaxed);
+        busy_.store(int(workers_.size()), std::memory_order_relaxed);
+        generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     runJobs(0);
-    std::unique_lock lock(mutex_);
-    done_.wait(lock, [&] { return busy_ == 0; });
+    {
+        std::unique_lock lock(mutex_);
+        done_.wait(lock, [&] { return busy_.load(std::memory_order_acquire) == 0; });
+    }
     job_ = nullptr;
     if (error_) std::rethrow_exception(error_);
 }

@@ -1,12 +1,19 @@
 // Thread pool: consumes a count of independent jobs; runs them on RenderOptions::threads
-// threads (the caller included), each job exactly once, handed out by an atomic counter.
-// Which thread runs a job never changes what the job writes, so every stage that uses it
-// produces byte-identical output for any thread count.
+// threads (the caller included), each job exactly once. Each thread starts at the front of
+// its own contiguous share of the indices and, when that is done, takes jobs from the back
+// of the share with the most left (work stealing), so that threads work far apart: two
+// threads writing neighbouring tiles of one image slow each other down by a third (the
+// thread-scaling notes in docs/design-notes.md). Which thread runs a job never changes what
+// the job writes, so every stage that uses it produces byte-identical output for any
+// thread count.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -27,17 +34,25 @@ public:
     void parallelFor(std::size_t count, const std::function<void(std::size_t, int)>& job);
 
 private:
+    // One thread's share: the jobs [front, back) not taken yet, as front | back << 32 so
+    // that the owner (front) and thieves (back) take jobs with one compare-and-swap.
+    struct alignas(64) Share {
+        std::atomic<std::uint64_t> span{0};
+    };
+
     void workerLoop(int thread);
     void runJobs(int thread);
+    std::size_t take(int thread); // a job index, or count_ when none is left
+    bool waitForWork(std::size_t seen);
 
     std::vector<std::thread> workers_;
+    std::unique_ptr<Share[]> shares_;
     std::mutex mutex_;
     std::condition_variable wake_, done_;
     const std::function<void(std::size_t, int)>* job_ = nullptr;
     std::size_t count_ = 0;
-    std::size_t next_ = 0; // the next job; set under mutex_, then taken with atomic_ref
-    std::size_t generation_ = 0;
-    int busy_ = 0;
+    std::atomic<std::size_t> generation_{0}; // bumped (under mutex_) when a parallelFor starts
+    std::atomic<int> busy_{0};               // workers still in this parallelFor
     bool stop_ = false;
     std::exception_ptr error_;
 };
