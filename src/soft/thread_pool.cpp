@@ -1,14 +1,32 @@
-// Thread pool: persistent workers that sleep between parallelFors; each thread takes jobs from
-// the front of its own share and then steals from the back of others'.
+// Thread pool: persistent workers that spin briefly, then sleep, between parallelFors; each
+// thread takes jobs from the front of its own share and then steals from the back of others'.
 #include "soft/thread_pool.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <stdexcept>
 
 namespace phong::soft {
 
 namespace {
+
+// A frame runs several parallelFors a few microseconds apart (vertex stage, geometry, tiles)
+// and a renderer in a loop starts the next frame as soon as the last returns: spinning this
+// long before sleeping saves each of them two futex round trips, which a virtual machine
+// makes slow (tens of microseconds), at a bounded cost in idle CPU.
+constexpr auto kSpin = std::chrono::microseconds(50);
+
+template <class Ready> bool spinUntil(Ready ready) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (unsigned i = 1;; ++i) {
+        if (ready()) return true;
+        _mm_pause();
+        if (i % 64 == 0 && std::chrono::steady_clock::now() > until) return false;
+    }
+}
 
 std::uint32_t front(std::uint64_t span) { return std::uint32_t(span); }
 std::uint32_t back(std::uint64_t span) { return std::uint32_t(span >> 32); }
@@ -80,6 +98,7 @@ void ThreadPool::runJobs(int thread) {
 
 // False when the pool is stopping.
 bool ThreadPool::waitForWork(std::size_t seen) {
+    if (spinUntil([&] { return generation_.load(std::memory_order_acquire) != seen; })) return true;
     std::unique_lock lock(mutex_);
     wake_.wait(lock, [&] { return stop_ || generation_.load(std::memory_order_relaxed) != seen; });
     return !stop_;
@@ -99,20 +118,24 @@ void ThreadPool::workerLoop(int thread) {
 void ThreadPool::parallelFor(std::size_t count, const std::function<void(std::size_t, int)>& job) {
     if (count == 0) return;
     if (count >= std::numeric_limits<std::uint32_t>::max()) throw std::length_error("ThreadPool: too many jobs");
-    const std::size_t n = std::size_t(size());
+    // One job, or no workers: the caller runs it all, and no worker is woken.
+    const bool alone = workers_.empty() || count == 1;
+    const std::size_t n = alone ? 1 : std::size_t(size());
     {
         std::lock_guard lock(mutex_);
         job_ = &job;
         count_ = count;
         error_ = nullptr;
         for (std::size_t t = 0; t < std::size_t(size()); ++t)
-            shares_[t].span.store(spanOf(count * t / n, count * (t + 1) / n), std::memory_order_relaxed);
-        busy_.store(int(workers_.size()), std::memory_order_relaxed);
-        generation_.fetch_add(1, std::memory_order_release);
+            shares_[t].span.store(t < n ? spanOf(count * t / n, count * (t + 1) / n) : 0, std::memory_order_relaxed);
+        if (!alone) {
+            busy_.store(int(workers_.size()), std::memory_order_relaxed);
+            generation_.fetch_add(1, std::memory_order_release);
+        }
     }
-    wake_.notify_all();
+    if (!alone) wake_.notify_all();
     runJobs(0);
-    {
+    if (!alone && !spinUntil([&] { return busy_.load(std::memory_order_acquire) == 0; })) {
         std::unique_lock lock(mutex_);
         done_.wait(lock, [&] { return busy_.load(std::memory_order_acquire) == 0; });
     }
