@@ -19,6 +19,7 @@
 #error "sampler_avx512.cpp must be compiled with -mavx512f -mavx512bw"
 #endif
 
+#include <cstdint>
 #include <cstring>
 #include <immintrin.h>
 
@@ -30,13 +31,13 @@ struct Axis16 {
     __m512i i0, i1, weight; // 16 × int32
 };
 
-// sampler_avx2.cpp's linearAxis, 16 lanes on one level of `size` texels along this axis.
-Axis16 linearAxis(__m512 s, int size, bool repeat, bool basePot) {
-    const __m512i one = _mm512_set1_epi32(1), last = _mm512_set1_epi32(size - 1);
+// sampler_avx2.cpp's linearAxis, 16 lanes, each on a level of `size` texels along this axis.
+Axis16 linearAxis(__m512 s, __m512i size, bool repeat, bool basePot) {
+    const __m512i one = _mm512_set1_epi32(1), last = _mm512_sub_epi32(size, one);
     const __m512i minus128 = _mm512_set1_epi32(-128), mask255 = _mm512_set1_epi32(255);
     if (repeat && !basePot) {
         const __m512 f = _mm512_sub_ps(s, _mm512_roundscale_ps(s, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
-        const __m512 scaled = _mm512_mul_ps(_mm512_mul_ps(f, _mm512_set1_ps(float(size))), _mm512_set1_ps(256.0f));
+        const __m512 scaled = _mm512_mul_ps(_mm512_mul_ps(f, _mm512_cvtepi32_ps(size)), _mm512_set1_ps(256.0f));
         const __m512i c = _mm512_add_epi32(_mm512_cvtps_epi32(scaled), minus128);
         __m512i i0 = _mm512_srai_epi32(c, 8);
         i0 = _mm512_mask_mov_epi32(i0, _mm512_cmplt_epi32_mask(i0, _mm512_setzero_si512()), last); // negative → last
@@ -44,7 +45,7 @@ Axis16 linearAxis(__m512 s, int size, bool repeat, bool basePot) {
         const __m512i i1 = _mm512_maskz_add_epi32(_mm512_cmpneq_epi32_mask(i0, last), i0, one);
         return {i0, i1, _mm512_and_si512(c, mask255)};
     }
-    const __m512 scale = _mm512_set1_ps(float(size << 8));
+    const __m512 scale = _mm512_cvtepi32_ps(_mm512_slli_epi32(size, 8)); // float(size << 8)
     const __m512i c = _mm512_add_epi32(_mm512_cvtps_epi32(_mm512_mul_ps(s, scale)), minus128);
     const __m512i i = _mm512_srai_epi32(c, 8), i1 = _mm512_add_epi32(i, one);
     if (repeat) return {_mm512_and_si512(i, last), _mm512_and_si512(i1, last), _mm512_and_si512(c, mask255)};
@@ -70,15 +71,67 @@ void broadcastWeights(__m512i w, __m512i& lo, __m512i& hi) {
     hi = _mm512_unpackhi_epi32(both, both);
 }
 
-// Bilinear filtering of 16 pixels on one level: 8-bit RGBA in u16 lanes (lo, hi as above).
-void bilinear(const Image& level, const Axis16& x, const Axis16& y, __m512i& lo, __m512i& hi) {
-    const __m512i width = _mm512_set1_epi32(level.width);
-    const __m512i row0 = _mm512_mullo_epi32(y.i0, width), row1 = _mm512_mullo_epi32(y.i1, width);
-    const void* base = level.pixels.data();
-    const __m512i v00 = _mm512_i32gather_epi32(_mm512_add_epi32(row0, x.i0), base, 4);
-    const __m512i v01 = _mm512_i32gather_epi32(_mm512_add_epi32(row0, x.i1), base, 4);
-    const __m512i v10 = _mm512_i32gather_epi32(_mm512_add_epi32(row1, x.i0), base, 4);
-    const __m512i v11 = _mm512_i32gather_epi32(_mm512_add_epi32(row1, x.i1), base, 4);
+// Where each lane's level lies: one level's texels for all lanes (`base`), or, where the
+// lanes straddle a level step (`base` null), each lane's level's address, 64 bits per lane
+// (lanes 0–7 in addrLo, 8–15 in addrHi: the levels are separate allocations, which a 32-bit
+// offset from one of them need not reach). Its width and height per lane.
+struct LevelLanes {
+    const void* base;
+    __m512i width, height;
+    __m512i addrLo, addrHi;
+};
+
+LevelLanes oneLevel(const Image& level) {
+    return {level.pixels.data(), _mm512_set1_epi32(level.width), _mm512_set1_epi32(level.height),
+            _mm512_setzero_si512(), _mm512_setzero_si512()};
+}
+
+// The byte addresses of texels `at` (texel offsets in each lane's level), 8 lanes per vector.
+void texelAddresses(const LevelLanes& level, __m512i at, __m512i& lo, __m512i& hi) {
+    lo = _mm512_add_epi64(level.addrLo, _mm512_slli_epi64(_mm512_cvtepi32_epi64(_mm512_castsi512_si256(at)), 2));
+    hi = _mm512_add_epi64(level.addrHi, _mm512_slli_epi64(_mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64(at, 1)), 2));
+}
+
+// The texels at `at` of 16 lanes.
+__m512i texels(const LevelLanes& level, __m512i at) {
+    if (level.base) return _mm512_i32gather_epi32(at, level.base, 4);
+    __m512i lo, hi;
+    texelAddresses(level, at, lo, hi);
+    return _mm512_inserti64x4(_mm512_castsi256_si512(_mm512_i64gather_epi32(lo, nullptr, 1)),
+                              _mm512_i64gather_epi32(hi, nullptr, 1), 1);
+}
+
+// The texels at `at` and at + 1 of 16 lanes (each lane's two texels side by side in a row):
+// two 8-lane gathers of 64 bits, half the elements of two 16-lane gathers of 32 bits.
+void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
+    __m512i lo, hi;
+    if (level.base) {
+        lo = _mm512_i32gather_epi64(_mm512_castsi512_si256(at), level.base, 4);
+        hi = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(at, 1), level.base, 4);
+    } else {
+        texelAddresses(level, at, lo, hi);
+        lo = _mm512_i64gather_epi64(lo, nullptr, 1);
+        hi = _mm512_i64gather_epi64(hi, nullptr, 1);
+    }
+    left =
+        _mm512_permutex2var_epi32(lo, _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30), hi);
+    right =
+        _mm512_permutex2var_epi32(lo, _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31), hi);
+}
+
+// Bilinear filtering of 16 pixels: 8-bit RGBA in u16 lanes (lo, hi as above).
+void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& lo, __m512i& hi) {
+    const __m512i row0 = _mm512_mullo_epi32(y.i0, level.width), row1 = _mm512_mullo_epi32(y.i1, level.width);
+    __m512i v00, v01, v10, v11;
+    if (_mm512_cmpeq_epi32_mask(x.i1, _mm512_add_epi32(x.i0, _mm512_set1_epi32(1))) == 0xFFFF) {
+        texelPairs(level, _mm512_add_epi32(row0, x.i0), v00, v01);
+        texelPairs(level, _mm512_add_epi32(row1, x.i0), v10, v11);
+    } else { // a lane wraps or clamps at the level's edge
+        v00 = texels(level, _mm512_add_epi32(row0, x.i0));
+        v01 = texels(level, _mm512_add_epi32(row0, x.i1));
+        v10 = texels(level, _mm512_add_epi32(row1, x.i0));
+        v11 = texels(level, _mm512_add_epi32(row1, x.i1));
+    }
     __m512i wxLo, wxHi, wyLo, wyHi;
     broadcastWeights(x.weight, wxLo, wxHi);
     broadcastWeights(y.weight, wyLo, wyHi);
@@ -91,7 +144,7 @@ void bilinear(const Image& level, const Axis16& x, const Axis16& y, __m512i& lo,
     hi = lerp16(topHi, botHi, wyHi);
 }
 
-void bilinear(const Texture& texture, const Image& level, __m512 s, __m512 t, __m512i& lo, __m512i& hi) {
+void bilinear(const Texture& texture, const LevelLanes& level, __m512 s, __m512 t, __m512i& lo, __m512i& hi) {
     const bool repeat = texture.wrap == Wrap::Repeat;
     const Axis16 x = linearAxis(s, level.width, repeat, lod::isPowerOfTwo(texture.width()));
     const Axis16 y = linearAxis(t, level.height, repeat, lod::isPowerOfTwo(texture.height()));
@@ -147,29 +200,55 @@ MipLanes mipLanes(const Texture& texture, __m512 s, __m512 t) {
     return {clamped, _mm512_maskz_mov_epi32(inside, weight)};
 }
 
+// Each lane's level (0 to 15) → its LevelLanes, from tables of every level's address and size.
+LevelLanes levelsAt(const Texture& texture, __m512i level) {
+    alignas(64) std::uint64_t address[16] = {};
+    alignas(64) std::int32_t width[16] = {}, height[16] = {};
+    for (std::size_t l = 0; l < texture.levels.size(); ++l) {
+        const Image& image = texture.levels[l];
+        address[l] = reinterpret_cast<std::uintptr_t>(image.pixels.data());
+        width[l] = image.width, height[l] = image.height;
+    }
+    const __m512i a0 = _mm512_load_si512(address), a1 = _mm512_load_si512(address + 8);
+    return {nullptr, _mm512_permutexvar_epi32(level, _mm512_load_si512(width)),
+            _mm512_permutexvar_epi32(level, _mm512_load_si512(height)),
+            _mm512_permutex2var_epi64(a0, _mm512_cvtepi32_epi64(_mm512_castsi512_si256(level)), a1),
+            _mm512_permutex2var_epi64(a0, _mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64(level, 1)), a1)};
+}
+
 } // namespace
 
 void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out) {
     if (texture.filter == Filter::Nearest || texture.levels.empty() || texture.levels[0].empty())
         return sampleEachQuad(texture, s, t, out);
     const __m512 s16 = _mm512_loadu_ps(s), t16 = _mm512_loadu_ps(t);
-    int level0 = 0;
+    LevelLanes level0 = oneLevel(texture.levels[0]), level1 = level0;
     __m512i weight = _mm512_setzero_si512();
     if (texture.filter == Filter::Trilinear) {
         const MipLanes mip = mipLanes(texture, s16, t16);
-        level0 = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
-        // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone, so
-        // the 4 quads share their levels where level0 agrees. Else each quad on its own.
-        if (_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(level0))) return sampleEachQuad(texture, s, t, out);
+        const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
+        // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone (the
+        // blend with weight 0 is the identity, so level0 + 1, or the last level, serves them).
+        const __m512i next = _mm512_min_epi32(_mm512_add_epi32(mip.level0, _mm512_set1_epi32(1)),
+                                              _mm512_set1_epi32(int(texture.levels.size()) - 1));
+        if (!_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(first))) {
+            level0 = oneLevel(texture.levels[std::size_t(first)]);
+            level1 = oneLevel(texture.levels[std::size_t(std::min(first + 1, int(texture.levels.size()) - 1))]);
+        } else if (texture.levels.size() <= 16) { // the quads straddle a level step: each lane on its own
+            level0 = levelsAt(texture, mip.level0);
+            level1 = levelsAt(texture, next);
+        } else {
+            return sampleEachQuad(texture, s, t, out);
+        }
         weight = mip.weight;
     }
     __m512i lo, hi;
-    bilinear(texture, texture.levels[std::size_t(level0)], s16, t16, lo, hi);
+    bilinear(texture, level0, s16, t16, lo, hi);
     if (_mm512_test_epi32_mask(weight, weight)) {
         // lp_build_sample_mipmap's level blend; a quad of weight 0 keeps its level-0 value
         // (a + ((b − a)·0 + 128) >> 8 = a), as the AVX2 sampler, which skips the blend then.
         __m512i lo1, hi1;
-        bilinear(texture, texture.levels[std::size_t(level0 + 1)], s16, t16, lo1, hi1);
+        bilinear(texture, level1, s16, t16, lo1, hi1);
         const __m512i w16 = _mm512_or_si512(weight, _mm512_slli_epi32(weight, 16));
         lo = lerp16(lo, lo1, w16);
         hi = lerp16(hi, hi1, w16);
