@@ -23,9 +23,12 @@ inline namespace PHONG_SIMD_ISA {
 using namespace simd;
 using Interpolants = FragmentStage::Interpolants;
 
+// Quad q's pixel position (x, y even) is lane q of x and y; lanes past kQuads repeat quad 0.
+// Built in registers by the caller from wherever its quads wait (not from a scalar array,
+// whose vector reload would stall store forwarding).
 template <class F> struct QuadBatch {
     const Interpolants* in[kQuads<F>];
-    int x[kQuads<F>], y[kQuads<F>];
+    __m128i x, y;
     bool oneTriangle = false; // every in[q] is in[0]: planes are broadcast, not gathered per quad
 };
 
@@ -34,18 +37,29 @@ template <class F> struct Pixels {
     F xs, ys, w;
 };
 
+// A value per quad (value(interpolants) picks it) in each quad's 4 lanes, built in registers.
+template <class F, class Value> inline F perQuadOf(const QuadBatch<F>& b, Value value) {
+    if constexpr (kQuads<F> == 1) {
+        return lanes<F>(value(*b.in[0]));
+    } else {
+        float v[4];
+        for (int q = 0; q < 4; ++q) v[q] = value(*b.in[q < kQuads<F> ? q : 0]);
+        return perQuadLanes(F4(_mm_setr_ps(v[0], v[1], v[2], v[3])), F{});
+    }
+}
+
 // A plane per quad (get(interpolants) picks it), evaluated at that quad's 4 pixel centres.
+// Quads of several triangles: each plane's a0, dadx, dady (and the float after it, which
+// Interpolants always has: another plane or flatNormal) loaded as one vector and transposed.
 template <class F, class Get> inline F planeAt(const QuadBatch<F>& b, const Pixels<F>& p, Get get) {
-    if (b.oneTriangle) {
+    if (b.oneTriangle || kQuads<F> == 1) {
         const Plane& plane = get(*b.in[0]);
         return lanes<F>(plane.a0) + lanes<F>(plane.dadx) * p.xs + lanes<F>(plane.dady) * p.ys;
     }
-    float a0[kQuads<F>], dadx[kQuads<F>], dady[kQuads<F>];
-    for (int q = 0; q < kQuads<F>; ++q) {
-        const Plane& plane = get(*b.in[q]);
-        a0[q] = plane.a0, dadx[q] = plane.dadx, dady[q] = plane.dady;
-    }
-    return lanesOf<F>(a0) + lanesOf<F>(dadx) * p.xs + lanesOf<F>(dady) * p.ys;
+    __m128 r[4];
+    for (int q = 0; q < 4; ++q) r[q] = _mm_loadu_ps(&get(*b.in[q < kQuads<F> ? q : 0]).a0);
+    _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]); // r[0]: each quad's a0, r[1]: dadx, r[2]: dady
+    return perQuadLanes(F4(r[0]), F{}) + perQuadLanes(F4(r[1]), F{}) * p.xs + perQuadLanes(F4(r[2]), F{}) * p.ys;
 }
 
 // A varying, perspective-correct: (a/w)(x, y) · w.
@@ -68,11 +82,14 @@ template <class F> inline Vec3<F> sideVec3At(const QuadBatch<F>& b, const Pixels
     return r;
 }
 
+// Pixel i of a quad at (x + (i & 1), y + (i >> 1)); float(x) + 1 = float(x + 1) exactly.
+inline constexpr float kQuadDx[16] = {0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1};
+inline constexpr float kQuadDy[16] = {0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1};
+
 template <class F> inline Pixels<F> pixelsOf(const QuadBatch<F>& b) {
-    float xs[4 * kQuads<F>], ys[4 * kQuads<F>];
-    for (int q = 0; q < kQuads<F>; ++q)
-        for (int i = 0; i < 4; ++i) xs[4 * q + i] = float(b.x[q] + (i & 1)), ys[4 * q + i] = float(b.y[q] + (i >> 1));
-    Pixels<F> p{load(xs, F{}), load(ys, F{}), F{}};
+    Pixels<F> p;
+    p.xs = perQuadLanes(F4(_mm_cvtepi32_ps(b.x)), F{}) + load(kQuadDx, F{});
+    p.ys = perQuadLanes(F4(_mm_cvtepi32_ps(b.y)), F{}) + load(kQuadDy, F{});
     p.w = lanes<F>(1.0f) / planeAt(b, p, [](const Interpolants& in) -> const Plane& { return in.oneOverW; });
     return p;
 }
@@ -114,16 +131,14 @@ inline Vec3<F16> texel(const MapShading& map, F16 s, F16 t) {
 
 // ±1 per quad: −1 where twoSided flips a back face's normal toward the viewer.
 template <class F> inline F normalSign(const QuadBatch<F>& b, bool twoSided) {
-    float sign[kQuads<F>];
-    for (int q = 0; q < kQuads<F>; ++q) sign[q] = twoSided && !b.in[q]->front ? -1.0f : 1.0f;
-    return lanesOf<F>(sign);
+    if (!twoSided) return lanes<F>(1.0f);
+    return perQuadOf(b, [](const Interpolants& in) { return in.front ? 1.0f : -1.0f; });
 }
 
 template <class F> inline Vec3<F> flatNormalOf(const QuadBatch<F>& b) {
-    float n[3][kQuads<F>];
-    for (int q = 0; q < kQuads<F>; ++q)
-        for (int k = 0; k < 3; ++k) n[k][q] = b.in[q]->flatNormal[k];
-    return {lanesOf<F>(n[0]), lanesOf<F>(n[1]), lanesOf<F>(n[2])};
+    return {perQuadOf(b, [](const Interpolants& in) { return in.flatNormal.x; }),
+            perQuadOf(b, [](const Interpolants& in) { return in.flatNormal.y; }),
+            perQuadOf(b, [](const Interpolants& in) { return in.flatNormal.z; })};
 }
 
 // phong.frag's main() for the batch's quads: the colour of every lane.
@@ -173,12 +188,14 @@ template <class F> inline void shadeQuads(const FrameShading& frame, const QuadB
 void shadeQuadPairAvx2(const FrameShading& frame, const FragmentStage::Interpolants* const in[2], const int x[2],
                        const int y[2], QuadColour out[2]);
 
-// fragment_stage_avx512.cpp: shadeQuads for four quads of one object with AVX-512. Call only
-// where avx512Available().
-void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::Interpolants* const in[4], const int x[4],
-                      const int y[4], QuadColour out[4]);
+// fragment_stage_avx512.cpp: shadeQuads for the first `count` (1 to 4) quads of `jobs`, all of
+// one object, with AVX-512 (a short batch repeats its first quad), stored straight into the
+// framebuffer in the pixels of each job's lane mask (framebuffer.hpp's storeQuad, with the
+// same float → unorm8 conversion). Call only where avx512Available().
+void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
+                           const Framebuffer& fb);
 // The 8×2 pixels from (x, y) (x, y even), all of them covered by `in`'s triangle: shaded as
-// 4 quads by shadeQuadsAvx512's code and stored straight into the framebuffer.
+// 4 quads by shadeStoreQuadsAvx512's code and stored straight into the framebuffer.
 void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
                      const Framebuffer& fb);
 

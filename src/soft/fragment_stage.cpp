@@ -116,7 +116,7 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
 // phong.frag's main() for the 4 pixels of the quad at (x, y): the SSE2 build of fragment_shader.hpp.
 QuadColour shadeQuad(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y) {
     QuadColour out[1];
-    fragment::shadeQuads(frame, fragment::QuadBatch<F4>{{&in}, {x}, {y}}, out);
+    fragment::shadeQuads(frame, fragment::QuadBatch<F4>{{&in}, _mm_set1_epi32(x), _mm_set1_epi32(y)}, out);
     return out[0];
 }
 
@@ -173,15 +173,16 @@ void FragmentStage::shade(const FrameShading& frame, const Framebuffer& fb, cons
 
 void FragmentStage::flushPending(const FrameShading& frame, const Framebuffer& fb) {
     if (pendingCount_ == 0) return;
-    const Interpolants* in[4];
-    int x[4], y[4];
-    for (int q = 0; q < 4; ++q) {
-        const QuadJob& job = pending_[q < pendingCount_ ? q : 0];
-        in[q] = job.in, x[q] = job.x, y[q] = job.y;
+    if (batch_ == 4) {
+        shadeStoreQuadsAvx512(frame, pending_, pendingCount_, fb);
+        pendingCount_ = 0;
+        return;
     }
-    QuadColour c[4];
-    if (batch_ == 4) shadeQuadsAvx512(frame, in, x, y, c);
-    else shadeQuadPairAvx2(frame, in, x, y, c);
+    const QuadJob& second = pending_[pendingCount_ > 1 ? 1 : 0];
+    const Interpolants* in[2] = {pending_[0].in, second.in};
+    const int x[2] = {pending_[0].x, second.x}, y[2] = {pending_[0].y, second.y};
+    QuadColour c[2];
+    shadeQuadPairAvx2(frame, in, x, y, c);
     for (int q = 0; q < pendingCount_; ++q) storeQuad(fb, pending_[q].x, pending_[q].y, pending_[q].lanes, c[q]);
     pendingCount_ = 0;
 }

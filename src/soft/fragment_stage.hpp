@@ -86,13 +86,14 @@ public:
         std::uint16_t object = 0;
     };
 
-private:
     // One triangle's pixels in one quad.
     struct QuadJob {
         const Interpolants* in = nullptr;
         int x = 0, y = 0;
         unsigned lanes = 0;
     };
+
+private:
     void shade(const FrameShading& frame, const Framebuffer& fb, const QuadJob& job);
     void flushPending(const FrameShading& frame, const Framebuffer& fb);
     // The id of the triangle that covers all 8×2 pixels from tile-local (lx, ly), else 0.

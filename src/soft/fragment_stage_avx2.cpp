@@ -17,7 +17,8 @@ namespace phong::soft {
 
 void shadeQuadPairAvx2(const FrameShading& frame, const FragmentStage::Interpolants* const in[2], const int x[2],
                        const int y[2], QuadColour out[2]) {
-    fragment::QuadBatch<simd::F8> batch{{in[0], in[1]}, {x[0], x[1]}, {y[0], y[1]}};
+    fragment::QuadBatch<simd::F8> batch{
+        {in[0], in[1]}, _mm_setr_epi32(x[0], x[1], x[0], x[0]), _mm_setr_epi32(y[0], y[1], y[0], y[0])};
     fragment::shadeQuads(frame, batch, out);
 }
 

@@ -5,9 +5,10 @@
 // build's bit for bit (SoftRenderer.Avx512AndAvx2ImagesAreByteIdentical). fragment_stage.cpp
 // calls it only where avx512Available().
 //
-// Consumes: four quads of one object with their Interpolants, or 8×2 pixels of one triangle.
-// Produces: their QuadColours; for a span, its RGBA8 pixels in the framebuffer (framebuffer.cpp's
-//           conversion: clamp, × 255, round to nearest even, alpha 255).
+// Consumes: up to four quads of one object (QuadJobs: Interpolants, position, lane mask), or
+//           8×2 pixels of one triangle.
+// Produces: their RGBA8 pixels in the framebuffer (framebuffer.cpp's conversion: clamp, × 255,
+//           round to nearest even, alpha 255), quads through masked stores of their lanes.
 #include "soft/fragment_shader.hpp"
 
 #if !defined(PHONG_SIMD_AVX512)
@@ -16,27 +17,53 @@
 
 namespace phong::soft {
 
-void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::Interpolants* const in[4], const int x[4],
-                      const int y[4], QuadColour out[4]) {
-    const bool oneTriangle = in[1] == in[0] && in[2] == in[0] && in[3] == in[0]; // then planes are broadcast
-    fragment::QuadBatch<simd::F16> batch{
-        {in[0], in[1], in[2], in[3]}, {x[0], x[1], x[2], x[3]}, {y[0], y[1], y[2], y[3]}, oneTriangle};
-    fragment::shadeQuads(frame, batch, out);
-}
-
 namespace {
 
 __m512i unorm8(simd::F16 c) { return _mm512_cvtps_epi32(simd::clamp(c, 0.0f, 1.0f) * simd::lanes<simd::F16>(255.0f)); }
 
-} // namespace
-
-void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
-                     const Framebuffer& fb) {
-    const fragment::QuadBatch<simd::F16> batch{{&in, &in, &in, &in}, {x, x + 2, x + 4, x + 6}, {y, y, y, y}, true};
+// The batch's colours as RGBA8, alpha 255: lane 4q + i = pixel i of quad q.
+__m512i shadeRgba8(const FrameShading& frame, const fragment::QuadBatch<simd::F16>& batch) {
     const simd::Vec3<simd::F16> c = fragment::shadeColour(frame, batch);
     __m512i rgba = _mm512_or_si512(unorm8(c.x), _mm512_slli_epi32(unorm8(c.y), 8));
     rgba = _mm512_or_si512(rgba, _mm512_slli_epi32(unorm8(c.z), 16));
-    rgba = _mm512_or_si512(rgba, _mm512_set1_epi32(std::int32_t(0xFF000000u)));
+    return _mm512_or_si512(rgba, _mm512_set1_epi32(std::int32_t(0xFF000000u)));
+}
+
+} // namespace
+
+void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
+                           const Framebuffer& fb) {
+    const FragmentStage::QuadJob& j0 = jobs[0];
+    const FragmentStage::QuadJob& j1 = jobs[count > 1 ? 1 : 0];
+    const FragmentStage::QuadJob& j2 = jobs[count > 2 ? 2 : 0];
+    const FragmentStage::QuadJob& j3 = jobs[count > 3 ? 3 : 0];
+    fragment::QuadBatch<simd::F16> batch{{j0.in, j1.in, j2.in, j3.in},
+                                         _mm_setr_epi32(j0.x, j1.x, j2.x, j3.x),
+                                         _mm_setr_epi32(j0.y, j1.y, j2.y, j3.y),
+                                         j1.in == j0.in && j2.in == j0.in && j3.in == j0.in};
+    alignas(64) std::uint32_t rgba[16];
+    _mm512_store_si512(rgba, shadeRgba8(frame, batch));
+    Image& img = *fb.image;
+    for (int q = 0; q < count; ++q) {
+        // Masked stores write only the quad's lanes (and nothing past an odd-sized image's
+        // last column or row), without reading the pixels around them.
+        const FragmentStage::QuadJob& job = jobs[q];
+        unsigned m = job.lanes;
+        if (job.x + 1 >= img.width) m &= ~0xAu;
+        if (job.y + 1 >= img.height) m &= ~0xCu;
+        const __m128i pixels = _mm_load_si128(reinterpret_cast<const __m128i*>(rgba + 4 * q));
+        if (m & 3u) _mm_mask_storeu_epi32(img.at(job.x, img.height - 1 - job.y), __mmask8(m & 3u), pixels);
+        if (m & 12u)
+            _mm_mask_storeu_epi32(img.at(job.x, img.height - 2 - job.y), __mmask8((m >> 2) & 3u),
+                                  _mm_srli_si128(pixels, 8));
+    }
+}
+
+void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
+                     const Framebuffer& fb) {
+    const fragment::QuadBatch<simd::F16> batch{
+        {&in, &in, &in, &in}, _mm_setr_epi32(x, x + 2, x + 4, x + 6), _mm_set1_epi32(y), true};
+    __m512i rgba = shadeRgba8(frame, batch);
     // Lanes are quad pixels (x, y), (x+1, y), (x, y+1), (x+1, y+1) of 4 quads: rows apart.
     rgba = _mm512_permutexvar_epi32(_mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15), rgba);
     Image& img = *fb.image;

@@ -25,9 +25,9 @@ template <class F> struct SurfaceColours {
 };
 
 template <class F> struct Terms {
-    Vec3<F> diffuse{}, specular{};
+    Vec3<F> diffuse, specular; // phongTerms sets every member: no zeroing of 3 vectors per call
     glm::vec3 ambient{0.0f};
-    Vec3<F> emissive{};
+    Vec3<F> emissive;
     Vec3<F> colour() const { return diffuse + specular + lanes3<F>(ambient) + emissive; }
 };
 

@@ -74,8 +74,9 @@ inline I4 shiftRight(I4 a, int n) { return _mm_srli_epi32(a, n); }
 inline I4 shiftLeft(I4 a, int n) { return _mm_slli_epi32(a, n); }
 inline F4 toFloat(I4 a) { return _mm_cvtepi32_ps(a); }
 inline I4 roundToInt(F4 a) { return _mm_cvtps_epi32(a); } // to nearest even
-// One value per quad → its 4 lanes.
-inline F4 perQuad(const float* v, F4) { return _mm_set1_ps(v[0]); }
+// Lane q of v (one value per quad) → quad q's 4 lanes, in registers: a store of values
+// written one by one and a vector reload of them stalls store forwarding.
+inline F4 perQuadLanes(F4 v, F4) { return _mm_shuffle_ps(v, v, 0); }
 
 #if defined(PHONG_SIMD_AVX2)
 inline F8 broadcast(float x, F8) { return _mm256_set1_ps(x); }
@@ -98,7 +99,7 @@ inline I8 shiftRight(I8 a, int n) { return _mm256_srli_epi32(a, n); }
 inline I8 shiftLeft(I8 a, int n) { return _mm256_slli_epi32(a, n); }
 inline F8 toFloat(I8 a) { return _mm256_cvtepi32_ps(a); }
 inline I8 roundToInt(F8 a) { return _mm256_cvtps_epi32(a); }
-inline F8 perQuad(const float* v, F8) { return _mm256_setr_m128(_mm_set1_ps(v[0]), _mm_set1_ps(v[1])); }
+inline F8 perQuadLanes(F4 v, F8) { return _mm256_setr_m128(_mm_shuffle_ps(v, v, 0x00), _mm_shuffle_ps(v, v, 0x55)); }
 #endif
 
 #if defined(PHONG_SIMD_AVX512)
@@ -125,9 +126,9 @@ inline I16 shiftRight(I16 a, int n) { return _mm512_srli_epi32(a, unsigned(n)); 
 inline I16 shiftLeft(I16 a, int n) { return _mm512_slli_epi32(a, unsigned(n)); }
 inline F16 toFloat(I16 a) { return _mm512_cvtepi32_ps(a); }
 inline I16 roundToInt(F16 a) { return _mm512_cvtps_epi32(a); }
-inline F16 perQuad(const float* v, F16) {
+inline F16 perQuadLanes(F4 v, F16) {
     return _mm512_permutexvar_ps(_mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3),
-                                 _mm512_zextps128_ps512(_mm_loadu_ps(v)));
+                                 _mm512_castps128_ps512(v));
 }
 #endif
 
@@ -137,7 +138,6 @@ inline F16 perQuad(const float* v, F16) {
 template <class F> inline constexpr int kQuads = int(sizeof(F) / sizeof(F4));
 
 template <class F> inline F lanes(float x) { return broadcast(x, F{}); }
-template <class F> inline F lanesOf(const float* perQuadValues) { return perQuad(perQuadValues, F{}); }
 template <class F> inline F clamp(F x, float lo, float hi) { return min(max(x, lanes<F>(lo)), lanes<F>(hi)); }
 
 template <class F> struct Vec3 {
