@@ -218,30 +218,13 @@ LevelLanes levelsAt(const Texture& texture, __m512i level) {
 
 } // namespace
 
-void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out) {
-    if (texture.filter == Filter::Nearest || texture.levels.empty() || texture.levels[0].empty())
-        return sampleEachQuad(texture, s, t, out);
-    const __m512 s16 = _mm512_loadu_ps(s), t16 = _mm512_loadu_ps(t);
-    LevelLanes level0 = oneLevel(texture.levels[0]), level1 = level0;
-    __m512i weight = _mm512_setzero_si512();
-    if (texture.filter == Filter::Trilinear) {
-        const MipLanes mip = mipLanes(texture, s16, t16);
-        const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
-        // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone (the
-        // blend with weight 0 is the identity, so level0 + 1, or the last level, serves them).
-        const __m512i next = _mm512_min_epi32(_mm512_add_epi32(mip.level0, _mm512_set1_epi32(1)),
-                                              _mm512_set1_epi32(int(texture.levels.size()) - 1));
-        if (!_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(first))) {
-            level0 = oneLevel(texture.levels[std::size_t(first)]);
-            level1 = oneLevel(texture.levels[std::size_t(std::min(first + 1, int(texture.levels.size()) - 1))]);
-        } else if (texture.levels.size() <= 16) { // the quads straddle a level step: each lane on its own
-            level0 = levelsAt(texture, mip.level0);
-            level1 = levelsAt(texture, next);
-        } else {
-            return sampleEachQuad(texture, s, t, out);
-        }
-        weight = mip.weight;
-    }
+namespace {
+
+// Level 0 (level1 unused), or level0 and level1 blended by `weight`, then v · (1/255). The
+// LevelLanes are built in place, never copied: a copy reloads their scalar `base` within a
+// vector, which stalls store forwarding.
+void filterLevels(const Texture& texture, const LevelLanes& level0, const LevelLanes& level1, __m512i weight,
+                  __m512 s16, __m512 t16, QuadsRgb& out) {
     __m512i lo, hi;
     bilinear(texture, level0, s16, t16, lo, hi);
     if (_mm512_test_epi32_mask(weight, weight)) {
@@ -262,6 +245,30 @@ void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, Q
                      _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 8), byte)), scale));
     _mm512_storeu_ps(out.b,
                      _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 16), byte)), scale));
+}
+
+} // namespace
+
+void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out) {
+    if (texture.filter == Filter::Nearest || texture.levels.empty() || texture.levels[0].empty())
+        return sampleEachQuad(texture, s, t, out);
+    const __m512 s16 = _mm512_loadu_ps(s), t16 = _mm512_loadu_ps(t);
+    if (texture.filter != Filter::Trilinear)
+        return filterLevels(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
+                            s16, t16, out);
+    const MipLanes mip = mipLanes(texture, s16, t16);
+    const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
+    const int last = int(texture.levels.size()) - 1;
+    // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone (the
+    // blend with weight 0 is the identity, so level0 + 1, or the last level, serves them).
+    if (!_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(first)))
+        return filterLevels(texture, oneLevel(texture.levels[std::size_t(first)]),
+                            oneLevel(texture.levels[std::size_t(std::min(first + 1, last))]), mip.weight, s16, t16,
+                            out);
+    if (last >= 16) return sampleEachQuad(texture, s, t, out);
+    // The quads straddle a level step: each lane on its own level.
+    const __m512i next = _mm512_min_epi32(_mm512_add_epi32(mip.level0, _mm512_set1_epi32(1)), _mm512_set1_epi32(last));
+    filterLevels(texture, levelsAt(texture, mip.level0), levelsAt(texture, next), mip.weight, s16, t16, out);
 }
 
 } // namespace phong::soft::detail
