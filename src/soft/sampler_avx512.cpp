@@ -79,11 +79,12 @@ struct LevelLanes {
     const void* base;
     __m512i width, height;
     __m512i addrLo, addrHi;
+    int texels = 0; // with `base`: the level's width × height
 };
 
 LevelLanes oneLevel(const Image& level) {
     return {level.pixels.data(), _mm512_set1_epi32(level.width), _mm512_set1_epi32(level.height),
-            _mm512_setzero_si512(), _mm512_setzero_si512()};
+            _mm512_setzero_si512(), _mm512_setzero_si512(), level.width * level.height};
 }
 
 // The byte addresses of texels `at` (texel offsets in each lane's level), 8 lanes per vector.
@@ -119,13 +120,27 @@ void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& rig
         _mm512_permutex2var_epi32(lo, _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31), hi);
 }
 
+// texelPairs where the 16 lanes' pairs lie within 16 texels of one level (a magnified map's
+// span touches 1 or 2 texels a row): one 64-byte load and two permutes instead of gathers.
+bool windowPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
+    if (!level.base) return false;
+    const int first = _mm512_reduce_min_epi32(at);
+    if (_mm512_reduce_max_epi32(at) - first > 14 || first > level.texels - 16) return false;
+    const __m512i window = _mm512_loadu_si512(static_cast<const std::uint32_t*>(level.base) + first);
+    const __m512i in = _mm512_sub_epi32(at, _mm512_set1_epi32(first));
+    left = _mm512_permutexvar_epi32(in, window);
+    right = _mm512_permutexvar_epi32(_mm512_add_epi32(in, _mm512_set1_epi32(1)), window);
+    return true;
+}
+
 // Bilinear filtering of 16 pixels: 8-bit RGBA in u16 lanes (lo, hi as above).
 void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& lo, __m512i& hi) {
     const __m512i row0 = _mm512_mullo_epi32(y.i0, level.width), row1 = _mm512_mullo_epi32(y.i1, level.width);
     __m512i v00, v01, v10, v11;
     if (_mm512_cmpeq_epi32_mask(x.i1, _mm512_add_epi32(x.i0, _mm512_set1_epi32(1))) == 0xFFFF) {
-        texelPairs(level, _mm512_add_epi32(row0, x.i0), v00, v01);
-        texelPairs(level, _mm512_add_epi32(row1, x.i0), v10, v11);
+        const __m512i at0 = _mm512_add_epi32(row0, x.i0), at1 = _mm512_add_epi32(row1, x.i0);
+        if (!windowPairs(level, at0, v00, v01)) texelPairs(level, at0, v00, v01);
+        if (!windowPairs(level, at1, v10, v11)) texelPairs(level, at1, v10, v11);
     } else { // a lane wraps or clamps at the level's edge
         v00 = texels(level, _mm512_add_epi32(row0, x.i0));
         v01 = texels(level, _mm512_add_epi32(row0, x.i1));
