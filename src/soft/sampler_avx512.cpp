@@ -124,10 +124,12 @@ void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& rig
 // span touches 1 or 2 texels a row): one 64-byte load and two permutes instead of gathers.
 bool windowPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
     if (!level.base) return false;
-    const int first = _mm512_reduce_min_epi32(at);
-    if (_mm512_reduce_max_epi32(at) - first > 14 || first > level.texels - 16) return false;
-    const __m512i window = _mm512_loadu_si512(static_cast<const std::uint32_t*>(level.base) + first);
+    // The window from 4 texels before lane 0's (no reduction over the lanes: one compare).
+    const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(at)) - 4;
+    if (first < 0 || first > level.texels - 16) return false;
     const __m512i in = _mm512_sub_epi32(at, _mm512_set1_epi32(first));
+    if (_mm512_cmpgt_epu32_mask(in, _mm512_set1_epi32(14))) return false;
+    const __m512i window = _mm512_loadu_si512(static_cast<const std::uint32_t*>(level.base) + first);
     left = _mm512_permutexvar_epi32(in, window);
     right = _mm512_permutexvar_epi32(_mm512_add_epi32(in, _mm512_set1_epi32(1)), window);
     return true;
