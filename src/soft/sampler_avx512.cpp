@@ -120,18 +120,26 @@ void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& rig
         _mm512_permutex2var_epi32(lo, _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31), hi);
 }
 
-// texelPairs where the 16 lanes' pairs lie within 16 texels of one level (a magnified map's
-// span touches 1 or 2 texels a row): one 64-byte load and two permutes instead of gathers.
+// texelPairs where every lane's pair lies within one of two 16-texel windows of one level,
+// from 2 texels before lane 0's and before lane 2's (the batch's two pixel rows, which may
+// fall on two texel rows): two 64-byte loads and permutes instead of gathers. A magnified
+// map's span touches 1 or 2 texels a row, a minified one's up to ~12.
 bool windowPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
     if (!level.base) return false;
-    // The window from 4 texels before lane 0's (no reduction over the lanes: one compare).
-    const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(at)) - 4;
-    if (first < 0 || first > level.texels - 16) return false;
-    const __m512i in = _mm512_sub_epi32(at, _mm512_set1_epi32(first));
-    if (_mm512_cmpgt_epu32_mask(in, _mm512_set1_epi32(14))) return false;
-    const __m512i window = _mm512_loadu_si512(static_cast<const std::uint32_t*>(level.base) + first);
-    left = _mm512_permutexvar_epi32(in, window);
-    right = _mm512_permutexvar_epi32(_mm512_add_epi32(in, _mm512_set1_epi32(1)), window);
+    const __m128i quad0 = _mm512_castsi512_si128(at);
+    const int first0 = _mm_cvtsi128_si32(quad0) - 2, first1 = _mm_extract_epi32(quad0, 2) - 2;
+    if (first0 < 0 || first1 < 0 || first0 > level.texels - 16 || first1 > level.texels - 16) return false;
+    const __m512i in0 = _mm512_sub_epi32(at, _mm512_set1_epi32(first0));
+    const __m512i in1 = _mm512_sub_epi32(at, _mm512_set1_epi32(first1));
+    const __m512i most = _mm512_set1_epi32(14);
+    const __mmask16 from0 = _mm512_cmple_epu32_mask(in0, most);
+    if ((from0 | _mm512_cmple_epu32_mask(in1, most)) != 0xFFFF) return false;
+    const auto* texels = static_cast<const std::uint32_t*>(level.base);
+    const __m512i window0 = _mm512_loadu_si512(texels + first0), window1 = _mm512_loadu_si512(texels + first1);
+    const __m512i one = _mm512_set1_epi32(1);
+    left = _mm512_mask_permutexvar_epi32(_mm512_permutexvar_epi32(in1, window1), from0, in0, window0);
+    right = _mm512_mask_permutexvar_epi32(_mm512_permutexvar_epi32(_mm512_add_epi32(in1, one), window1), from0,
+                                          _mm512_add_epi32(in0, one), window0);
     return true;
 }
 
