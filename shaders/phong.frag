@@ -4,8 +4,8 @@
 // PHONG_AOV_<TERM> defined, that term unclamped as src/soft/aov.hpp defines it. One of
 // PHONG_SHADING_FRAGMENT | _VERTEX | _NONE | _FLAT is defined after the #version line
 // (src/gl/shader_variants.cpp), with PHONG_COLOR_MAP, PHONG_SPECULAR_MAP, PHONG_EMISSIVE_MAP
-// (1 where the object has that map, else 0) and the light set (phong_lighting.glsl), and
-// phong_lighting.glsl is inserted at the #include.
+// (1 where the object has that map, else 0), PHONG_VERTEX_COLOURS where the mesh has colours,
+// and the light set (phong_lighting.glsl), and phong_lighting.glsl is inserted at the #include.
 precision highp float;
 precision highp int;
 #include "phong_lighting.glsl"
@@ -23,6 +23,9 @@ in vec2 v_texCoord;
 in vec3 v_worldPos;
 #if defined(PHONG_SHADING_FLAT)
 flat in vec3 v_flatNormal;
+#endif
+#if defined(PHONG_VERTEX_COLOURS) && !defined(PHONG_SHADING_VERTEX)
+in vec3 v_colour; // md = texel × matDiffuse × v_colour
 #endif
 #if defined(PHONG_SHADING_VERTEX)
 in vec3 v_d;
@@ -124,6 +127,9 @@ vec3 aovValue(Terms t, vec3 n, vec3 v, bool lit) {
 
 void main() {
     vec3 md = colorTexel() * matDiffuse;
+#if defined(PHONG_VERTEX_COLOURS) && !defined(PHONG_SHADING_VERTEX)
+    md *= v_colour; // Shading::Vertex has it in v_d already
+#endif
 #if defined(PHONG_SHADING_NONE)
     vec3 term = aovValue(Terms(md, vec3(0.0), vec3(0.0), vec3(0.0)), vec3(0.0), vec3(0.0), false);
 #else
@@ -144,6 +150,9 @@ void main() {
 #else
 void main() {
     vec3 md = colorTexel() * matDiffuse;
+#if defined(PHONG_VERTEX_COLOURS) && !defined(PHONG_SHADING_VERTEX)
+    md *= v_colour; // Shading::Vertex has it in v_d already
+#endif
 #if defined(PHONG_SHADING_NONE)
     vec3 colour = md;
 #elif defined(PHONG_SHADING_VERTEX)

@@ -19,6 +19,9 @@ struct Material {
     glm::vec3 emissive{0.0f};                  // me (MTL Ke)
     float shininess = 3.0f;                    // sh (MTL Ns), > 0
     float opacity = 1.0f;                      // MTL d (or 1 − Tr): read and kept, not drawn yet
+    // glTF doubleSided: lit two-sided (the normal flipped toward the viewer on back faces, as
+    // RenderOptions::twoSided does for every object) and never face-culled.
+    bool doubleSided = false;
 };
 
 } // namespace phong

@@ -16,10 +16,15 @@ struct Mesh {
     // is the image's top row (images are stored top row first, and the gl back end uploads
     // them as they are). glTF's uvs are already this; the OBJ loader stores (u, 1 − v).
     std::vector<glm::vec2> uvs;
+    // One per position (or empty): the vertex colour, linear RGB ≥ 0, one more factor of md
+    // (md = colour-map texel × material diffuse × vertex colour). glTF COLOR_0, OBJ
+    // `v x y z r g b`, PLY red green blue. Empty: no factor (white), as before.
+    std::vector<glm::vec3> colours;
     std::vector<std::uint32_t> indices; // three per triangle, counter-clockwise = front
     std::string name;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
+    bool hasColours() const { return !colours.empty(); }
 };
 
 struct Bounds {

@@ -5,6 +5,7 @@
 #include "gl/gl_renderer.hpp"
 
 #include "gl/gl_error.hpp"
+#include "shading/faces.hpp"
 #include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
@@ -113,7 +114,8 @@ void GlRenderer::useProgram(const PhongProgram& p, const Scene& scene, const Ren
     checkGl("setting the frame's uniforms");
 }
 
-std::vector<GlRenderer::Draw> GlRenderer::drawList(const Scene& scene, const VariantKey& frame) const {
+std::vector<GlRenderer::Draw> GlRenderer::drawList(const Scene& scene, const RenderOptions& options,
+                                                   const VariantKey& frame) const {
     // Vertex shading lights with the material's factors and None reads no light: neither
     // samples the specular or emissive map, so those stay out of the set and are not bound.
     bool readsMaps = frame.shading == Shading::Fragment || frame.shading == Shading::Flat;
@@ -130,6 +132,8 @@ std::vector<GlRenderer::Draw> GlRenderer::drawList(const Scene& scene, const Var
         draw.key.colorMap = draw.maps[0] != nullptr;
         draw.key.specularMap = draw.maps[1] != nullptr;
         draw.key.emissiveMap = draw.maps[2] != nullptr;
+        draw.key.twoSided = shading::litTwoSided(m, options);
+        draw.key.vertexColours = shading::hasVertexColours(*object.mesh, "gl");
         std::array<const Texture*, 3> key{draw.maps[0].get(), draw.maps[1].get(), draw.maps[2].get()};
         draw.textureSet = setIndex.emplace(key, int(setIndex.size())).first->second;
         draws.push_back(std::move(draw));
@@ -242,10 +246,12 @@ void GlRenderer::drawScene(const Scene& scene, const RenderOptions& options, std
     uploadLights(scene);
     VariantKey frame = VariantKey::forFrame(scene.lights, options, aov);
     frame.shadows = shadowsOn(options);
-    std::vector<Draw> draws = drawList(scene, frame);
+    std::vector<Draw> draws = drawList(scene, options, frame);
     const PhongProgram* bound = nullptr;
-    const Draw* last = nullptr; // the previous draw with the bound program
+    const Draw* last = nullptr;  // the previous draw with the bound program
+    Cull culling = options.cull; // as beginFrame set it
     for (const Draw& draw : draws) {
+        if (Cull c = shading::cullFor(draw.object->material, options); c != culling) setCulling(culling = c);
         const PhongProgram& p = program(draw.key);
         if (&p != bound) {
             useProgram(p, scene, options);

@@ -84,7 +84,7 @@ class GlRenderer final : public Renderer {
     void drawScene(const Scene& scene, const RenderOptions& options, std::string_view aov);
     void uploadLights(const Scene& scene);
     void useProgram(const PhongProgram& p, const Scene& scene, const RenderOptions& options);
-    std::vector<Draw> drawList(const Scene& scene, const VariantKey& frame) const;
+    std::vector<Draw> drawList(const Scene& scene, const RenderOptions& options, const VariantKey& frame) const;
     void bindMaps(const Draw& draw);
     // `previous`: the material of the last draw with this program, whose factors are still set.
     void drawObject(const PhongProgram& p, const Object& object, const Material* previous, Shading shading);

@@ -90,14 +90,14 @@ TEST_P(GlslVariant, DefinesTheModeRightAfterVersionAndExpandsIncludes) {
 }
 
 // Specialized variants beyond the chapter's scene: every light type at once, none at all,
-// Blinn, two-sided, every map, and no map — both stages, through glslangValidator.
+// Blinn, two-sided, every map, vertex colours, and no map — both stages, through glslangValidator.
 TEST(GlslSpecializedVariant, EveryLightTypeMapAndOptionPassesGlslangValidator) {
     if (std::system("command -v glslangValidator > /dev/null 2>&1") != 0)
         GTEST_SKIP() << "glslangValidator (Debian package glslang-tools) is not installed";
     VariantKey all;
     all.lightCount = 3;
     all.lightTypes = {LightType::Directional, LightType::Point, LightType::Spot};
-    all.blinn = all.twoSided = all.specularMap = all.emissiveMap = true;
+    all.blinn = all.twoSided = all.specularMap = all.emissiveMap = all.vertexColours = true;
     VariantKey none;
     none.lightCount = 0;
     none.colorMap = false;
@@ -130,8 +130,10 @@ TEST(GlslSpecializedVariant, TheKeyBecomesDefinesAndEveryFieldChangesTheKey) {
           "#define PHONG_LIGHTS PHONG_LIGHT(0) PHONG_LIGHT(1)\n", "#define PHONG_BLINN true\n",
           "#define PHONG_TWO_SIDED false\n", "#define PHONG_COLOR_MAP 1\n", "#define PHONG_SPECULAR_MAP 0\n"})
         EXPECT_NE(defines.find(line), std::string::npos) << line << " in\n" << defines;
+    // A mesh without colours compiles the text it compiled before vertex colours existed.
+    EXPECT_EQ(defines.find("PHONG_VERTEX_COLOURS"), std::string::npos) << defines;
     VariantKeyHash hash;
-    std::vector<VariantKey> changed(7, key);
+    std::vector<VariantKey> changed(8, key);
     changed[0].shading = Shading::Flat;
     changed[1].lightTypes[1] = LightType::Point;
     changed[2].lightCount = 1;
@@ -139,6 +141,7 @@ TEST(GlslSpecializedVariant, TheKeyBecomesDefinesAndEveryFieldChangesTheKey) {
     changed[4].emissiveMap = true;
     changed[5].aov = "uv";
     changed[6].colorMap = false;
+    changed[7].vertexColours = true;
     for (const VariantKey& other : changed) {
         EXPECT_FALSE(other == key) << variantName(other);
         EXPECT_NE(hash(other), hash(key)) << variantName(other);

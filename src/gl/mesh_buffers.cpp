@@ -1,8 +1,9 @@
 // Mesh upload (see mesh_buffers.hpp). Vertices are interleaved floats: position, normal,
-// uv and, for flat meshes, the triangle's world-space normal.
+// uv and, for flat meshes, the triangle's world-space normal; vertex colours in a buffer apart.
 #include "gl/mesh_buffers.hpp"
 
 #include "gl/gl_error.hpp"
+#include "shading/faces.hpp"
 #include "shading/phong.hpp"
 
 #include <phong/error.hpp>
@@ -18,6 +19,7 @@ namespace {
 
 // Checks the mesh and returns the normals to upload: its own, or smooth ones if it has none.
 std::vector<glm::vec3> checkedNormals(const Mesh& mesh) {
+    shading::hasVertexColours(mesh, "gl"); // one colour per position, or none
     std::string what = "gl: mesh '" + mesh.name + "': ";
     if (mesh.indices.size() % 3 != 0)
         throw backendError(what + std::to_string(mesh.indices.size()) + " indices is not a whole number of triangles");
@@ -40,6 +42,8 @@ std::vector<glm::vec3> checkedNormals(const Mesh& mesh) {
 void append(std::vector<float>& out, glm::vec3 v) { out.insert(out.end(), {v.x, v.y, v.z}); }
 void append(std::vector<float>& out, glm::vec2 v) { out.insert(out.end(), {v.x, v.y}); }
 
+constexpr GLuint kColourLocation = 4; // phong.vert's a_colour
+
 // Vertex attribute pointers for `floats` floats per vertex: 3 + 3 + 2 (+ 3 when flat).
 void describeVertices(GLsizei floats) {
     const GLsizei stride = floats * GLsizei(sizeof(float));
@@ -59,7 +63,8 @@ GpuMesh::~GpuMesh() { release(); }
 
 GpuMesh::GpuMesh(GpuMesh&& other) noexcept
     : vao_(std::exchange(other.vao_, 0)), vertices_(std::exchange(other.vertices_, 0)),
-      indices_(std::exchange(other.indices_, 0)), count_(std::exchange(other.count_, 0)) {}
+      indices_(std::exchange(other.indices_, 0)), colours_(std::exchange(other.colours_, 0)),
+      count_(std::exchange(other.count_, 0)) {}
 
 GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
     if (this != &other) {
@@ -67,6 +72,7 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
         vao_ = std::exchange(other.vao_, 0);
         vertices_ = std::exchange(other.vertices_, 0);
         indices_ = std::exchange(other.indices_, 0);
+        colours_ = std::exchange(other.colours_, 0);
         count_ = std::exchange(other.count_, 0);
     }
     return *this;
@@ -76,17 +82,26 @@ void GpuMesh::release() {
     if (vao_) glDeleteVertexArrays(1, &vao_);
     if (vertices_) glDeleteBuffers(1, &vertices_);
     if (indices_) glDeleteBuffers(1, &indices_);
-    vao_ = vertices_ = indices_ = 0;
+    if (colours_) glDeleteBuffers(1, &colours_);
+    vao_ = vertices_ = indices_ = colours_ = 0;
     count_ = 0;
 }
 
-GpuMesh::GpuMesh(std::span<const float> vertices, GLsizei floatsPerVertex, std::span<const std::uint32_t> indices) {
+GpuMesh::GpuMesh(std::span<const float> vertices, GLsizei floatsPerVertex, std::span<const std::uint32_t> indices,
+                 std::span<const glm::vec3> colours) {
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
     glGenBuffers(1, &vertices_);
     glBindBuffer(GL_ARRAY_BUFFER, vertices_);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size_bytes()), vertices.data(), GL_STATIC_DRAW);
     describeVertices(floatsPerVertex);
+    if (!colours.empty()) {
+        glGenBuffers(1, &colours_);
+        glBindBuffer(GL_ARRAY_BUFFER, colours_);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(colours.size_bytes()), colours.data(), GL_STATIC_DRAW);
+        glEnableVertexAttribArray(kColourLocation);
+        glVertexAttribPointer(kColourLocation, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    }
     count_ = GLsizei(vertices.size() / std::size_t(floatsPerVertex));
     if (!indices.empty()) {
         glGenBuffers(1, &indices_);
@@ -118,7 +133,7 @@ GpuMesh uploadIndexed(const Mesh& mesh) {
         append(vertices, normals[i]);
         append(vertices, mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i]);
     }
-    GpuMesh out(vertices, 8, mesh.indices);
+    GpuMesh out(vertices, 8, mesh.indices, mesh.colours);
     checkGl("uploading mesh '" + mesh.name + "'");
     return out;
 }
@@ -126,6 +141,7 @@ GpuMesh uploadIndexed(const Mesh& mesh) {
 GpuMesh uploadFlat(const Mesh& mesh, const glm::mat4& world) {
     std::vector<glm::vec3> normals = checkedNormals(mesh);
     std::vector<float> vertices;
+    std::vector<glm::vec3> colours; // per corner, as the vertices are
     vertices.reserve(mesh.indices.size() * 11);
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t* corner = &mesh.indices[t];
@@ -137,9 +153,10 @@ GpuMesh uploadFlat(const Mesh& mesh, const glm::mat4& world) {
             append(vertices, normals[corner[k]]);
             append(vertices, mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[corner[k]]);
             append(vertices, flat);
+            if (mesh.hasColours()) colours.push_back(mesh.colours[corner[k]]);
         }
     }
-    GpuMesh out(vertices, 11, {});
+    GpuMesh out(vertices, 11, {}, colours);
     checkGl("uploading flat mesh '" + mesh.name + "'");
     return out;
 }

@@ -1,6 +1,6 @@
 // Vertex and index buffers: consumes a phong::Mesh (object space); produces a vertex array
 // object that draws it with the attribute locations of shaders/phong.vert (0 a_position,
-// 1 a_normal, 2 a_texCoord, 3 a_flatNormal).
+// 1 a_normal, 2 a_texCoord, 3 a_flatNormal, 4 a_colour where the mesh has vertex colours).
 #pragma once
 
 #include <phong/mesh.hpp>
@@ -19,7 +19,10 @@ class GpuMesh {
     GpuMesh() = default;
     // Uploads interleaved vertices (`floatsPerVertex` = 8, or 11 with a_flatNormal) and, if
     // `indices` is not empty, a GL_UNSIGNED_INT index buffer; else the vertices are drawn in order.
-    GpuMesh(std::span<const float> vertices, GLsizei floatsPerVertex, std::span<const std::uint32_t> indices);
+    // `colours`, one per vertex or empty, go in a buffer of their own (a_colour): a mesh without
+    // them is uploaded exactly as before.
+    GpuMesh(std::span<const float> vertices, GLsizei floatsPerVertex, std::span<const std::uint32_t> indices,
+            std::span<const glm::vec3> colours = {});
     ~GpuMesh();
     GpuMesh(GpuMesh&& other) noexcept;
     GpuMesh& operator=(GpuMesh&& other) noexcept;
@@ -35,6 +38,7 @@ class GpuMesh {
     GLuint vao_ = 0;
     GLuint vertices_ = 0;
     GLuint indices_ = 0; // 0 for a de-indexed (flat) mesh
+    GLuint colours_ = 0; // 0 without vertex colours
     GLsizei count_ = 0;  // indices, or vertices when de-indexed
 };
 

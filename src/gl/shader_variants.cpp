@@ -85,7 +85,8 @@ std::size_t VariantKeyHash::operator()(const VariantKey& key) const {
     mix(std::size_t(key.lightCount));
     for (int i = 0; i < key.lightCount; ++i) mix(std::size_t(key.lightTypes[std::size_t(i)]));
     mix(std::size_t(key.blinn) | std::size_t(key.twoSided) << 1 | std::size_t(key.colorMap) << 2 |
-        std::size_t(key.specularMap) << 3 | std::size_t(key.emissiveMap) << 4 | std::size_t(key.shadows) << 5);
+        std::size_t(key.specularMap) << 3 | std::size_t(key.emissiveMap) << 4 | std::size_t(key.shadows) << 5 |
+        std::size_t(key.vertexColours) << 6);
     return h;
 }
 
@@ -126,6 +127,8 @@ std::string variantDefines(const VariantKey& key) {
     out += define("PHONG_COLOR_MAP", key.colorMap ? "1" : "0");
     out += define("PHONG_SPECULAR_MAP", key.specularMap ? "1" : "0");
     out += define("PHONG_EMISSIVE_MAP", key.emissiveMap ? "1" : "0");
+    // Only where the mesh has colours: a mesh without compiles today's text, byte for byte.
+    if (key.vertexColours) out += define("PHONG_VERTEX_COLOURS", "1");
     return out;
 }
 
@@ -141,6 +144,7 @@ std::string variantName(const VariantKey& key) {
     name += std::string(", maps:") + (key.colorMap ? " colour" : "") + (key.specularMap ? " specular" : "") +
             (key.emissiveMap ? " emissive" : "");
     if (key.shadows) name += ", shadows";
+    if (key.vertexColours) name += ", vertex colours";
     return name;
 }
 

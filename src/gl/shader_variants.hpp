@@ -1,6 +1,6 @@
 // From shaders/ to the sources one program compiles: consumes a shader file's name and a
 // VariantKey (what the frame and the object fix: shading mode, per-term image, light set,
-// specular model, sidedness, which maps exist); produces GLSL ES 3.00 text with the key's
+// specular model, sidedness, which maps exist, vertex colours); produces GLSL ES 3.00 text with the key's
 // #defines after the #version line and every `#include "X.glsl"` line replaced by
 // shaders/X.glsl. The gl back end caches one program per key (gl_renderer.cpp).
 #pragma once
@@ -30,7 +30,8 @@ struct VariantKey {
     bool colorMap = true; // the object has the map: sampled, else its texel reads 1
     bool specularMap = false;
     bool emissiveMap = false;
-    bool shadows = false; // PHONG_SHADOWS in phong.frag: some light casts (shadow_pass.hpp)
+    bool shadows = false;       // PHONG_SHADOWS in phong.frag: some light casts (shadow_pass.hpp)
+    bool vertexColours = false; // PHONG_VERTEX_COLOURS: the mesh's a_colour multiplies md
 
     bool operator==(const VariantKey&) const = default;
     // The frame's part of the key: the light set, shading, specular model and sidedness.

@@ -79,8 +79,18 @@ void refuseHugeUnsigned(const py::handle& object) {
         throw usageError("Mesh: indices: a value is far beyond the vertex count");
 }
 
+// Vertex colours: one (r, g, b) ≥ 0 row per position.
+std::vector<glm::vec3> colourRows(const py::object& colours, std::size_t n) {
+    std::vector<glm::vec3> rows = floatRows<3>("Mesh: colours", colours);
+    if (rows.size() != n) throw usageError("Mesh: colours: expected one row per position (" + std::to_string(n) + ")");
+    for (std::size_t i = 0; i < n; ++i)
+        if (rows[i].r < 0.0f || rows[i].g < 0.0f || rows[i].b < 0.0f)
+            throw usageError("Mesh: colours: row " + std::to_string(i) + " is below 0");
+    return rows;
+}
+
 std::shared_ptr<Mesh> makeMesh(const py::handle& positions, const py::object& normals, const py::object& uvs,
-                               const py::object& indices, const std::string& name) {
+                               const py::object& indices, const std::string& name, const py::object& colours) {
     auto mesh = std::make_shared<Mesh>();
     mesh->name = name;
     mesh->positions = floatRows<3>("Mesh: positions", positions);
@@ -97,6 +107,7 @@ std::shared_ptr<Mesh> makeMesh(const py::handle& positions, const py::object& no
         if (mesh->uvs.size() != n)
             throw usageError("Mesh: uvs: expected one row per position (" + std::to_string(n) + ")");
     }
+    if (!colours.is_none()) mesh->colours = colourRows(colours, n);
     if (normals.is_none()) {
         computeSmoothNormals(*mesh);
         return mesh;
@@ -126,11 +137,12 @@ py::array indexArray(const std::vector<std::uint32_t>& indices) {
 
 const char* kMeshDoc = R"(An indexed triangle mesh: what the chapter's vertex shader reads.
 
-Mesh(positions, normals=None, uvs=None, indices=None, name="")
+Mesh(positions, normals=None, uvs=None, indices=None, name="", colours=None)
 
 positions: (N, 3) float32 in object space; normals: (N, 3), normalized here (None: area-weighted
 smooth normals); uvs: (N, 2), t = 0 is the texture's top row (None: (0, 0)); indices: (M, 3)
-uint32, counter-clockwise = front (None: positions are a triangle list, 3 per triangle).
+uint32, counter-clockwise = front (None: positions are a triangle list, 3 per triangle);
+colours: (N, 3) vertex colours >= 0 that multiply md (None: white).
 Any real dtype is converted to float32 and any integer dtype to uint32; other dtypes raise
 TypeError. A wrong shape, NaN or infinity, a zero normal or an index out of range raises
 phong.UsageError (a ValueError). Arrays must be C-contiguous (a strided view such as
@@ -142,7 +154,7 @@ A Mesh is immutable: its properties return copies.)";
 void bindMesh(py::module_& m) {
     py::class_<Mesh, std::shared_ptr<Mesh>>(m, "Mesh", kMeshDoc)
         .def(py::init(&makeMesh), py::arg("positions"), py::arg("normals") = py::none(), py::arg("uvs") = py::none(),
-             py::arg("indices") = py::none(), py::arg("name") = "")
+             py::arg("indices") = py::none(), py::arg("name") = "", py::arg("colours") = py::none())
         .def_property_readonly(
             "positions", [](const Mesh& s) { return vectorArray(s.positions); },
             "(N, 3) float32 copy of the object-space positions")
@@ -151,6 +163,9 @@ void bindMesh(py::module_& m) {
         .def_property_readonly(
             "uvs", [](const Mesh& s) { return vectorArray(s.uvs); },
             "(N, 2) float32 copy of the texture coordinates ((0, 2) when the mesh has none)")
+        .def_property_readonly(
+            "colours", [](const Mesh& s) { return vectorArray(s.colours); },
+            "(N, 3) float32 copy of the vertex colours ((0, 3) when the mesh has none)")
         .def_property_readonly(
             "indices", [](const Mesh& s) { return indexArray(s.indices); },
             "(M, 3) uint32 copy of the triangles' vertex indices")

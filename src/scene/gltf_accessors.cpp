@@ -240,6 +240,19 @@ std::vector<glm::vec2> readUv(GltfDocument& doc, const json::Value& ref) {
     return out;
 }
 
+std::vector<glm::vec3> readColours(GltfDocument& doc, const json::Value& ref) {
+    json::Value type = doc.item("accessors", ref.indexBelow(doc.count("accessors"), "accessors")).get("type");
+    const std::string name = type.string();
+    if (name != "VEC3" && name != "VEC4") throw type.error("COLOR_0 must be VEC3 or VEC4, got '" + name + "'");
+    const std::size_t k = name == "VEC4" ? 4 : 3;
+    std::vector<float> f = readFloats(doc, ref, int(k), {Float, UnsignedByte, UnsignedShort});
+    if (*std::min_element(f.begin(), f.end()) < 0.0f)
+        throw ref.error("accessor " + std::to_string(ref.index()) + " (COLOR_0) holds a colour below 0");
+    std::vector<glm::vec3> out(f.size() / k);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {f[k * i], f[k * i + 1], f[k * i + 2]};
+    return out;
+}
+
 std::vector<std::uint32_t> readIndices(GltfDocument& doc, const json::Value& ref, std::size_t vertexCount) {
     View v = validated(doc, ref, 1, {UnsignedByte, UnsignedShort, UnsignedInt});
     if (v.normalized) throw ref.error("index accessor must not be normalized");

@@ -23,6 +23,9 @@ std::vector<float> readFloats(GltfDocument& doc, const json::Value& ref, int com
                               std::initializer_list<int> allowed);
 std::vector<glm::vec3> readVec3(GltfDocument& doc, const json::Value& ref); // FLOAT VEC3
 std::vector<glm::vec2> readUv(GltfDocument& doc, const json::Value& ref);   // FLOAT or normalized UBYTE/USHORT VEC2
+// COLOR_0: FLOAT or normalized UBYTE/USHORT, VEC3 or VEC4 (alpha read, checked and dropped:
+// phong draws opaque); a float component below 0 is an error.
+std::vector<glm::vec3> readColours(GltfDocument& doc, const json::Value& ref);
 // UNSIGNED_BYTE/SHORT/INT SCALAR, each checked < vertexCount.
 std::vector<std::uint32_t> readIndices(GltfDocument& doc, const json::Value& ref, std::size_t vertexCount);
 

@@ -14,6 +14,8 @@
 // - Morph targets at the mesh's default weights; cameras placed by their first node, for
 //   --camera (gltf_cameras.hpp).
 // - uv as is: glTF's (0,0) is the image's top-left, phong's internal convention.
+// - COLOR_0 multiplies md (Mesh::colours); its alpha is dropped (phong draws opaque).
+//   Morph targets' COLOR_0 deltas are not applied. doubleSided: gltf_materials.cpp.
 // - Lights: sd = ss = color × intensity, sa = 0 (glTF lights have no ambient part); point and
 //   spot fall off as 1/d² (kq = 1), glTF's physical law; `range` is ignored.
 
@@ -55,6 +57,7 @@ Mesh flatShaded(const Mesh& indexed) {
             flat.positions.push_back(p[k]);
             flat.normals.push_back(n);
             if (!indexed.uvs.empty()) flat.uvs.push_back(indexed.uvs[i]);
+            if (indexed.hasColours()) flat.colours.push_back(indexed.colours[i]);
         }
     }
     return flat;
@@ -97,6 +100,10 @@ Mesh readPrimitive(GltfDocument& doc, const Value& primitive, const Value& meshV
     if (std::optional<Value> uv = attributes.find("TEXCOORD_0")) {
         mesh.uvs = gltf::readUv(doc, *uv);
         sameCount(*uv, mesh.uvs.size());
+    }
+    if (std::optional<Value> colour = attributes.find("COLOR_0")) {
+        mesh.colours = gltf::readColours(doc, *colour);
+        sameCount(*colour, mesh.colours.size());
     }
     if (std::optional<Value> indices = primitive.find("indices")) {
         mesh.indices = gltf::readIndices(doc, *indices, n);

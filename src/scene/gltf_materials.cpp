@@ -11,8 +11,9 @@
 // surface, not a broad white highlight over everything.
 //   me        = emissiveFactor × KHR_materials_emissive_strength   me map = emissiveTexture
 //   opacity   = baseColorFactor.a
+//   doubleSided: lit two-sided and never culled (Material::doubleSided)
 // metallicRoughnessTexture, normalTexture and occlusionTexture have no term in the chapter's
-// model and are ignored; so are alphaMode and doubleSided.
+// model and are ignored; so is alphaMode.
 
 #include "scene/gltf_materials.hpp"
 
@@ -182,6 +183,7 @@ Material MaterialReader::material(std::optional<std::size_t> index) {
     m.shininess = terms.sh;
     m.ambient = 0.2f * terms.md;
     if (!value) return m;
+    if (std::optional<json::Value> d = value->find("doubleSided")) m.doubleSided = d->boolean();
     if (std::optional<json::Value> f = value->find("emissiveFactor")) m.emissive = f->colour();
     if (std::optional<json::Value> t = value->find("emissiveTexture")) m.emissiveMap = texture(*t);
     std::optional<json::Value> extensions = value->find("extensions");

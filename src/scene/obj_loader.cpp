@@ -5,7 +5,7 @@
 //           before any `usemtl` use the default Material (white md, no map).
 //
 // Decisions (each one an error message in obj_loader_test.cpp):
-// - Statements: v (3 or 4 numbers, or 6: "x y z r g b" with the colour ignored), vt (2 or 3),
+// - Statements: v (3 or 4 numbers, or 6: "x y z r g b", a vertex colour), vt (2 or 3),
 //   vn (3), f, mtllib, usemtl. Accepted and ignored: g o s l p mg lod shadow_obj trace_obj
 //   bevel c_interp d_interp (grouping, smoothing groups, points and lines have no bearing on
 //   lit triangles). Free-form geometry (vp cstype curv surf … usemap) is skipped with one
@@ -27,6 +27,9 @@
 //   Welding by position index, not by (v, vt), keeps uv seams from showing as normal seams;
 //   vertices that have a vn keep it (normalized).
 // - Missing vt → uv (0, 0). OBJ's v runs up from the image's bottom: stored as (u, 1 − v).
+// - Vertex colours (`v x y z r g b`, r g b ≥ 0) multiply md. Once one v has a colour, a v
+//   without one is white; a file without any gives meshes without colours. The colour belongs
+//   to the position index, so it is part of the (v, vt, vn) identity of a vertex.
 // - A material's map -s/-o (mtl_loader.hpp) are baked into its object's uvs, in OBJ's
 //   convention (u·su + ou, v·sv + ov) before the flip: one Object per material makes that exact.
 // - A file without faces is an error: there would be nothing to draw.
@@ -97,6 +100,7 @@ class ObjReader {
   private:
     void statement(const Statement& s);
     void vertex(const Statement& s);
+    void vertexColour(const Statement& s, glm::vec3 colour);
     void face(const Statement& s);
     void materialLibraries(const Statement& s);
     void useMaterial(const Statement& s);
@@ -111,6 +115,7 @@ class ObjReader {
     StatementReader in_;
     LoadWarnings& warnings_;
     std::vector<glm::vec3> positions_;
+    std::vector<glm::vec3> colours_; // per position, once some v had a colour (white before it); else empty
     std::vector<glm::vec2> uvs_;
     std::vector<glm::vec3> normals_; // normalized; zero where the file's vn was zero
     obj::MaterialLibrary library_;
@@ -143,6 +148,7 @@ std::vector<Object> ObjReader::read() {
     std::vector<Object> result;
     for (ObjectBuilder& object : objects_) {
         smoothMissingNormals(object);
+        if (!colours_.empty()) object.mesh.colours.resize(object.mesh.positions.size(), glm::vec3(1.0f));
         Object o;
         o.material = material(object, textures);
         object.mesh.name =
@@ -192,6 +198,7 @@ void ObjReader::vertex(const Statement& s) {
         if (n != 3 && n != 4 && n != 6)
             throw in_.error(s, "'v' needs 3 or 4 numbers (6 with a vertex colour), got " + std::to_string(n));
         positions_.push_back({x[0], x[1], x[2]});
+        if (n == 6 || !colours_.empty()) vertexColour(s, n == 6 ? glm::vec3(x[3], x[4], x[5]) : glm::vec3(1.0f));
     } else if (s.keyword == "vt") {
         if (n != 2 && n != 3) throw in_.error(s, "'vt' needs 2 or 3 numbers, got " + std::to_string(n));
         uvs_.push_back({x[0], 1.0f - x[1]});
@@ -201,6 +208,13 @@ void ObjReader::vertex(const Statement& s) {
         float length = glm::length(normal);
         normals_.push_back(length > 0.0f ? normal / length : glm::vec3(0.0f));
     }
+}
+
+void ObjReader::vertexColour(const Statement& s, glm::vec3 colour) {
+    if (colour.r < 0.0f || colour.g < 0.0f || colour.b < 0.0f)
+        throw in_.error(s, "a vertex colour must be ≥ 0 (r g b after x y z)");
+    colours_.resize(positions_.size() - 1, glm::vec3(1.0f)); // the positions before the first colour
+    colours_.push_back(colour);
 }
 
 int ObjReader::index(const Statement& s, std::string_view text, std::string_view token, std::size_t count,
@@ -256,6 +270,10 @@ std::uint32_t ObjReader::meshVertex(const Statement& s, ObjectBuilder& object, c
         throw in_.error(s, "more vertices than 32-bit indices can address");
     bool hasNormal = c.vn >= 0 && normals_[std::size_t(c.vn)] != glm::vec3(0.0f);
     object.mesh.positions.push_back(positions_[std::size_t(c.v)]);
+    if (!colours_.empty()) { // white for the vertices this object made before the first colour
+        object.mesh.colours.resize(object.mesh.positions.size() - 1, glm::vec3(1.0f));
+        object.mesh.colours.push_back(colours_[std::size_t(c.v)]);
+    }
     object.mesh.uvs.push_back(c.vt >= 0 ? uvs_[std::size_t(c.vt)] : glm::vec2(0.0f));
     object.mesh.normals.push_back(hasNormal ? normals_[std::size_t(c.vn)] : glm::vec3(0.0f));
     object.positionOf.push_back(c.v);

@@ -117,7 +117,7 @@ TEST(LoadObj, CommentsBlankLinesContinuationsCrlfAndIgnoredStatements) {
                       "v 0 0 0 # trailing comment\r\nv 1 0 0 0.5 0.5 0.5\nv 0 1 \\\n 0 1\n"
                       "l 1 2\np 3\nf 1 \\\n 2 \\\n 3\ns off\n";
     Mesh mesh = onlyMesh(loadOne("obj-syntax", obj));
-    EXPECT_EQ(mesh.positions[1], glm::vec3(1, 0, 0)); // the vertex colour is ignored
+    EXPECT_EQ(mesh.positions[1], glm::vec3(1, 0, 0)); // "v 1 0 0 0.5 0.5 0.5": x y z r g b
     EXPECT_EQ(mesh.positions[2], glm::vec3(0, 1, 0)); // "v 0 1 0 1": the w is ignored
     EXPECT_EQ(mesh.triangleCount(), 1u);
 }

@@ -1,7 +1,8 @@
 // PLY → phong::Objects (see mesh_formats.hpp). Consumes a .ply file: the header's elements
 // and properties, then their values as text or as little- or big-endian binary. Produces one
 // Object: positions, normals (the file's, else smooth ones), uvs (stored as (u, 1 − v), the
-// OBJ convention that MeshLab and Blender write) and triangles.
+// OBJ convention that MeshLab and Blender write), vertex colours (red green blue: an integer
+// type scaled by its largest value, uchar by 255; float as it is; alpha ignored) and triangles.
 //
 // Strict where the file is damaged: a header line that is not PLY 1.0, an unknown type, a
 // value that is not a number of its type, an index out of range, a file that ends before its
@@ -62,6 +63,26 @@ std::size_t sizeOf(Type t) {
 }
 
 bool isInteger(Type t) { return t != Type::Float32 && t != Type::Float64; }
+
+// What a colour component of type `t` is divided by: full intensity is the type's largest value.
+double largestValue(Type t) {
+    switch (t) {
+    case Type::Int8:
+        return 127.0;
+    case Type::Uint8:
+        return 255.0;
+    case Type::Int16:
+        return 32767.0;
+    case Type::Uint16:
+        return 65535.0;
+    case Type::Int32:
+        return 2147483647.0;
+    case Type::Uint32:
+        return 4294967295.0;
+    default:
+        return 1.0;
+    }
+}
 
 struct Property {
     std::string name;
@@ -244,7 +265,7 @@ Header readHeader(const std::string& path, const std::string& text) {
 
 // Where each vertex property phong uses is in an element's property list (−1 = absent).
 struct VertexLayout {
-    int x = -1, y = -1, z = -1, nx = -1, ny = -1, nz = -1, u = -1, v = -1, red = -1;
+    int x = -1, y = -1, z = -1, nx = -1, ny = -1, nz = -1, u = -1, v = -1, red = -1, green = -1, blue = -1;
 };
 
 VertexLayout layoutOf(const Element& e) {
@@ -260,6 +281,8 @@ VertexLayout layoutOf(const Element& e) {
                     : (n == "u" || n == "s" || n == "texture_u") ? &l.u
                     : (n == "v" || n == "t" || n == "texture_v") ? &l.v
                     : n == "red"                                 ? &l.red
+                    : n == "green"                               ? &l.green
+                    : n == "blue"                                ? &l.blue
                                                                  : nullptr;
         if (slot && !e.properties[std::size_t(i)].list) *slot = i;
     }
@@ -305,7 +328,9 @@ class PlyReader {
         VertexLayout l = layoutOf(e);
         if (l.x < 0 || l.y < 0 || l.z < 0) throw inputError(path_, 0, "element 'vertex' has no x, y and z properties");
         bool normals = l.nx >= 0 && l.ny >= 0 && l.nz >= 0, uvs = l.u >= 0 && l.v >= 0;
-        if (l.red >= 0) warnings_.warn(path_, 0, "vertex colours", "vertex colours (red green blue) are not drawn");
+        bool colours = l.red >= 0 && l.green >= 0 && l.blue >= 0;
+        if (!colours && (l.red >= 0 || l.green >= 0 || l.blue >= 0))
+            warnings_.warn(path_, 0, "vertex colours", "vertex colours need red, green and blue: not drawn");
         if (!values_.room(e.count, Type::Int8))
             throw values_.error("element 'vertex' has more vertices than the file holds");
         std::vector<double> row(e.properties.size()), items;
@@ -326,7 +351,23 @@ class PlyReader {
                 mesh_.normals.push_back(glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0.0f, 1.0f, 0.0f));
             }
             if (uvs) mesh_.uvs.push_back({float(row[std::size_t(l.u)]), 1.0f - float(row[std::size_t(l.v)])});
+            if (colours) mesh_.colours.push_back(colourOf(e, l, row, what));
         }
+    }
+
+    // red green blue of one vertex row, in [0, 1] for integer types.
+    glm::vec3 colourOf(const Element& e, const VertexLayout& l, const std::vector<double>& row,
+                       const std::string& what) {
+        glm::vec3 c;
+        const int at[3] = {l.red, l.green, l.blue};
+        for (int k = 0; k < 3; ++k) {
+            const std::size_t i = std::size_t(at[k]);
+            const double x = row[i] / largestValue(e.properties[i].type);
+            if (x < 0.0 || x > 3.4e38)
+                throw values_.error("a vertex colour in " + what + " is below 0 or past float's range");
+            c[k] = float(x);
+        }
+        return c;
     }
 
     void faces(const Element& e) {

@@ -78,20 +78,45 @@ TEST(LoadPly, BinaryEncodingsReadTheSameMesh) {
     }
 }
 
-TEST(LoadPly, VertexColoursAreAWarningAndStrictRefusesThem) {
+TEST(LoadPly, VertexColoursAreReadAndScaledByTheirTypesLargestValue) {
     std::string path =
         write("c.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                       "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
-                       "element face 1\nproperty list uchar uint vertex_index\nend_header\n"
-                       "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n");
+                       "property float z\nproperty uchar red\nproperty ushort green\nproperty float blue\n"
+                       "property uchar alpha\nelement face 1\nproperty list uchar uint vertex_index\nend_header\n"
+                       "0 0 0 255 0 0 9\n1 0 0 0 65535 0 9\n0 1 0 51 0 0.5 9\n3 0 1 2\n");
     std::vector<std::string> warnings;
     LoadOptions options;
     options.onWarning = [&](const std::string& line) { warnings.push_back(line); };
-    EXPECT_EQ(loadPly(path, options)[0].mesh->triangleCount(), 1u);
-    EXPECT_EQ(warnings, (std::vector<std::string>{path + ": warning: vertex colours (red green blue) are not drawn"}));
+    const Mesh mesh = *loadPly(path, options)[0].mesh; // a copy: the vector is a temporary
+    EXPECT_TRUE(warnings.empty());
+    EXPECT_EQ(mesh.colours, (std::vector<glm::vec3>{{1, 0, 0}, {0, 1, 0}, {0.2f, 0, 0.5f}})); // alpha ignored
+}
+
+TEST(LoadPly, AnIncompleteOrNegativeColourIsAWarningOrAnError) {
+    std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                       "property float z\nproperty float red\nproperty float %s\n"
+                       "element face 1\nproperty list uchar uint vertex_index\nend_header\n"
+                       "0 0 0 1 1\n1 0 0 1 1\n0 1 0 -1 1\n3 0 1 2\n";
+    char text[512];
+    std::snprintf(text, sizeof text, head.c_str(), "green"); // no blue
+    std::string path = write("c2.ply", text);
+    std::vector<std::string> warnings;
+    LoadOptions options;
+    options.onWarning = [&](const std::string& line) { warnings.push_back(line); };
+    EXPECT_FALSE(loadPly(path, options)[0].mesh->hasColours());
+    EXPECT_EQ(warnings,
+              (std::vector<std::string>{path + ": warning: vertex colours need red, green and blue: not drawn"}));
     options.strict = true;
     EXPECT_EQ(errorMessage([&] { loadPly(path, options); }, ExitCode::BadInput),
-              path + ": vertex colours (red green blue) are not drawn");
+              path + ": vertex colours need red, green and blue: not drawn");
+    std::string withBlue = text;
+    withBlue.replace(withBlue.find("property float green"), 20, "property float green\nproperty float blue");
+    withBlue.replace(withBlue.find("0 1 0 -1 1"), 10, "0 1 0 -1 1 1");
+    withBlue.replace(withBlue.find("0 0 0 1 1\n"), 10, "0 0 0 1 1 1\n");
+    withBlue.replace(withBlue.find("1 0 0 1 1\n"), 10, "1 0 0 1 1 1\n");
+    path = write("c3.ply", withBlue);
+    EXPECT_EQ(errorMessage([&] { loadPly(path); }, ExitCode::BadInput),
+              path + ":15: a vertex colour in vertex 2 is below 0 or past float's range");
 }
 
 TEST(LoadPly, DamageIsAnErrorNamingWhere) {

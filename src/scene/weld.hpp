@@ -16,7 +16,8 @@ struct WeldOptions {
     float smoothCos = 0.866f; // normals closer than 30° are averaged; wider angles are creases
 };
 
-// Vertices keep their own index and uv: only positions and normals change. Returns the
+// Vertices keep their own index, uv and colour (two coincident corners of different colours
+// stay two vertices): only positions and normals change. Returns the
 // number of vertices whose position was moved onto another's.
 std::size_t weldCoincidentVertices(Mesh& mesh, std::span<const std::uint32_t> candidates, WeldOptions options = {});
 

@@ -133,10 +133,11 @@ template <class F> inline Vec3<F> shadeColour(const FrameShading& frame, const Q
     const Pixels<F> p = pixelsOf(b);
     const F uvS = varyingAt(b, p, varying::uv), uvT = varyingAt(b, p, varying::uv + 1);
     Vec3<F> md = texel(o.colourMap, uvS, uvT) * lanes3<F>(mat.diffuse);
+    if (o.vertexColours) md = md * vec3At(b, p, varying::colour); // phong.frag: × v_colour
     Vec3<F> colour = md;
     if (frame.shading == Shading::Vertex) {
-        Vec3<F> d = sideVec3At(b, p, frame.twoSided, varying::d, varying::dBack);
-        Vec3<F> s = sideVec3At(b, p, frame.twoSided, varying::s, varying::sBack);
+        Vec3<F> d = sideVec3At(b, p, o.twoSided, varying::d, varying::dBack);
+        Vec3<F> s = sideVec3At(b, p, o.twoSided, varying::s, varying::sBack);
 #if defined(PHONG_SIMD_AVX512) // GCC fuses d·md + s here as it does in the AVX2 build only when told
         colour = {_mm512_fmadd_ps(d.x, md.x, s.x), _mm512_fmadd_ps(d.y, md.y, s.y), _mm512_fmadd_ps(d.z, md.z, s.z)};
 #else
@@ -144,7 +145,7 @@ template <class F> inline Vec3<F> shadeColour(const FrameShading& frame, const Q
 #endif
     } else if (frame.shading != Shading::None) {
         Vec3<F> n = frame.shading == Shading::Flat ? flatNormalOf(b) : normalize(vec3At(b, p, varying::normal));
-        n = normalSign(b, frame.twoSided) * n;
+        n = normalSign(b, o.twoSided) * n;
         Vec3<F> v = normalize(vec3At(b, p, varying::view));
         // The specular and emissive maps are read here only: vertex lighting ignores them.
         Vec3<F> ms = texel(o.specularMap, uvS, uvT).x * lanes3<F>(mat.specular);

@@ -7,6 +7,7 @@
 #include "soft/fragment_shader.hpp"
 #include "soft/setup.hpp"
 
+#include "shading/faces.hpp"
 #include "shading/phong.hpp"
 
 #include <phong/error.hpp>
@@ -34,8 +35,11 @@ MapShading mapShading(const std::shared_ptr<const Texture>& map) {
     return m;
 }
 
-ObjectShading objectShading(const Object& object, const VertexBuffer& vertices, const Mesh& mesh) {
+ObjectShading objectShading(const Object& object, const VertexBuffer& vertices, const Mesh& mesh,
+                            const RenderOptions& options) {
     ObjectShading o;
+    o.twoSided = shading::litTwoSided(object.material, options);
+    o.vertexColours = options.shading != Shading::Vertex && shading::hasVertexColours(mesh, "soft");
     o.mesh = &mesh;
     o.vertices = &vertices;
     o.world = object.world;
@@ -104,10 +108,9 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
                           std::span<const Mesh* const> meshes) {
     FrameShading f;
     f.shading = options.shading;
-    f.twoSided = options.twoSided;
     f.blinn = options.specular == SpecularModel::Blinn;
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
-        f.objects.push_back(objectShading(scene.objects[i], vertices[i], *meshes[i]));
+        f.objects.push_back(objectShading(scene.objects[i], vertices[i], *meshes[i], options));
     for (const Light& light : scene.lights)
         f.lights.push_back({light, glm::normalize(light.direction), glm::normalize(light.spotDirection)});
     return f;

@@ -52,14 +52,15 @@ struct ObjectShading {
     MapShading specularMap; // ms = texel.r × specular   (Fragment and Flat shading only)
     MapShading emissiveMap; // me = texel.rgb × emissive (Fragment and Flat shading only)
     Material material;
+    bool twoSided = false;      // --two-sided, or the material is doubleSided (shading/faces.hpp)
+    bool vertexColours = false; // md × v_colour (not in Shading::Vertex: there v_d holds the colour)
 };
 
 struct FrameShading {
     std::vector<ObjectShading> objects;
     std::vector<ShadingLight> lights;
     Shading shading = Shading::Fragment;
-    bool twoSided = false;
-    bool blinn = false; // SpecularModel::Blinn
+    bool blinn = false; // SpecularModel::Blinn (sidedness is per object: ObjectShading::twoSided)
 };
 
 FrameShading frameShading(const Scene& scene, const RenderOptions& options, std::span<const VertexBuffer> vertices,

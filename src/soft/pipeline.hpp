@@ -34,6 +34,9 @@ constexpr int s = 14;       // v_s
 constexpr int dBack = 17;   // v_dBack  (Shading::Vertex with twoSided)
 constexpr int sBack = 20;   // v_sBack
 constexpr int max = 23;
+// v_colour (a mesh with vertex colours): in every shading but Vertex, right after v_texCoord,
+// where v_d would be; Shading::Vertex folds the colour into v_d in the vertex stage instead.
+constexpr int colour = 11;
 } // namespace varying
 
 // gl_Position and what draw's post-vertex-shader step (draw_pt_post_vs.c) derives from it.
@@ -47,7 +50,8 @@ struct VertexPosition {
 // every triangle that uses such a vertex, testing it once per vertex rather than per triangle.
 constexpr std::uint32_t kNonFinite = 1u << 31;
 
-// Vertices with their varyings, `stride` floats each (11, 17 or 23: only what the shading needs).
+// Vertices with their varyings, `stride` floats each (11, 14 with v_colour, 17 or 23: only what
+// the shading needs).
 struct VertexBuffer {
     int stride = varying::uv + 2;
     std::vector<VertexPosition> positions;

@@ -10,6 +10,8 @@
 #include "soft/shadow_map.hpp"
 #include "soft/vertex_stage.hpp"
 
+#include "shading/faces.hpp"
+
 #include <phong/error.hpp>
 
 #include <algorithm>
@@ -45,12 +47,14 @@ Geometry runGeometry(const Scene& scene, const RenderOptions& options) {
     g.chunks.resize(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         VertexBuffer& vb = g.vertices[i];
-        vb.stride = varyingStride(options.shading, options.twoSided);
+        const VertexUniforms u = vertexUniforms(scene.objects[i], scene, options);
+        vb.stride = varyingStride(u);
         vb.resize(g.meshes[i]->positions.size());
-        runVertexStage(*g.meshes[i], vertexUniforms(scene.objects[i], scene, options), 0, vb.size(), vb);
+        runVertexStage(*g.meshes[i], u, 0, vb.size(), vb);
         g.chunks[i].clipped.stride = vb.stride;
         AssemblyInput in{g.meshes[i], &vb, std::uint16_t(i), options.width, options.height,
-                         tileGrid(options.width, options.height).tilesX, options.cull};
+                         tileGrid(options.width, options.height).tilesX,
+                         shading::cullFor(scene.objects[i].material, options)};
         assembleTriangles(in, 0, g.meshes[i]->triangleCount(), g.chunks[i]);
     }
     return g;
@@ -194,6 +198,7 @@ void shadeFragment(PixelProbe& out, const Scene& scene, const ObjectShading& o, 
     const Material& mat = o.material;
     out.uv = {varyingAt(p.attribute[varying::uv], fx, fy, out.w), varyingAt(p.attribute[varying::uv + 1], fx, fy, out.w)};
     out.material.md = texelAt(o.colourMap, p, out.x, out.glY) * mat.diffuse;
+    if (o.vertexColours) out.material.md *= vec3At(p, varying::colour, fx, fy);
     out.material.ma = mat.ambient;
     out.material.sh = mat.shininess;
     out.worldPos = vec3At(p, varying::worldPos, fx, fy);
@@ -275,8 +280,8 @@ PixelProbe ProbeFrame::probe(int x, int y) {
     Planes planes = planesOf(win, g.vertices[out.object]);
     out.w = wAt(planes, float(x), float(out.glY));
     out.depth = win.triangle->z.at(float(x), float(out.glY));
-    shadeFragment(out, scene, state_->frame.objects[out.object], planes, options.twoSided && !out.front,
-                  state_->shadows);
+    const ObjectShading& o = state_->frame.objects[out.object];
+    shadeFragment(out, scene, o, planes, o.twoSided && !out.front, state_->shadows);
     const Object& object = scene.objects[out.object];
     out.barycentric = barycentricOf(out.worldPos, worldCorner(object, mesh, out.vertices[0]),
                                     worldCorner(object, mesh, out.vertices[1]), worldCorner(object, mesh, out.vertices[2]));

@@ -22,6 +22,7 @@
 #include "soft/vertex_stage.hpp"
 
 #include "scene/shadow_frustum.hpp"
+#include "shading/faces.hpp"
 #include "shading/light_block.hpp"
 
 #include <phong/error.hpp>
@@ -150,8 +151,8 @@ public:
 private:
     void ensureThreads(int n);
     void runVertexStages(const Scene& scene, const RenderOptions& options, std::span<const Mesh* const> meshes);
-    void runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid,
-                     Image& image);
+    void runGeometry(const Scene& scene, const RenderOptions& options, std::span<const Mesh* const> meshes,
+                     const TileGrid& grid, Image& image);
     void runTiles(const FrameShading& frame, std::span<const TriangleChunk> chunks, const TileGrid& grid,
                   const Framebuffer& fb, int samples);
 
@@ -182,7 +183,7 @@ void SoftRenderer::runVertexStages(const Scene& scene, const RenderOptions& opti
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         VertexUniforms u = vertexUniforms(scene.objects[i], scene, options);
         const Mesh& mesh = *meshes[i];
-        out[i].stride = varyingStride(options.shading, options.twoSided);
+        out[i].stride = varyingStride(u);
         out[i].resize(mesh.positions.size());
         const std::size_t step = chunkSize(mesh.positions.size(), kMinVertexChunk, kVertexChunk, threads_);
         std::size_t chunks = (mesh.positions.size() + step - 1) / step;
@@ -194,8 +195,8 @@ void SoftRenderer::runVertexStages(const Scene& scene, const RenderOptions& opti
 
 // Job 0 sizes the frame's Image (allocating it, the first time, costs a page fault per 4 KiB:
 // 2,000 at 1080p) while the other threads start on the triangle chunks.
-void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mesh* const> meshes, const TileGrid& grid,
-                               Image& image) {
+void SoftRenderer::runGeometry(const Scene& scene, const RenderOptions& options, std::span<const Mesh* const> meshes,
+                               const TileGrid& grid, Image& image) {
     const std::vector<VertexBuffer>& vertices = vertices_;
     std::vector<ChunkJob> jobs;
     std::size_t total = 0;
@@ -214,7 +215,7 @@ void SoftRenderer::runGeometry(const RenderOptions& options, std::span<const Mes
         }
         const ChunkJob& job = jobs[j - 1];
         AssemblyInput in{meshes[job.object], &vertices[job.object], job.object, options.width, options.height,
-                         grid.tilesX, options.cull, options.msaa};
+                         grid.tilesX, shading::cullFor(scene.objects[job.object].material, options), options.msaa};
         TriangleChunk& chunk = chunks_[j - 1];
         chunk.triangles.clear();
         chunk.tileOf.clear();
@@ -272,7 +273,7 @@ void SoftRenderer::render(const Scene& scene, const RenderOptions& options, Imag
 
     TileGrid grid = tileGrid(options.width, options.height);
     runVertexStages(scene, options, meshes);
-    runGeometry(options, meshes, grid, image);
+    runGeometry(scene, options, meshes, grid, image);
     FrameShading frame = frameShading(scene, options, vertices_, meshes);
     if (shadow::anyCasts(scene, options) && (options.shading == Shading::Fragment || options.shading == Shading::Flat)) {
         shadowMaps_ = renderShadowMaps(scene, meshes, options, *pool_); // issue 17

@@ -4,6 +4,7 @@
 #include "soft/clipper.hpp"        // finite
 #include "soft/fragment_stage.hpp" // avx2Available
 
+#include "shading/faces.hpp"
 #include "shading/phong.hpp"
 
 #include <phong/error.hpp>
@@ -48,21 +49,34 @@ glm::vec4 viewport(glm::vec4 clip, int width, int height, bool fused) {
             viewportAxis(clip.z, oow, 0.5f, 0.5f, fused), oow};
 }
 
-void writeVertexLighting(const VertexUniforms& u, glm::vec3 normal, glm::vec3 view, glm::vec3 worldPos, float* out) {
+// v_d, v_s (and the back pair). A vertex colour is md's factor, and md is not known per
+// vertex (the colour map is per fragment): it multiplies d here, as phong.vert does.
+void writeVertexLighting(const VertexUniforms& u, glm::vec3 normal, glm::vec3 view, glm::vec3 worldPos,
+                         const glm::vec3* colour, float* out) {
     const Material& mat = *u.material;
     // Vertex lighting ignores the specular and emissive maps (they are per fragment).
     shading::SurfaceColours m{glm::vec3(1.0f), mat.specular, mat.ambient, mat.emissive, mat.shininess, u.blinn};
     glm::vec3 n = glm::normalize(normal);
     shading::VertexLighting front = shading::vertexLighting(n, view, worldPos, m, u.lights);
+    if (colour) front.d = front.d * *colour;
     for (int i = 0; i < 3; ++i) {
         out[varying::d + i] = front.d[i];
         out[varying::s + i] = front.s[i];
     }
     if (!u.twoSided) return;
     shading::VertexLighting back = shading::vertexLighting(-n, view, worldPos, m, u.lights);
+    if (colour) back.d = back.d * *colour;
     for (int i = 0; i < 3; ++i) {
         out[varying::dBack + i] = back.d[i];
         out[varying::sBack + i] = back.s[i];
+    }
+}
+
+// v_colour = a_colour, apart from the other varyings so that the AVX2 loop stays as it is.
+void writeColours(const Mesh& mesh, std::size_t begin, std::size_t end, VertexBuffer& out) {
+    for (std::size_t i = begin; i < end; ++i) {
+        float* v = out.varyingsOf(i) + varying::colour;
+        v[0] = mesh.colours[i].r, v[1] = mesh.colours[i].g, v[2] = mesh.colours[i].b;
     }
 }
 
@@ -78,7 +92,8 @@ VertexUniforms vertexUniforms(const Object& object, const Scene& scene, const Re
     u.width = options.width;
     u.height = options.height;
     u.shading = options.shading;
-    u.twoSided = options.twoSided;
+    u.twoSided = shading::litTwoSided(object.material, options);
+    u.colours = object.mesh && shading::hasVertexColours(*object.mesh, "soft");
     u.blinn = options.specular == SpecularModel::Blinn;
     u.material = &object.material;
     u.lights = scene.lights;
@@ -88,6 +103,13 @@ VertexUniforms vertexUniforms(const Object& object, const Scene& scene, const Re
 int varyingStride(Shading shading, bool twoSided) {
     if (shading != Shading::Vertex) return varying::uv + 2;
     return twoSided ? varying::max : varying::dBack;
+}
+
+static_assert(varying::colour == varying::uv + 2, "v_colour follows v_texCoord where v_d is not");
+
+int varyingStride(const VertexUniforms& u) {
+    const int stride = varyingStride(u.shading, u.twoSided);
+    return u.colours && u.shading != Shading::Vertex ? stride + 3 : stride;
 }
 
 std::uint32_t clipMask(glm::vec4 c) {
@@ -103,6 +125,7 @@ glm::vec4 viewportTransformUnfused(glm::vec4 clip, int width, int height) { retu
 
 void runVertexStage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end, VertexBuffer& out) {
     const bool hasUv = mesh.uvs.size() == mesh.positions.size();
+    if (u.colours && u.shading != Shading::Vertex) writeColours(mesh, begin, end, out);
     if (u.shading != Shading::Vertex && avx2Available()) { // 8 at a time; the rest below
         const std::size_t whole = begin + (end - begin) / 8 * 8;
         runVertexStageAvx2(mesh, u, begin, whole, out);
@@ -128,7 +151,8 @@ void runVertexStage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin
         }
         v[varying::uv] = uv.x;
         v[varying::uv + 1] = uv.y;
-        if (u.shading == Shading::Vertex) writeVertexLighting(u, normal, view, glm::vec3(worldPos), v);
+        if (u.shading == Shading::Vertex)
+            writeVertexLighting(u, normal, view, glm::vec3(worldPos), u.colours ? &mesh.colours[i] : nullptr, v);
     }
 }
 

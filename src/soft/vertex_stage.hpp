@@ -1,10 +1,10 @@
 // Vertex stage: the chapter's vertex shader (shaders/phong.vert) in C++, then draw's
 // post-vertex-shader step (clip mask, perspective divide, viewport).
 //
-// Consumes: one object's mesh (object-space positions, normals, uvs), its world matrix, the
+// Consumes: one object's mesh (object-space positions, normals, uvs, colours), its world matrix, the
 //           camera's viewMat and projMat, and — for Shading::Vertex — the lights and material.
 // Produces: a VertexBuffer: gl_Position, window coordinates, the clip mask and the varyings
-//           (v_worldPos, v_normal, v_view, v_texCoord and, for vertex lighting, v_d, v_s).
+//           (v_worldPos, v_normal, v_view, v_texCoord, v_colour and, for vertex lighting, v_d, v_s).
 #pragma once
 
 #include "soft/pipeline.hpp"
@@ -25,7 +25,8 @@ struct VertexUniforms {
     glm::vec3 eyePos{0.0f};
     int width = 1, height = 1;
     Shading shading = Shading::Fragment;
-    bool twoSided = false;
+    bool twoSided = false;               // --two-sided, or the material is doubleSided (shading/faces.hpp)
+    bool colours = false;                // the mesh's vertex colours multiply md (v_colour, or v_d in Vertex)
     bool blinn = false;                  // Shading::Vertex: SpecularModel::Blinn
     const Material* material = nullptr;  // Shading::Vertex
     std::span<const Light> lights;       // Shading::Vertex
@@ -35,6 +36,8 @@ VertexUniforms vertexUniforms(const Object& object, const Scene& scene, const Re
 
 // Floats per vertex the fragment stage will read for this shading.
 int varyingStride(Shading shading, bool twoSided);
+// The same for an object's uniforms: v_colour's 3 floats on top where it has vertex colours.
+int varyingStride(const VertexUniforms& u);
 
 // Runs the vertex shader on vertices [begin, end) of `mesh` into `out` (already sized).
 void runVertexStage(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end, VertexBuffer& out);

@@ -135,3 +135,25 @@ def test_non_contiguous_texture_is_refused():
     with pytest.raises(TypeError, match="expected a C-contiguous array"):
         phong.Texture(rgba[::-1])
     assert np.array_equal(phong.Texture(np.ascontiguousarray(rgba[::-1])).array, rgba[::-1])
+
+
+def test_vertex_colours_equal_the_obj_files_and_are_checked(tmp_path):
+    colours = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [0.5, 0.5, 0.5]], np.float32)
+    obj = tmp_path / "coloured.obj"
+    write_obj(obj)
+    lines = obj.read_text().splitlines()
+    lines[:5] = [f"{line} {r:g} {g:g} {b:g}" for line, (r, g, b) in zip(lines[:5], colours)]  # v x y z r g b
+    obj.write_text("\n".join(lines) + "\n")
+    loaded = phong.load(str(obj))
+    ours = phong.Mesh(POSITIONS, normals=NORMALS, uvs=UVS, indices=INDICES, colours=colours)
+    assert np.array_equal(ours.colours, loaded.objects[0].mesh.colours)
+    assert phong.Mesh(POSITIONS, indices=INDICES).colours.shape == (0, 3)
+    scene = phong.Scene([phong.Object(ours, loaded.objects[0].material)], lights=loaded.lights, camera=loaded.camera)
+    renderer = phong.Renderer("soft")
+    assert np.array_equal(renderer.render(scene, 96, 72), renderer.render(loaded, 96, 72))
+    with pytest.raises(phong.UsageError, match="colours: expected one row per position"):
+        phong.Mesh(POSITIONS, indices=INDICES, colours=colours[:4])
+    negative = colours.copy()
+    negative[1, 2] = -0.5
+    with pytest.raises(phong.UsageError, match="colours: row 1 is below 0"):
+        phong.Mesh(POSITIONS, indices=INDICES, colours=negative)
