@@ -26,6 +26,12 @@ find_package(OpenEXR REQUIRED)  # `render --aov-format exr` (src/image/exr)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(GLES REQUIRED IMPORTED_TARGET glesv2)
+# WebP textures (src/image/webp.cpp) where libwebp-dev is installed (scripts/install-deps.sh);
+# without it the build goes on and a .webp texture is refused with a line saying why.
+pkg_check_modules(WEBP IMPORTED_TARGET libwebp)
+if(NOT WEBP_FOUND)
+  message(STATUS "phong: libwebp not found, WebP textures are refused (scripts/install-deps.sh installs libwebp-dev)")
+endif()
 if(PHONG_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

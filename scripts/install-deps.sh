@@ -11,6 +11,7 @@ packages=(
   libpng-dev libjpeg62-turbo-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
   libfreetype-dev fonts-dejavu-core libgif-dev libopenexr-dev
+  libwebp-dev # .webp textures (src/image/webp.cpp); the build works without it and says so
   libglfw3-dev libimgui-dev
   libtinyobjloader-dev # bench/load only: the speed reference for the OBJ loader, never linked into phong
 )

@@ -5,6 +5,8 @@ target_include_directories(phong_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # "
 target_link_libraries(phong_testing PUBLIC phong_image phong_scene GTest::gtest PRIVATE phong_test_flags)
 target_compile_definitions(phong_testing PUBLIC PHONG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                 PHONG_BINARY="$<TARGET_FILE:phong>")
+# support/texture_files.cpp encodes WebP through libwebp where phong_image decodes it.
+target_compile_definitions(phong_testing PRIVATE PHONG_HAVE_WEBP=$<BOOL:${WEBP_FOUND}>)
 
 # End-to-end tests: the CLI, golden images, soft vs gl.
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

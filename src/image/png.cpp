@@ -1,4 +1,4 @@
-// PNG through libpng, and readImage's choice of reader.
+// PNG through libpng.
 //
 // Consumes: a PNG of any colour type and bit depth (grey, grey+alpha, palette with or without
 //           tRNS, RGB, RGBA; 1 to 16 bits; interlaced or not) / an RGBA8 Image to write.
@@ -256,14 +256,6 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
     png_destroy_write_struct(&png, &info);
     if (!ok) throw backendError("cannot encode PNG: " + (info ? failure.message : std::string("out of memory")));
     return bytes;
-}
-
-Image readImage(const std::string& path) {
-    std::uint8_t magic[kSignatureBytes] = {};
-    std::size_t got = std::fread(magic, 1, kSignatureBytes, image_detail::openForReading(path).get());
-    if (got == kSignatureBytes && png_sig_cmp(magic, 0, kSignatureBytes) == 0) return readPng(path);
-    if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) return readJpeg(path);
-    throw inputError(path, 0, "not a PNG or JPEG image");
 }
 
 } // namespace phong

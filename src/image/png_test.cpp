@@ -319,11 +319,11 @@ TEST(ReadImage, ChoosesTheReaderFromTheSignatureNotTheName) {
     fs::path text = dir / "notes.png";
     writeBytes(text, Bytes{'G', 'I', 'F', '8', '9', 'a'});
     EXPECT_EQ(errorMessage([&] { readImage(text.string()); }, ExitCode::BadInput),
-              text.string() + ": not a PNG or JPEG image");
+              text.string() + ": not a PNG, JPEG, BMP, WebP or TGA image (a TGA file is known by its .tga name)");
     fs::path empty = dir / "empty.png";
     writeBytes(empty, Bytes{});
     EXPECT_EQ(errorMessage([&] { readImage(empty.string()); }, ExitCode::BadInput),
-              empty.string() + ": not a PNG or JPEG image");
+              empty.string() + ": not a PNG, JPEG, BMP, WebP or TGA image (a TGA file is known by its .tga name)");
     std::string missing = (dir / "missing.png").string();
     EXPECT_EQ(errorMessage([&] { readImage(missing); }, ExitCode::BadInput),
               missing + ": cannot open: No such file or directory");

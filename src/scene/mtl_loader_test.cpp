@@ -132,7 +132,8 @@ TEST(LoadMtlErrors, UnreadableColourMapNamesTheMtlLineAndTheImagesProblem) {
               mtl + ":3: map_Kd 'nope.png': no such file; drawn without it");
     testing::writeText(dir / "a.mtl", "newmtl m\nmap_Kd text.png\n");
     EXPECT_EQ(errorMessage([&] { loadObj((dir / "a.obj").string()); }, ExitCode::BadInput),
-              mtl + ":2: map_Kd: " + (dir / "text.png").string() + ": not a PNG or JPEG image");
+              mtl + ":2: map_Kd: " + (dir / "text.png").string() +
+                  ": not a PNG, JPEG, BMP, WebP or TGA image (a TGA file is known by its .tga name)");
 }
 
 } // namespace
