@@ -21,8 +21,24 @@ phong_fuzzer(image phong_scene phong_image)
 phong_fuzzer(gltf phong_scene)
 phong_fuzzer(ply phong_scene)
 phong_fuzzer(stl phong_scene)
+phong_fuzzer(tga phong_scene phong_image)
+phong_fuzzer(bmp phong_scene phong_image)
+phong_fuzzer(webp phong_scene phong_image)
 phong_fuzzer(scene phong_scene)
 phong_fuzzer(soft phong_soft)
 # The --light grammar without the rest of the CLI (its library pulls in the viewer and GL).
 phong_fuzzer(light phong_api)
 target_sources(fuzz_light PRIVATE ${CMAKE_SOURCE_DIR}/src/cli/light_spec.cpp ${CMAKE_SOURCE_DIR}/src/cli/parse.cpp)
+
+# Seed corpora of tga, bmp and webp, written at build time by the tests' own encoders
+# (fuzz_seeds.cpp, tests/support/texture_files.cpp) into fuzz/seeds/NAME/; run.sh reads them
+# beside fuzz/corpus/NAME/.
+if(TARGET phong_testing)
+  add_executable(fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds.cpp)
+  target_link_libraries(fuzz_seeds PRIVATE phong_testing)
+  set(seeds ${CMAKE_BINARY_DIR}/fuzz/seeds)
+  add_custom_command(OUTPUT ${seeds}/written COMMAND fuzz_seeds ${seeds} COMMAND ${CMAKE_COMMAND} -E touch ${seeds}/written
+                     DEPENDS fuzz_seeds COMMENT "Writing the image fuzzers' seed corpora" VERBATIM)
+  add_custom_target(fuzz_seed_corpora DEPENDS ${seeds}/written)
+  add_dependencies(phong_fuzzers fuzz_seed_corpora)
+endif()

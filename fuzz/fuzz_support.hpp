@@ -5,6 +5,8 @@
 #include "scene/assets.hpp"
 
 #include <phong/error.hpp>
+#include <phong/image.hpp>
+#include <phong/texture.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -69,6 +71,25 @@ int meshFileTarget(const char* name, const char* ext, Load load, const std::uint
             for (std::uint32_t i : mesh.indices)
                 if (i >= mesh.positions.size()) __builtin_trap();
         }
+    } catch (const phong::Error&) {
+        // A refused file is the right answer.
+    }
+    return 0;
+}
+
+// The body of an image-reader target: writes the input as `input.EXT` (TGA is known by its
+// name), reads it with `read`, and traps unless the image holds the pixels its size says; a
+// small one goes on into the mip chain both back ends sample (Texture::fromImage).
+template <class Read>
+int imageFileTarget(const char* name, const char* ext, Read read, const std::uint8_t* data, std::size_t size) {
+    const std::filesystem::path path = scratchDir(name) / (std::string("input") + ext);
+    writeFile(path, asText(data, size));
+    try {
+        phong::Image image = read(path.string());
+        if (image.width <= 0 || image.height <= 0 ||
+            image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
+            __builtin_trap();
+        if (image.width <= 256 && image.height <= 256) phong::Texture::fromImage(std::move(image), "input");
     } catch (const phong::Error&) {
         // A refused file is the right answer.
     }

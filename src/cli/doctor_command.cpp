@@ -5,7 +5,7 @@
 //   [gl]        GL_VENDOR, GL_RENDERER, GL_VERSION, GL_SHADING_LANGUAGE_VERSION, EGL version
 //   [backend]   what `--backend auto` will choose, and why (chooseBackend's own reasoning)
 //   [cpu]       the x86 features the soft back end can dispatch to, and what it uses
-//   [libraries] libpng, libjpeg-turbo, giflib, OpenEXR, FreeType, GLFW, Dear ImGui, GLM, compiler
+//   [libraries] libpng, libjpeg-turbo, libwebp, giflib, OpenEXR, FreeType, GLFW, Dear ImGui, GLM, compiler
 //   [display]   whether `phong view` can open a window
 //   [programs]  ffmpeg (turntable's MP4), xvfb-run
 //   [problems]  each failed probe and what to install or set

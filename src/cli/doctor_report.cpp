@@ -8,6 +8,7 @@
 #include "gl/egl_platform.hpp"
 #include "gl/probe.hpp"
 #include "image/text.hpp"
+#include "image/texture_formats.hpp"
 #include "soft/fragment_stage.hpp" // avx2Available
 
 #include <phong/error.hpp>
@@ -127,6 +128,7 @@ Section librarySection(DoctorReport& report) {
 #else
     s.add("libjpeg", "API " + std::to_string(JPEG_LIB_VERSION));
 #endif
+    s.add("libwebp", webpVersion());
     s.add("giflib",
           dotted(GIFLIB_MAJOR, GIFLIB_MINOR, GIFLIB_RELEASE) + " (built against; giflib has no run-time query)");
     s.add("OpenEXR", std::string(OPENEXR_VERSION_STRING) + " (built against)");

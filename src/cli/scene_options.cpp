@@ -51,7 +51,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
         ->allow_extra_args(false); // one spec per --light, so MESH is never taken for a spec
     app.footer(lightSpecHelp());
     auto material = inGroup("Material");
-    material("--texture", o.texture, "md colour map, PNG or JPEG [mesh's map_Kd; brick for built-ins]");
+    material("--texture", o.texture, "md colour map, PNG, JPEG, TGA, BMP or WebP [mesh's map_Kd; brick for built-ins]");
     material("--mat-diffuse", o.matDiffuse, "md factor R,G,B [1,1,1]");
     material("--mat-specular", o.matSpecular, "ms R,G,B [1,1,1]");
     material("--mat-ambient", o.matAmbient, "ma R,G,B [0.2,0.2,0.2]");

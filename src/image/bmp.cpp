@@ -15,6 +15,7 @@
 
 #include "image/byte_reader.hpp"
 #include "image/png.hpp"
+#include "image/texture_formats.hpp"
 
 #include <array>
 #include <bit>
@@ -108,8 +109,8 @@ struct RowDecoder {
         for (int x = 0; x < width; ++x, out += 4) {
             if (b.bits == 8) {
                 if (p[x] >= palette.size())
-                    in.fail("BMP palette index " + str(p[x]) + " is outside the palette of " +
-                            str(std::int64_t(palette.size())) + " colours");
+                    in.fail("BMP palette index " + str(p[x]) + " is outside the palette (entries 0.." +
+                            str(std::int64_t(palette.size()) - 1) + ")");
                 std::memcpy(out, palette[p[x]].data(), 4);
             } else if (b.bits == 24) {
                 const std::uint8_t* q = p + 3 * x;

@@ -3,6 +3,7 @@
 // padding included; each kind of damage is refused with its one-line message.
 
 #include "image/png.hpp"
+#include "image/texture_formats.hpp"
 #include "support/error_expect.hpp"
 #include "support/image_expect.hpp"
 #include "support/texture_files.hpp"
@@ -176,7 +177,7 @@ TEST(ReadBmp, DamagedDataIsRefused) {
     expectRefused("short-palette", Bytes(pal.begin(), pal.begin() + 14 + 40 + 5),
                   "truncated BMP palette: the file ends at byte 59");
     expectRefused("index", bmpBytes(paletted(3, {2, 1, 3, 0, 0, 0, 1, 0})),
-                  "BMP palette index 3 is outside the palette of 3 colours");
+                  "BMP palette index 3 is outside the palette (entries 0..2)");
     BmpSpec s = rgb(24, 2, stored({kBottom, kTop}, 3));
     s.pixelOffset = 20;
     expectRefused("offset-inside", bmpBytes(s),

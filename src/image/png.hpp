@@ -1,6 +1,5 @@
-// The texture readers — PNG (libpng), JPEG (libjpeg-turbo), WebP (libwebp), and TGA and BMP
-// (phong's own) — and atomic PNG writing. Readers check the image size from the header
-// before decoding anything.
+// PNG (libpng) and JPEG (libjpeg-turbo) reading, and atomic PNG writing.
+// Readers check the image size from the header before decoding anything.
 #pragma once
 
 #include <phong/image.hpp>
@@ -19,15 +18,7 @@ inline constexpr long long kMaxTexturePixels = 64LL * 1024 * 1024;
 Image readPng(const std::string& path);
 // Baseline/progressive JPEG (grey, RGB, CMYK) → RGBA8. Throws inputError (exit 3).
 Image readJpeg(const std::string& path);
-// TGA types 1/2/3 and their RLE forms 9/10/11 (tga.cpp lists what is read) → RGBA8.
-Image readTga(const std::string& path);
-// BMP: BITMAPINFOHEADER/V4/V5, 8-bit paletted, 24/32-bit BI_RGB, 32-bit BI_BITFIELDS → RGBA8.
-Image readBmp(const std::string& path);
-// Still WebP, lossy or lossless → RGBA8; without libwebp at build time, an inputError saying so.
-Image readWebp(const std::string& path);
-bool webpSupported(); // libwebp was found when phong was configured
-// Picks the reader from the file's signature bytes, not its name; TGA, which has no
-// signature, from a `.tga` name (any case) or TGA 2.0's footer. All throw inputError (exit 3).
+// Picks the reader by signature (PNG, JPEG, BMP, WebP), TGA by name or footer (read_image.cpp).
 Image readImage(const std::string& path);
 
 // Writes a PNG through a temporary file in the same folder + rename: the target is either

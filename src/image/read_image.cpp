@@ -5,6 +5,7 @@
 
 #include "image/png.hpp"
 #include "image/reader_support.hpp"
+#include "image/texture_formats.hpp"
 
 #include <phong/error.hpp>
 

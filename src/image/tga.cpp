@@ -14,6 +14,7 @@
 
 #include "image/byte_reader.hpp"
 #include "image/png.hpp"
+#include "image/texture_formats.hpp"
 
 #include <array>
 #include <vector>
@@ -141,9 +142,9 @@ void readRle(ByteReader& in, const PixelFormat& f, Image& image) {
         const std::uint8_t header = in.byte("TGA RLE data");
         const std::size_t count = (header & 0x7fu) + 1;
         if (count > total - done)
-            in.fail("TGA RLE packet of " + std::to_string(count) + " pixels at pixel " + std::to_string(done) +
-                    " runs past the end of the " + str(unsigned(image.width)) + "x" + str(unsigned(image.height)) +
-                    " image");
+            in.fail("TGA RLE packet at pixel " + std::to_string(done) + " overruns the " + str(unsigned(image.width)) +
+                    "x" + str(unsigned(image.height)) + " image (it covers pixels " + std::to_string(done) + ".." +
+                    std::to_string(done + count - 1) + " of 0.." + std::to_string(total - 1) + ")");
         if (header & 0x80) {
             in.read(pixel, f.bytes, "TGA RLE data");
             f.toRgba(in, pixel, out);

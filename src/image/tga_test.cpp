@@ -3,6 +3,7 @@
 // is refused with its one-line message.
 
 #include "image/png.hpp"
+#include "image/texture_formats.hpp"
 #include "support/error_expect.hpp"
 #include "support/image_expect.hpp"
 #include "support/texture_files.hpp"
@@ -177,10 +178,10 @@ TEST(ReadTga, DamagedDataIsRefused) {
     TgaSpec rle = trueColour(24, 0x20, {0x84, 1, 2, 3, 0x01, 4, 5, 6, 7, 8, 9}); // 5 + 2 pixels: one too many
     rle.imageType = 10;
     expectRefused("rle-overrun", tgaBytes(rle),
-                  "TGA RLE packet of 2 pixels at pixel 5 runs past the end of the 3x2 image");
+                  "TGA RLE packet at pixel 5 overruns the 3x2 image (it covers pixels 5..6 of 0..5)");
     rle.data = {0x86, 1, 2, 3};
     expectRefused("rle-overrun-first", tgaBytes(rle),
-                  "TGA RLE packet of 7 pixels at pixel 0 runs past the end of the 3x2 image");
+                  "TGA RLE packet at pixel 0 overruns the 3x2 image (it covers pixels 0..6 of 0..5)");
     rle.data = {0x81, 1, 2, 3, 0x83, 1, 2};
     expectRefused("rle-short", tgaBytes(rle), "truncated TGA RLE data: the file ends at byte 25");
 }

@@ -9,6 +9,7 @@
 
 #include "image/png.hpp"
 #include "image/reader_support.hpp"
+#include "image/texture_formats.hpp"
 
 #include <phong/error.hpp>
 #include <phong/limits.hpp>
@@ -88,5 +89,14 @@ Image readWebp(const std::string& path) {
 #endif
 
 bool webpSupported() { return PHONG_HAVE_WEBP; }
+
+std::string webpVersion() {
+#if PHONG_HAVE_WEBP
+    const int v = WebPGetDecoderVersion(); // 0xMMmmpp
+    return std::to_string(v >> 16) + "." + std::to_string(v >> 8 & 0xff) + "." + std::to_string(v & 0xff);
+#else
+    return "absent (not found when phong was built: WebP textures are refused)";
+#endif
+}
 
 } // namespace phong

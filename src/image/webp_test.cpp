@@ -3,6 +3,7 @@
 // without libwebp, every WebP is refused with the line that says why.
 
 #include "image/png.hpp"
+#include "image/texture_formats.hpp"
 #include "support/error_expect.hpp"
 #include "support/image_expect.hpp"
 #include "support/texture_files.hpp"

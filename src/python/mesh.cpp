@@ -191,7 +191,7 @@ trilinear|bilinear|nearest. The mip chain is Mesa's glGenerateMipmap's, as for f
             [](const std::string& path) {
                 return std::make_shared<Texture>(Texture::fromImage(readImage(path), path));
             },
-            py::arg("path"), "A PNG or JPEG file as a texture (phong.InputError for a bad file).")
+            py::arg("path"), "A PNG, JPEG, TGA, BMP or WebP file as a texture (phong.InputError for a bad file).")
         .def_property_readonly("width", &Texture::width)
         .def_property_readonly("height", &Texture::height)
         .def_property_readonly(

@@ -175,7 +175,7 @@ void bindRender(py::module_& m) {
     m.def("aov_names", &aovNames, "The names renderer.aovs() accepts.");
     m.def(
         "read_image", [](const std::string& path) { return imageArray(std::make_unique<Image>(readImage(path))); },
-        py::arg("path"), "A PNG or JPEG file as an (H, W, 4) uint8 array (phong.InputError for a bad file).");
+        py::arg("path"), "A PNG, JPEG, TGA, BMP or WebP file as an (H, W, 4) uint8 array (phong.InputError for a bad file).");
     m.def(
         "write_png",
         [](const py::handle& array, const std::string& path) {
