@@ -99,7 +99,7 @@ TEST(TextureFormats, TextureOptionTakesATgaOrBmpToo) {
     EXPECT_EQ(images[2].pixels, images[0].pixels);
 }
 
-// A texture file with damage `what`: exit 3, one line, `MTL:2: map_Kd: FILE: what`, no image.
+// A texture file with damage `what`: exit 3, one line, `phong: MTL:2: map_Kd: FILE: what`, no image.
 void expectRefused(const fs::path& dir, const std::string& name, const Bytes& bytes, const std::string& what) {
     const fs::path file = dir / name;
     writeBytes(file, bytes);
@@ -107,7 +107,8 @@ void expectRefused(const fs::path& dir, const std::string& name, const Bytes& by
     const fs::path out = dir / "never.png";
     RunResult r = runPhong("render " + obj + " --backend soft --size 16x16 -o " + out.string());
     EXPECT_EQ(r.exitCode, 3) << name << ": " << r.err;
-    EXPECT_EQ(r.err, (dir / "bad.mtl").string() + ":2: map_Kd: " + file.string() + ": " + what + "\n") << name;
+    EXPECT_EQ(r.err, "phong: " + (dir / "bad.mtl").string() + ":2: map_Kd: " + file.string() + ": " + what + "\n")
+        << name;
     EXPECT_FALSE(fs::exists(out)) << name;
 }
 
