@@ -150,9 +150,11 @@ Image readBmp(const std::string& path) {
         in.fail("BMP pixel data at byte " + str(header.pixelOffset) + " starts inside the headers (they end at byte " +
                 str(std::int64_t(in.offset())) + ")");
     in.seek(header.pixelOffset);
+    const std::int64_t height = header.height < 0 ? -header.height : header.height;
+    const std::size_t stride = (std::size_t(header.width) * header.bits + 31) / 32 * 4;
+    in.require(stride * std::uint64_t(height), "BMP pixel data");
 
-    Image image(int(header.width), int(header.height < 0 ? -header.height : header.height));
-    const std::size_t stride = (std::size_t(image.width) * header.bits + 31) / 32 * 4;
+    Image image(int(header.width), int(height));
     std::vector<std::uint8_t> row(stride);
     for (int y = 0; y < image.height; ++y) {
         in.read(row.data(), stride, "BMP pixel data");

@@ -1,7 +1,8 @@
 // ByteReader: a file read front to back by phong's own strict readers (TGA, BMP). Consumes
 // the file in 64 KiB blocks; produces exactly the bytes asked for, or an inputError naming
 // the part of the file that was cut short (`FILE: truncated TGA pixel data: the file ends at
-// byte N`). Nothing is allocated from a header's word: the caller checks sizes first.
+// byte N`). Nothing is allocated from a header's word: the caller checks sizes first, and
+// `require` checks that the file holds what the header promises before the image is made.
 #pragma once
 
 #include "image/reader_support.hpp"
@@ -19,7 +20,10 @@ namespace phong::image_detail {
 
 class ByteReader {
   public:
-    explicit ByteReader(const std::string& path) : path_(path), file_(openForReading(path)) {}
+    explicit ByteReader(const std::string& path) : path_(path), file_(openForReading(path)) {
+        struct stat info {};
+        if (fstat(fileno(file_.get()), &info) == 0 && S_ISREG(info.st_mode)) size_ = std::uint64_t(info.st_size);
+    }
 
     const std::string& path() const { return path_; }
     std::uint64_t offset() const { return offset_; }
@@ -41,6 +45,16 @@ class ByteReader {
         if (next_ == end_ && !refill()) truncated(what);
         ++offset_;
         return buffer_[next_++];
+    }
+
+    // The next `n` bytes must be in the file: checked from its size before the caller
+    // allocates for them, so that a 30-byte file cannot claim 256 MiB of pixels. (Files
+    // whose size is unknown, pipes, are checked by the reads alone.)
+    void require(std::uint64_t n, const char* what) {
+        if (size_ != kUnknown && (offset_ > size_ || n > size_ - offset_)) {
+            offset_ = size_;
+            truncated(what);
+        }
     }
 
     // Moves forward to `target` (≥ offset()). Past the end is not an error until a read.
@@ -73,6 +87,8 @@ class ByteReader {
     std::array<std::uint8_t, 64 * 1024> buffer_{};
     std::size_t next_ = 0, end_ = 0;
     std::uint64_t offset_ = 0; // of the next byte read, from the start of the file
+    static constexpr std::uint64_t kUnknown = ~std::uint64_t(0);
+    std::uint64_t size_ = kUnknown;
 };
 
 inline unsigned le16(const std::uint8_t* p) { return unsigned(p[0]) | unsigned(p[1]) << 8; }

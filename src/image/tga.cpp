@@ -174,6 +174,10 @@ Image readTga(const std::string& path) {
     std::uint8_t id[255]; // the image ID: free text, not used
     in.read(id, header.idLength, "TGA image ID");
     const PixelFormat format = readFormat(in, header);
+    // Raw pixels take their full size; each RLE packet covers at most 128 pixels for 1 + one pixel's bytes.
+    const std::uint64_t pixels = std::uint64_t(header.width) * header.height;
+    in.require(header.rle() ? (pixels + 127) / 128 * (1 + format.bytes) : pixels * format.bytes,
+               header.rle() ? "TGA RLE data" : "TGA pixel data");
     Image image(int(header.width), int(header.height));
     if (header.rle())
         readRle(in, format, image);
