@@ -173,6 +173,9 @@ TEST(ReadBmp, DamagedDataIsRefused) {
     Bytes good = bmpBytes(rgb(24, 2, stored({kBottom, kTop}, 3)));
     expectRefused("short-pixels", Bytes(good.begin(), good.end() - 1),
                   "truncated BMP pixel data: the file ends at byte " + std::to_string(good.size() - 1));
+    BmpSpec big = rgb(32, -4096, {1, 2, 3, 4}); // 16384×4096 texels promised, 4 bytes given
+    big.width = 16384;
+    expectRefused("promises-more", bmpBytes(big), "truncated BMP pixel data: the file ends at byte 58");
     Bytes pal = bmpBytes(paletted(3, {2, 1, 0, 0, 0, 0, 1, 0}));
     expectRefused("short-palette", Bytes(pal.begin(), pal.begin() + 14 + 40 + 5),
                   "truncated BMP palette: the file ends at byte 59");

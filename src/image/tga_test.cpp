@@ -167,6 +167,11 @@ TEST(ReadTga, DamagedDataIsRefused) {
     Bytes good = tgaBytes(trueColour(24, 0x20, stored({kTop, kBottom}, 3)));
     expectRefused("short-pixels", Bytes(good.begin(), good.end() - 1),
                   "truncated TGA pixel data: the file ends at byte " + std::to_string(good.size() - 1));
+    TgaSpec big = trueColour(32, 0x28, {1, 2, 3, 4}); // 16384×4096 texels promised, 4 bytes given
+    big.width = 16384, big.height = 4096;
+    expectRefused("promises-more", tgaBytes(big), "truncated TGA pixel data: the file ends at byte 22");
+    big.imageType = 10;
+    expectRefused("promises-more-rle", tgaBytes(big), "truncated TGA RLE data: the file ends at byte 22");
     TgaSpec map = colourMapped(24, {2, 3, 4});
     Bytes bytes = tgaBytes(map);
     expectRefused("short-map", Bytes(bytes.begin(), bytes.begin() + 22),
