@@ -18,7 +18,7 @@ inline constexpr long long kMaxTexturePixels = 64LL * 1024 * 1024;
 Image readPng(const std::string& path);
 // Baseline/progressive JPEG (grey, RGB, CMYK) → RGBA8. Throws inputError (exit 3).
 Image readJpeg(const std::string& path);
-// Picks the reader from the file's signature bytes, not its name.
+// Picks the reader by signature (PNG, JPEG, BMP, WebP), TGA by name or footer (read_image.cpp).
 Image readImage(const std::string& path);
 
 // Writes a PNG through a temporary file in the same folder + rename: the target is either
