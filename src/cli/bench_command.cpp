@@ -17,6 +17,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 namespace phong::cli {
 
@@ -28,20 +29,42 @@ void printJson(const std::vector<Timing>& timings) {
     std::cout << out.dump(2) << "\n";
 }
 
+// With `--msaa 1,4` a row names its sample count too: "soft@4x".
+std::string rowName(const std::vector<Timing>& timings, const Timing& t) {
+    for (const Timing& u : timings)
+        if (u.msaa != t.msaa) return t.backend + "@" + std::to_string(t.msaa) + "x";
+    return t.backend;
+}
+
 void printTable(const std::vector<Timing>& timings) {
     std::printf("%-8s %10s %10s %8s %10s %10s %10s  %s\n", "backend", "size", "triangles", "threads", "median_ms",
                 "min_ms", "max_ms", "renderer");
     for (const Timing& t : timings) {
         std::string size = std::to_string(t.width) + "x" + std::to_string(t.height);
-        std::printf("%-8s %10s %10zu %8d %10.2f %10.2f %10.2f  %s\n", t.backend.c_str(), size.c_str(), t.triangles,
+        std::printf("%-8s %10s %10zu %8d %10.2f %10.2f %10.2f  %s\n", rowName(timings, t).c_str(), size.c_str(), t.triangles,
                     t.threads, t.medianMs, t.minMs, t.maxMs, t.renderer.c_str());
     }
     for (std::size_t i = 1; i < timings.size(); ++i) {
         const Timing &a = timings[0], &b = timings[i];
         Comparison c = compare(a.last, b.last);
-        std::printf("%s/%s median ratio %.2f; images: PSNR %.1f dB, %.3f%% of pixels within 2 LSB\n", b.backend.c_str(),
-                    a.backend.c_str(), b.medianMs / a.medianMs, c.psnr, 100.0 * c.fractionWithin(2));
+        std::printf("%s/%s median ratio %.2f; images: PSNR %.1f dB, %.3f%% of pixels within 2 LSB\n",
+                    rowName(timings, b).c_str(), rowName(timings, a).c_str(), b.medianMs / a.medianMs, c.psnr, 100.0 * c.fractionWithin(2));
     }
+}
+
+// [issue 17] `--msaa 1,4`: the sample counts to time each back end at, round by round, so that
+// the cost of 4× against 1× is measured side by side in one run; one value (or none): as given.
+std::vector<int> msaaSweep(SceneOptions& o) {
+    if (!o.msaa || o.msaa->find(',') == std::string::npos) return {0};
+    std::vector<int> counts;
+    std::stringstream in(*o.msaa);
+    for (std::string one; std::getline(in, one, ',');) {
+        SceneOptions single = o;
+        single.msaa = one;
+        counts.push_back(buildRenderOptions(single).msaa); // checks it as --msaa does
+    }
+    o.msaa = std::to_string(counts.front());
+    return counts;
 }
 
 } // namespace
@@ -51,6 +74,8 @@ BenchCommand::BenchCommand(CLI::App& app) {
     addSceneOptions(*command_, scene_);
     // bench times every back end of --backends; --backend would be ignored, so it is not offered.
     command_->remove_option(command_->get_option("--backend"));
+    command_->get_option("--msaa")->description(
+        "1|4 samples per pixel, or a list (1,4): each back end timed at each, round by round [1]");
     framesOption_ = command_->add_option("--frames", frames_, "timed frames per back end [20; 5 with --suite]");
     warmupOption_ = command_->add_option("--warmup", warmup_, "untimed frames first [3; 1 with --suite]");
     backendsOption_ =
@@ -77,6 +102,7 @@ int BenchCommand::run() {
         options.threads = resolveThreads(options.threads);
         return runSuite({suiteNames(suite_), names, options, warmup_, frames_, json_});
     }
+    const std::vector<int> sweep = msaaSweep(scene_);
     Scene scene = buildScene(scene_);
     RenderOptions options = buildRenderOptions(scene_);
     options.threads = resolveThreads(options.threads);
@@ -86,7 +112,7 @@ int BenchCommand::run() {
         if (std::optional<std::string> why = cannotDraw(name, scene, options))
             (json_ ? std::cerr : std::cout) << name << ": skipped: " << *why << "\n";
         else
-            contenders.push_back({name, &renderers.get(name)});
+            for (int msaa : sweep) contenders.push_back({name, &renderers.get(name), msaa});
     }
     std::vector<Timing> timings = measure(contenders, scene, options, warmup_, frames_);
     json_ ? printJson(timings) : printTable(timings);

@@ -48,7 +48,7 @@ std::size_t triangleCount(const Scene& scene) {
 nlohmann::json jsonOf(const Timing& t) {
     return {{"backend", t.backend},     {"renderer", t.renderer}, {"width", t.width},   {"height", t.height},
             {"triangles", t.triangles}, {"threads", t.threads},   {"frames", t.frames}, {"median_ms", t.medianMs},
-            {"min_ms", t.minMs},        {"max_ms", t.maxMs}};
+            {"min_ms", t.minMs},        {"max_ms", t.maxMs},        {"msaa", t.msaa}};
 }
 
 namespace {
@@ -76,8 +76,13 @@ void summarize(std::vector<double> ms, Timing& t) {
 std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& scene, const RenderOptions& options,
                             int warmup, int frames) {
     std::vector<Timing> timings;
-    for (const Contender& c : contenders)
-        timings.push_back({c.name, "", options.width, options.height, options.threads, frames, triangleCount(scene)});
+    std::vector<RenderOptions> own(contenders.size(), options);
+    for (std::size_t i = 0; i < contenders.size(); ++i) {
+        const Contender& c = contenders[i];
+        if (c.msaa) own[i].msaa = c.msaa;
+        timings.push_back({c.name, "", options.width, options.height, options.threads,
+                           frames, triangleCount(scene), own[i].msaa});
+    }
     std::vector<std::vector<double>> ms(contenders.size());
     // Round-robin: on a shared machine the load drifts over seconds, and each round gives
     // every back end the same share of it. Every frame of a back end renders into the same
@@ -85,7 +90,7 @@ std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& 
     for (int round = 0; round < warmup + frames; ++round)
         for (std::size_t i = 0; i < contenders.size(); ++i) {
             auto start = std::chrono::steady_clock::now();
-            frame(contenders[i], scene, options, timings[i].last);
+            frame(contenders[i], scene, own[i], timings[i].last);
             auto end = std::chrono::steady_clock::now();
             if (round >= warmup) ms[i].push_back(std::chrono::duration<double, std::milli>(end - start).count());
         }

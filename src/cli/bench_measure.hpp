@@ -22,6 +22,7 @@ struct Timing {
     std::string backend, renderer;
     int width = 0, height = 0, threads = 0, frames = 0;
     std::size_t triangles = 0;
+    int msaa = 1; // issue 17: the samples per pixel it rendered with
     double medianMs = 0, minMs = 0, maxMs = 0;
     RenderStats stats; // the back end's own counters (zeros for gl and baseline)
     Image last;
@@ -45,10 +46,12 @@ class BenchRenderers {
 // Why `backend` cannot draw the scene (only the baseline has limits), or nothing.
 std::optional<std::string> cannotDraw(const std::string& backend, const Scene& scene, const RenderOptions& options);
 
-// A back end to time: its name (baseline, gl, soft) and renderer.
+// A back end to time: its name (baseline, gl, soft) and renderer; with `msaa` (issue 17:
+// `bench --msaa 1,4`) its sample count instead of the options'.
 struct Contender {
     std::string name;
     Renderer* renderer = nullptr;
+    int msaa = 0; // 0: the options' own
 };
 
 // `warmup` untimed rounds, then `frames` timed ones; in each round every contender renders

@@ -75,8 +75,10 @@ struct TileTriangle {
 // is first seen in pass 2 (most triangles of a dense mesh are never visible).
 class FragmentStage {
 public:
+    // `again` (issue 17: MSAA's layers after the first): the same tile and triangles as the
+    // previous call, whose interpolants are kept.
     void shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
-                   int tileX, int tileY, const Framebuffer& fb);
+                   int tileX, int tileY, const Framebuffer& fb, bool again = false);
 
     struct Interpolants {
         Plane oneOverW;

@@ -14,8 +14,10 @@ SetupTriangle atSample(const SetupTriangle& t, int s) {
 }
 
 void rasterizeTriangleMsaa(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, MsaaTileBuffers& b,
-                           bool avx2) {
-    for (int s = 0; s < kMsaaSamples; ++s) rasterizeTriangle(atSample(t, s), id, tileX, tileY, b.sample[s], avx2);
+                           bool avx2, bool avx512) {
+    if (t.small && avx2) return rasterizeSmallTriangleMsaaAvx2(t, id, tileX, tileY, b);
+    for (int s = 0; s < kMsaaSamples; ++s)
+        rasterizeTriangle(atSample(t, s), id, tileX, tileY, b.sample[s], avx2, avx512);
 }
 
 } // namespace phong::soft

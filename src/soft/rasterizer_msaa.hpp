@@ -33,6 +33,11 @@ SetupTriangle atSample(const SetupTriangle& t, int s);
 
 // Depth-tests the triangle at every sample of the tile's pixels, writing `id` where it wins.
 void rasterizeTriangleMsaa(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, MsaaTileBuffers& b,
-                           bool avx2);
+                           bool avx2, bool avx512 = false);
+
+// The same for a triangle with `small` set, all 4 samples in one pass with AVX2
+// (rasterizer_msaa_avx2.cpp): call only where avx2Available(). Bit-identical to the above.
+void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,
+                                    MsaaTileBuffers& b);
 
 } // namespace phong::soft

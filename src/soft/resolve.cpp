@@ -15,6 +15,22 @@ std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]) {
     return std::uint8_t(_mm_cvtss_si32(_mm_set_ss(std::clamp(average, 0.0f, 1.0f) * 255.0f)));
 }
 
+// resolveSamples for the 4 channels at once: the same float operations, lane by lane.
+std::uint32_t resolvePixel(const std::uint8_t rgba[kMsaaSamples][4]) {
+    const __m128i zero = _mm_setzero_si128();
+    __m128 sum = _mm_setzero_ps();
+    for (int s = 0; s < kMsaaSamples; ++s) {
+        std::int32_t packed;
+        std::memcpy(&packed, rgba[s], 4);
+        const __m128i u = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(packed), zero), zero);
+        sum = _mm_add_ps(sum, _mm_mul_ps(_mm_cvtepi32_ps(u), _mm_set1_ps(float(1.0 / 255.0))));
+    }
+    __m128 average = _mm_mul_ps(sum, _mm_set1_ps(1.0f / float(kMsaaSamples)));
+    average = _mm_min_ps(_mm_max_ps(average, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    const __m128i v = _mm_cvtps_epi32(_mm_mul_ps(average, _mm_set1_ps(255.0f)));
+    return std::uint32_t(_mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(v, zero), zero)));
+}
+
 namespace {
 
 // Whether any sample's rasterizer marked row pair `pair` (a superset of where ids are set).
@@ -29,19 +45,20 @@ const std::uint8_t* pixel(const Image& img, int x, int y) { return img.at(x, img
 
 } // namespace
 
-// A layer's ids are valid only in the row pairs it marks: a pair is cleared when first marked.
-void MsaaTile::setLayer(int layer, int pair, std::size_t at, std::uint32_t id) {
-    while (int(layers_.size()) <= layer) {
+// Layers 0..n−1 exist and hold row pair `pair`: a layer's ids are valid only in the row pairs
+// it marks, and a pair is cleared when first marked.
+void MsaaTile::useLayers(int n, int pair) {
+    while (int(layers_.size()) < n) {
         layers_.push_back(std::make_unique<TileBuffers>());
         std::fill(std::begin(layers_.back()->rowCovered), std::end(layers_.back()->rowCovered), std::uint8_t(0));
     }
-    TileBuffers& b = *layers_[std::size_t(layer)];
-    if (!b.rowCovered[pair]) {
+    for (int k = 0; k < n; ++k) {
+        TileBuffers& b = *layers_[std::size_t(k)];
+        if (b.rowCovered[pair]) continue;
         std::fill_n(&b.id[std::size_t(pair) * 2 * kTileSize], 2 * kTileSize, 0u);
         b.rowCovered[pair] = 1;
     }
-    b.id[at] = id;
-    used_ = std::max(used_, layer + 1);
+    used_ = std::max(used_, n);
 }
 
 // The 4 sample ids of each pixel of the quad at (lx, ly), pixel i in the fragment stage's
@@ -65,30 +82,45 @@ void MsaaTile::buildQuad(int pair, int lx) {
                                std::size_t((ly + 1) * kTileSize + lx), std::size_t((ly + 1) * kTileSize + lx + 1)};
     __m128i lanes[kMsaaSamples];
     if (quadIds(samples, lx, ly, lanes)) { // inside one triangle, or background: layer 0 is the resolve
-        if (const std::uint32_t id = std::uint32_t(_mm_cvtsi128_si32(lanes[0])))
-            for (int i = 0; i < 4; ++i) setLayer(0, pair, at[i], id);
+        if (const std::uint32_t id = std::uint32_t(_mm_cvtsi128_si32(lanes[0]))) {
+            useLayers(1, pair);
+            for (int i = 0; i < 4; ++i) layers_[0]->id[at[i]] = id;
+        }
         return;
     }
     alignas(16) std::uint32_t bySample[kMsaaSamples][4];
     for (int s = 0; s < kMsaaSamples; ++s) _mm_store_si128(reinterpret_cast<__m128i*>(bySample[s]), lanes[s]);
+    // Bit i: pixel i's 4 samples hold one id (most pixels of a quad an edge crosses).
+    const __m128i same = _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi32(lanes[1], lanes[0]), _mm_cmpeq_epi32(lanes[2], lanes[0])),
+                                       _mm_cmpeq_epi32(lanes[3], lanes[0]));
+    const unsigned pure = unsigned(_mm_movemask_ps(_mm_castsi128_ps(same)));
+    // Ranks by first appearance, pixel by pixel, sample by sample.
     std::uint32_t rank[kMaxLayers];
     int n = 0;
-    for (int i = 0; i < 4; ++i)
-        for (int s = 0; s < kMsaaSamples; ++s)
-            if (const std::uint32_t id = bySample[s][i]; id && std::find(rank, rank + n, id) == rank + n)
-                rank[n++] = id;
     for (int i = 0; i < 4; ++i) {
         EdgePixel e{std::uint16_t(at[i]), 0, {}, {}};
-        bool resolved = true; // all 4 samples hold the triangle layer 0 shows there (rank 0), or none
-        for (int s = 0; s < kMsaaSamples; ++s) {
+        const int distinct = (pure >> i) & 1 ? 1 : kMsaaSamples;
+        for (int s = 0; s < distinct; ++s) {
             const std::uint32_t id = bySample[s][i];
-            const int r = id ? int(std::find(rank, rank + n, id) - rank) : -1;
-            e.layer[s] = r < 0 ? kNone : std::uint8_t(r);
-            if (r >= 0 && !(e.layers & (1u << r))) setLayer(r, pair, at[i], id);
-            if (r >= 0) e.layers |= std::uint16_t(1u << r);
-            resolved &= id == bySample[0][i] && (id == 0 || r == 0);
+            int r = 0;
+            while (r < n && rank[r] != id) ++r;
+            if (r == n && id) rank[n++] = id;
+            e.layer[s] = id ? std::uint8_t(r) : kNone;
+            if (id) e.layers |= std::uint16_t(1u << r);
         }
-        if (!resolved) edges_.push_back(e);
+        if (distinct == 1) {
+            if (e.layer[0] == 0 || e.layer[0] == kNone) { // resolved by layer 0 alone
+                if (e.layer[0] == 0) useLayers(1, pair), layers_[0]->id[at[i]] = rank[0];
+                continue;
+            }
+            e.layer[1] = e.layer[2] = e.layer[3] = e.layer[0];
+        }
+        useLayers(n, pair);
+        for (unsigned todo = e.layers; todo; todo &= todo - 1) {
+            const int k = __builtin_ctz(todo);
+            layers_[std::size_t(k)]->id[at[i]] = rank[k];
+        }
+        edges_.push_back(e);
     }
 }
 
@@ -98,6 +130,7 @@ void MsaaTile::buildLayers() {
                   std::uint8_t(0));
     used_ = 0;
     edges_.clear();
+    edges_.reserve(kTileSize * kTileSize); // once: a tile has no more pixels
     for (int pair = 0; pair < kTileSize / 2; ++pair)
         if (anySampleCovers(samples, pair))
             for (int lx = 0; lx < kTileSize; lx += 2) buildQuad(pair, lx);
@@ -124,19 +157,17 @@ void MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameShading& fra
     fragments.shadeTile(frame, triangles, *layers_[0], tileX, tileY, fb);
     if (edges_.empty()) return;
     capture(0, *fb.image, tileX, tileY);
-    const Framebuffer layerFb{&scratch, {}};
+    const Framebuffer layerFb{&scratch, {}, true};
     for (int k = 1; k < used_; ++k) {
-        fragments.shadeTile(frame, triangles, *layers_[std::size_t(k)], tileX, tileY, layerFb);
+        fragments.shadeTile(frame, triangles, *layers_[std::size_t(k)], tileX, tileY, layerFb, true);
         capture(k, scratch, tileX, tileY);
     }
     Image& img = *fb.image;
     for (EdgePixel& e : edges_) {
-        std::uint8_t* out = img.at(tileX + e.at % kTileSize, img.height - 1 - (tileY + e.at / kTileSize));
-        for (int c = 0; c < 4; ++c) {
-            std::uint8_t v[kMsaaSamples];
-            for (int s = 0; s < kMsaaSamples; ++s) v[s] = e.layer[s] == kNone ? fb.background[c] : e.rgba[s][c];
-            out[c] = resolveSamples(v);
-        }
+        for (int k = 0; k < kMsaaSamples; ++k)
+            if (e.layer[k] == kNone) std::memcpy(e.rgba[k], fb.background, 4);
+        const std::uint32_t rgba = resolvePixel(e.rgba);
+        std::memcpy(img.at(tileX + e.at % kTileSize, img.height - 1 - (tileY + e.at / kTileSize)), &rgba, 4);
     }
 }
 

@@ -27,6 +27,8 @@ namespace phong::soft {
 
 // llvmpipe's resolve of one channel's 4 unorm8 samples.
 std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]);
+// The same for the 4 channels of 4 RGBA8 samples at once: the resolved RGBA8 pixel.
+std::uint32_t resolvePixel(const std::uint8_t rgba[kMsaaSamples][4]);
 
 // At most one layer per sample of a quad.
 constexpr int kMaxLayers = 4 * kMsaaSamples;
@@ -54,7 +56,7 @@ class MsaaTile {
 
     void buildLayers();
     void buildQuad(int pair, int lx);
-    void setLayer(int layer, int pair, std::size_t at, std::uint32_t id);
+    void useLayers(int n, int pair);
     void capture(int layer, const Image& from, int tileX, int tileY);
 
     std::vector<std::unique_ptr<TileBuffers>> layers_; // id and rowCovered only

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <random>
 
 namespace phong::soft {
 namespace {
@@ -27,6 +28,21 @@ TEST(Resolve, AveragesLikeTheBlitShader) {
     EXPECT_EQ(resolveSamples(b), 1);
     EXPECT_EQ(resolveSamples(c), 128);
     EXPECT_EQ(resolveSamples(d), 198);
+}
+
+// The 4-channel resolve is the per-channel one, lane by lane, for every kind of mix.
+TEST(Resolve, FourChannelsAtOnceMatchOneAtATime) {
+    std::mt19937 rng(4);
+    for (int n = 0; n < 20000; ++n) {
+        std::uint8_t rgba[kMsaaSamples][4];
+        for (auto& sample : rgba)
+            for (std::uint8_t& c : sample) c = std::uint8_t(n < 256 ? (n * 37 + (&c - &rgba[0][0]) * 11) & 0xFF : rng());
+        const std::uint32_t got = resolvePixel(rgba);
+        for (int c = 0; c < 4; ++c) {
+            const std::uint8_t v[kMsaaSamples] = {rgba[0][c], rgba[1][c], rgba[2][c], rgba[3][c]};
+            ASSERT_EQ((got >> (8 * c)) & 0xFF, resolveSamples(v)) << "channel " << c << " of case " << n;
+        }
+    }
 }
 
 // A triangle whose right edge is the vertical line x = 10.5 (GL window coordinates) covers the
