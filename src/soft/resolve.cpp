@@ -40,9 +40,6 @@ bool anySampleCovers(const MsaaTileBuffers& b, int pair) {
     return false;
 }
 
-// The pixel (x, y) (GL window coordinates) of an image, top row first.
-const std::uint8_t* pixel(const Image& img, int x, int y) { return img.at(x, img.height - 1 - y); }
-
 } // namespace
 
 // Layers 0..n−1 exist and hold row pair `pair`: a layer's ids are valid only in the row pairs
@@ -97,8 +94,11 @@ void MsaaTile::buildQuad(int pair, int lx) {
     // Ranks by first appearance, pixel by pixel, sample by sample.
     std::uint32_t rank[kMaxLayers];
     int n = 0;
+    const std::uint32_t row = std::uint32_t(height_ - 1 - (tileY_ + ly)) * std::uint32_t(width_) + std::uint32_t(tileX_ + lx);
+    const std::uint32_t pixelOf[4] = {row, row + 1, row - std::uint32_t(width_), row + 1 - std::uint32_t(width_)};
     for (int i = 0; i < 4; ++i) {
-        EdgePixel e{std::uint16_t(at[i]), 0, {}, {}};
+        EdgePixel e{pixelOf[i], {}, {}};
+        unsigned layers = 0; // bit k: a sample is in layer k
         const int distinct = (pure >> i) & 1 ? 1 : kMsaaSamples;
         for (int s = 0; s < distinct; ++s) {
             const std::uint32_t id = bySample[s][i];
@@ -106,7 +106,7 @@ void MsaaTile::buildQuad(int pair, int lx) {
             while (r < n && rank[r] != id) ++r;
             if (r == n && id) rank[n++] = id;
             e.layer[s] = id ? std::uint8_t(r) : kNone;
-            if (id) e.layers |= std::uint16_t(1u << r);
+            if (id) layers |= 1u << r;
         }
         if (distinct == 1) {
             if (e.layer[0] == 0 || e.layer[0] == kNone) { // resolved by layer 0 alone
@@ -116,10 +116,14 @@ void MsaaTile::buildQuad(int pair, int lx) {
             e.layer[1] = e.layer[2] = e.layer[3] = e.layer[0];
         }
         useLayers(n, pair);
-        for (unsigned todo = e.layers; todo; todo &= todo - 1) {
+        const std::uint16_t index = std::uint16_t(edges_.size());
+        for (unsigned todo = layers; todo; todo &= todo - 1) {
             const int k = __builtin_ctz(todo);
             layers_[std::size_t(k)]->id[at[i]] = rank[k];
+            byLayer_[k].push_back(index);
         }
+        for (int s = 0; s < kMsaaSamples; ++s)
+            if (e.layer[s] == kNone) std::memcpy(e.rgba[s], background_, 4);
         edges_.push_back(e);
     }
 }
@@ -128,6 +132,7 @@ void MsaaTile::buildLayers() {
     for (int k = 0; k < used_; ++k)
         std::fill(std::begin(layers_[std::size_t(k)]->rowCovered), std::end(layers_[std::size_t(k)]->rowCovered),
                   std::uint8_t(0));
+    for (int k = 0; k < used_; ++k) byLayer_[k].clear();
     used_ = 0;
     edges_.clear();
     edges_.reserve(kTileSize * kTileSize); // once: a tile has no more pixels
@@ -136,38 +141,37 @@ void MsaaTile::buildLayers() {
             for (int lx = 0; lx < kTileSize; lx += 2) buildQuad(pair, lx);
 }
 
-void MsaaTile::capture(int layer, const Image& from, int tileX, int tileY) {
-    for (EdgePixel& e : edges_) {
-        if (!(e.layers & (1u << layer))) continue;
+// Layer k's colour, from the image it was shaded into, at the samples it covers.
+void MsaaTile::capture(int layer, const Image& from) {
+    const std::uint8_t* pixels = from.pixels.data();
+    for (std::uint16_t index : byLayer_[layer]) {
+        EdgePixel& e = edges_[index];
         for (int s = 0; s < kMsaaSamples; ++s)
-            if (e.layer[s] == layer)
-                std::memcpy(e.rgba[s], pixel(from, tileX + e.at % kTileSize, tileY + e.at / kTileSize), 4);
+            if (e.layer[s] == layer) std::memcpy(e.rgba[s], pixels + std::size_t(e.pixel) * 4, 4);
     }
 }
 
 void MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameShading& frame,
                                std::span<const TileTriangle> triangles, int tileX, int tileY, const Framebuffer& fb,
                                Image& scratch) {
+    Image& img = *fb.image;
+    tileX_ = tileX, tileY_ = tileY, width_ = img.width, height_ = img.height;
+    std::memcpy(background_, fb.background, 4);
     buildLayers();
-    if (used_ == 0) {
-        const Image& img = *fb.image;
+    if (used_ == 0)
         return fillBackground(fb, tileX, tileY, std::min(kTileSize, img.width - tileX),
                               std::min(kTileSize, img.height - tileY));
-    }
     fragments.shadeTile(frame, triangles, *layers_[0], tileX, tileY, fb);
     if (edges_.empty()) return;
-    capture(0, *fb.image, tileX, tileY);
+    capture(0, img);
     const Framebuffer layerFb{&scratch, {}, true};
     for (int k = 1; k < used_; ++k) {
         fragments.shadeTile(frame, triangles, *layers_[std::size_t(k)], tileX, tileY, layerFb, true);
-        capture(k, scratch, tileX, tileY);
+        capture(k, scratch);
     }
-    Image& img = *fb.image;
-    for (EdgePixel& e : edges_) {
-        for (int k = 0; k < kMsaaSamples; ++k)
-            if (e.layer[k] == kNone) std::memcpy(e.rgba[k], fb.background, 4);
+    for (const EdgePixel& e : edges_) {
         const std::uint32_t rgba = resolvePixel(e.rgba);
-        std::memcpy(img.at(tileX + e.at % kTileSize, img.height - 1 - (tileY + e.at / kTileSize)), &rgba, 4);
+        std::memcpy(img.pixels.data() + std::size_t(e.pixel) * 4, &rgba, 4);
     }
 }
 

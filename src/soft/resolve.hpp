@@ -44,11 +44,10 @@ class MsaaTile {
                          int tileX, int tileY, const Framebuffer& fb, Image& scratch);
 
   private:
-    // A pixel whose samples need the resolve: where it is, and each sample's layer (kNone: the
-    // background) and colour.
+    // A pixel whose samples need the resolve: where it is in the image (y · width + x, top row
+    // first), each sample's layer (kNone: the background) and colour.
     struct EdgePixel {
-        std::uint16_t at;
-        std::uint16_t layers; // bit k: a sample is in layer k
+        std::uint32_t pixel;
         std::uint8_t layer[kMsaaSamples];
         std::uint8_t rgba[kMsaaSamples][4];
     };
@@ -57,11 +56,15 @@ class MsaaTile {
     void buildLayers();
     void buildQuad(int pair, int lx);
     void useLayers(int n, int pair);
-    void capture(int layer, const Image& from, int tileX, int tileY);
+    void capture(int layer, const Image& from);
 
     std::vector<std::unique_ptr<TileBuffers>> layers_; // id and rowCovered only
     int used_ = 0;                                     // layers holding a pixel in this tile
     std::vector<EdgePixel> edges_;
+    std::vector<std::uint16_t> byLayer_[kMaxLayers]; // the edge pixels a sample of layer k covers
+    // This tile's origin and the image's size (for EdgePixel::pixel), and the background.
+    int tileX_ = 0, tileY_ = 0, width_ = 0, height_ = 0;
+    std::uint8_t background_[4] = {};
 };
 
 } // namespace phong::soft
