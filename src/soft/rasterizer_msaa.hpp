@@ -35,9 +35,24 @@ SetupTriangle atSample(const SetupTriangle& t, int s);
 void rasterizeTriangleMsaa(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, MsaaTileBuffers& b,
                            bool avx2, bool avx512 = false);
 
+// A small triangle's reduced edge values (rasterizer.hpp) at pixel (x0, y0) for sample 0
+// (`base`), each sample's constant offset from them and their largest, and each sample's z
+// constant (atSample's): what the one-pass rasterizers below step from.
+struct SampleEdges {
+    std::int32_t base[3];
+    std::int32_t delta[3][kMsaaSamples];
+    std::int32_t maxDelta[3];
+    float a0[kMsaaSamples];
+};
+SampleEdges sampleEdges(const SetupTriangle& t, int x0, int y0);
+
 // The same for a triangle with `small` set, all 4 samples in one pass with AVX2
 // (rasterizer_msaa_avx2.cpp): call only where avx2Available(). Bit-identical to the above.
 void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,
                                     MsaaTileBuffers& b);
+// The same with AVX-512, two rows per vector (rasterizer_msaa_avx512.cpp): call only where
+// avx512Available().
+void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,
+                                      MsaaTileBuffers& b);
 
 } // namespace phong::soft

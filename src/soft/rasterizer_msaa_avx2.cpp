@@ -24,34 +24,6 @@
 
 namespace phong::soft {
 
-namespace {
-
-// Per sample: the reduced edge values' offsets from sample 0 and the z plane's constant.
-struct SampleEdges {
-    std::int32_t delta[3][kMsaaSamples];
-    std::int32_t maxDelta[3];
-    float a0[kMsaaSamples];
-};
-
-SampleEdges sampleEdges(const SetupTriangle& t, int x0, int y0, std::int32_t base[3]) {
-    SampleEdges out;
-    for (int s = 0; s < kMsaaSamples; ++s) {
-        const SetupTriangle at = atSample(t, s);
-        out.a0[s] = at.z.a0;
-        for (int i = 0; i < 3; ++i) {
-            const EdgeFunction& f = at.edge[i];
-            const std::int32_t e = reducedEdge(f.c - std::int64_t(f.dcdx) * x0 + std::int64_t(f.dcdy) * y0);
-            if (s == 0) base[i] = e;
-            out.delta[i][s] = std::int32_t(std::uint32_t(e) - std::uint32_t(base[i])); // wraps as the steps do
-        }
-    }
-    for (int i = 0; i < 3; ++i)
-        out.maxDelta[i] = *std::max_element(std::begin(out.delta[i]), std::end(out.delta[i]));
-    return out;
-}
-
-} // namespace
-
 void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,
                                     MsaaTileBuffers& b) {
     // Groups of 8 pixels aligned to 8 within the tile, as rasterizeSmallTriangleAvx2's.
@@ -60,12 +32,11 @@ void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, in
     const int groups = (x1 - x0) / 8 + 1; // 1 to 3
     const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
 
-    std::int32_t base[3];
-    const SampleEdges se = sampleEdges(t, x0, y0, base);
+    const SampleEdges se = sampleEdges(t, x0, y0);
     __m256i edge[3], stepGroup[3], stepRow[3], delta[3][kMsaaSamples], maxDelta[3];
     for (int i = 0; i < 3; ++i) {
         const std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
-        edge[i] = _mm256_add_epi32(_mm256_set1_epi32(base[i]), _mm256_mullo_epi32(lane, _mm256_set1_epi32(sx)));
+        edge[i] = _mm256_add_epi32(_mm256_set1_epi32(se.base[i]), _mm256_mullo_epi32(lane, _mm256_set1_epi32(sx)));
         stepGroup[i] = _mm256_set1_epi32(8 * sx);
         stepRow[i] = _mm256_set1_epi32(sy);
         for (int s = 0; s < kMsaaSamples; ++s) delta[i][s] = _mm256_set1_epi32(se.delta[i][s]);

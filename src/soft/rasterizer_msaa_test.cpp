@@ -1,4 +1,4 @@
-// The 4-samples-at-once MSAA rasterizer (rasterizer_msaa_avx2.cpp) against the single-sample
+// The 4-samples-at-once MSAA rasterizers (rasterizer_msaa_avx2.cpp, _avx512.cpp) against the single-sample
 // rasterizer run at each sample (atSample): the same depth and ids, bit for bit, in every
 // sample's buffer, for random small triangles drawn over each other into one tile.
 #include "soft/fragment_stage.hpp" // avx2Available
@@ -13,8 +13,9 @@
 namespace phong::soft {
 namespace {
 
-TEST(RasterizerMsaa, FourSamplesAtOnceMatchTheSingleSampleRasterizerPerSample) {
-    if (!avx2Available()) GTEST_SKIP() << "no AVX2 on this CPU";
+using OnePass = void (*)(const SetupTriangle&, std::uint32_t, int, int, MsaaTileBuffers&);
+
+void expectSameAsPerSample(OnePass onePass) {
     std::mt19937 rng(17);
     std::uniform_real_distribution<float> at(-4.0f, 68.0f), size(-9.0f, 9.0f), depth(-0.1f, 1.1f);
     auto fast = std::make_unique<MsaaTileBuffers>(), slow = std::make_unique<MsaaTileBuffers>();
@@ -29,7 +30,7 @@ TEST(RasterizerMsaa, FourSamplesAtOnceMatchTheSingleSampleRasterizerPerSample) {
         int order[3];
         if (!setupTriangleMsaa(w, Cull::None, 64, 64, t, order) || !t.small) continue;
         ++drawn;
-        rasterizeSmallTriangleMsaaAvx2(t, id, 0, 0, *fast);
+        onePass(t, id, 0, 0, *fast);
         for (int s = 0; s < kMsaaSamples; ++s) rasterizeTriangle(atSample(t, s), id, 0, 0, slow->sample[s], false);
     }
     for (int s = 0; s < kMsaaSamples; ++s) {
@@ -43,6 +44,16 @@ TEST(RasterizerMsaa, FourSamplesAtOnceMatchTheSingleSampleRasterizerPerSample) {
         EXPECT_GT(covered, kTileSize * kTileSize / 2) << "the triangles cover most of the tile";
         for (int pair = 0; pair < kTileSize / 2; ++pair) EXPECT_EQ(f.rowCovered[pair], w.rowCovered[pair]);
     }
+}
+
+TEST(RasterizerMsaa, FourSamplesAtOnceMatchTheSingleSampleRasterizerPerSample) {
+    if (!avx2Available()) GTEST_SKIP() << "no AVX2 on this CPU";
+    expectSameAsPerSample(rasterizeSmallTriangleMsaaAvx2);
+}
+
+TEST(RasterizerMsaa, TwoRowsPerVectorMatchTheSingleSampleRasterizerPerSample) {
+    if (!avx512Available()) GTEST_SKIP() << "no AVX-512 on this CPU";
+    expectSameAsPerSample(rasterizeSmallTriangleMsaaAvx512);
 }
 
 } // namespace

@@ -109,7 +109,7 @@ struct TileScratch {
 
 // [issue 17: MSAA] Pass 1 per sample, then shading by layers and the resolve (resolve.hpp).
 void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb,
-                 Image& scratch, bool avx2) {
+                 Image& scratch, bool avx2, bool avx512) {
     if (!s.msaa) {
         s.msaa = std::make_unique<MsaaTile>();
         for (TileBuffers& b : s.msaa->samples.sample) clearTile(b);
@@ -117,7 +117,8 @@ void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY
         for (TileBuffers& b : s.msaa->samples.sample) clearCoveredRows(b);
     }
     for (std::size_t i = 0; i < s.triangles.size(); ++i)
-        rasterizeTriangleMsaa(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, s.msaa->samples, avx2);
+        rasterizeTriangleMsaa(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, s.msaa->samples, avx2,
+                              avx512);
     s.msaa->shadeAndResolve(s.fragments, frame, s.triangles, tileX, tileY, fb, scratch);
 }
 
@@ -250,7 +251,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
         for (const TriangleChunk& chunk : chunks) // chunks in submission order: draw order
             for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k)
                 s.triangles.push_back({&chunk.triangles[chunk.binTriangles[k]], &chunk});
-        if (samples > 1) return runMsaaTile(s, frame, tileX, tileY, fb, msaaLayers_, avx2);
+        if (samples > 1) return runMsaaTile(s, frame, tileX, tileY, fb, msaaLayers_, avx2, avx512);
         if (s.fresh) clearTile(*s.buffers);
         else clearCoveredRows(*s.buffers);
         s.fresh = false;
