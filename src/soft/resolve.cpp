@@ -43,18 +43,19 @@ bool anySampleCovers(const MsaaTileBuffers& b, int pair) {
 } // namespace
 
 // Layers 0..n−1 exist and hold row pair `pair`: a layer's ids are valid only in the row pairs
-// it marks, and a pair is cleared when first marked.
+// it marks, and a pair is cleared when first marked (layers 0..held_[pair]−1 already are).
 void MsaaTile::useLayers(int n, int pair) {
+    if (n <= held_[pair]) return;
     while (int(layers_.size()) < n) {
         layers_.push_back(std::make_unique<TileBuffers>());
         std::fill(std::begin(layers_.back()->rowCovered), std::end(layers_.back()->rowCovered), std::uint8_t(0));
     }
-    for (int k = 0; k < n; ++k) {
+    for (int k = held_[pair]; k < n; ++k) {
         TileBuffers& b = *layers_[std::size_t(k)];
-        if (b.rowCovered[pair]) continue;
         std::fill_n(&b.id[std::size_t(pair) * 2 * kTileSize], 2 * kTileSize, 0u);
         b.rowCovered[pair] = 1;
     }
+    held_[pair] = std::uint8_t(n);
     used_ = std::max(used_, n);
 }
 
@@ -133,6 +134,7 @@ void MsaaTile::buildLayers() {
         std::fill(std::begin(layers_[std::size_t(k)]->rowCovered), std::end(layers_[std::size_t(k)]->rowCovered),
                   std::uint8_t(0));
     for (int k = 0; k < used_; ++k) byLayer_[k].clear();
+    std::fill(std::begin(held_), std::end(held_), std::uint8_t(0));
     used_ = 0;
     edges_.clear();
     edges_.reserve(kTileSize * kTileSize); // once: a tile has no more pixels

@@ -60,6 +60,7 @@ class MsaaTile {
 
     std::vector<std::unique_ptr<TileBuffers>> layers_; // id and rowCovered only
     int used_ = 0;                                     // layers holding a pixel in this tile
+    std::uint8_t held_[kTileSize / 2] = {};            // per row pair: layers 0.. that hold it
     std::vector<EdgePixel> edges_;
     std::vector<std::uint16_t> byLayer_[kMaxLayers]; // the edge pixels a sample of layer k covers
     // This tile's origin and the image's size (for EdgePixel::pixel), and the background.
