@@ -2,6 +2,7 @@
 #include "soft/rasterizer_msaa.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <iterator>
 
 namespace phong::soft {
@@ -14,6 +15,13 @@ SetupTriangle atSample(const SetupTriangle& t, int s) {
             -std::int64_t(t.edge[i].dcdx >> kFixedOrder) * o.x + std::int64_t(t.edge[i].dcdy >> kFixedOrder) * o.y;
     at.z.a0 = t.z.a0 + (t.z.dadx * (float(o.x) / float(kFixedOne)) + t.z.dady * (float(o.y) / float(kFixedOne)));
     return at;
+}
+
+bool onePassFits(const SetupTriangle& t) {
+    constexpr std::int64_t kLimit = std::int64_t(31) * kFixedOne * kFixedOne; // dcdx, dcdy are scaled by 256
+    for (const EdgeFunction& e : t.edge)
+        if (std::abs(std::int64_t(e.dcdx)) >= kLimit || std::abs(std::int64_t(e.dcdy)) >= kLimit) return false;
+    return true;
 }
 
 SampleEdges sampleEdges(const SetupTriangle& t, int x0, int y0) {
@@ -35,8 +43,9 @@ SampleEdges sampleEdges(const SetupTriangle& t, int x0, int y0) {
 
 void rasterizeTriangleMsaa(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, MsaaTileBuffers& b,
                            bool avx2, bool avx512) {
-    if (t.small && avx512) return rasterizeSmallTriangleMsaaAvx512(t, id, tileX, tileY, b);
-    if (t.small && avx2) return rasterizeSmallTriangleMsaaAvx2(t, id, tileX, tileY, b);
+    if (avx2 && onePassFits(t))
+        return avx512 ? rasterizeSmallTriangleMsaaAvx512(t, id, tileX, tileY, b)
+                      : rasterizeSmallTriangleMsaaAvx2(t, id, tileX, tileY, b);
     for (int s = 0; s < kMsaaSamples; ++s)
         rasterizeTriangle(atSample(t, s), id, tileX, tileY, b.sample[s], avx2, avx512);
 }

@@ -35,6 +35,14 @@ SetupTriangle atSample(const SetupTriangle& t, int s);
 void rasterizeTriangleMsaa(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, MsaaTileBuffers& b,
                            bool avx2, bool avx512 = false);
 
+// Whether the one-pass rasterizers below take the triangle: it spans under 31 px each way
+// (its edges' steps are its vertices' differences), so that its bounds, samples' reach
+// included, are at most 32 px, kMaxGroups groups of 8 from an 8-aligned column, and every
+// edge value over them fits the 32 bits they step in (the TRI_16 argument, with room to
+// spare: |E| < 2^26 there).
+constexpr int kMaxGroups = 5;
+bool onePassFits(const SetupTriangle& t);
+
 // A small triangle's reduced edge values (rasterizer.hpp) at pixel (x0, y0) for sample 0
 // (`base`), each sample's constant offset from them and their largest, and each sample's z
 // constant (atSample's): what the one-pass rasterizers below step from.
@@ -46,7 +54,7 @@ struct SampleEdges {
 };
 SampleEdges sampleEdges(const SetupTriangle& t, int x0, int y0);
 
-// The same for a triangle with `small` set, all 4 samples in one pass with AVX2
+// The same for a triangle onePassFits takes, all 4 samples in one pass with AVX2
 // (rasterizer_msaa_avx2.cpp): call only where avx2Available(). Bit-identical to the above.
 void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,
                                     MsaaTileBuffers& b);

@@ -1,9 +1,9 @@
-// Rasterizer for 4× multisampling, AVX2 part (issue 17): a small triangle's 4 samples in one
+// Rasterizer for 4× multisampling, AVX2 part (issue 17): a triangle's 4 samples in one
 // pass over its rows, 8 pixels per vector, instead of rasterizer_avx2.cpp run once per sample.
 // Compiled alone with -mavx2 (no FMA, so every float rounds as the SSE2 code's);
 // rasterizer_msaa.cpp calls it only where avx2Available().
 //
-// Consumes: a small SetupTriangle (set up by setupTriangleMsaa) and its tile.
+// Consumes: a SetupTriangle under 31 px (onePassFits; set up by setupTriangleMsaa), its tile.
 // Produces: per sample the depth, ids and covered row pairs that rasterizeSmallTriangleAvx2
 //           gives for atSample(t, s), bit for bit. A sample's reduced edge value differs from
 //           sample 0's by a constant: E_s − E_0 at any pixel is the sample's offset term, and
@@ -29,7 +29,7 @@ void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, in
     // Groups of 8 pixels aligned to 8 within the tile, as rasterizeSmallTriangleAvx2's.
     const int x0 = std::max(tileX, int(t.minX)) & ~7, x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
     const int y0 = std::max(tileY, int(t.minY)), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
-    const int groups = (x1 - x0) / 8 + 1; // 1 to 3
+    const int groups = (x1 - x0) / 8 + 1; // 1 to kMaxGroups (onePassFits)
     const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
 
     const SampleEdges se = sampleEdges(t, x0, y0);
@@ -44,7 +44,7 @@ void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, in
     }
 
     // dadx·x along each group's 8 columns; sample s adds its own a0 first.
-    __m256 dzx[3];
+    __m256 dzx[kMaxGroups];
     const __m256 columns = _mm256_cvtepi32_ps(lane);
     for (int g = 0; g < groups; ++g)
         dzx[g] = _mm256_mul_ps(_mm256_set1_ps(t.z.dadx), _mm256_add_ps(_mm256_set1_ps(float(x0 + 8 * g)), columns));

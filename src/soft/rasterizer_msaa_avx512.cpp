@@ -1,10 +1,10 @@
 // Rasterizer for 4× multisampling, AVX-512 part (issue 17): rasterizer_msaa_avx2.cpp's one
-// pass over a small triangle's 4 samples with two rows per vector (8 pixels of row y in lanes
+// pass over a triangle's 4 samples with two rows per vector (8 pixels of row y in lanes
 // 0..7, of row y + 1 in lanes 8..15), which halves the vectors a triangle of a few pixels
 // takes. Compiled alone with the AVX-512 flags and no FMA contraction; rasterizer_msaa.cpp
 // calls it only where avx512Available().
 //
-// Consumes: a small SetupTriangle (set up by setupTriangleMsaa) and its tile.
+// Consumes: a SetupTriangle under 31 px (onePassFits; set up by setupTriangleMsaa), its tile.
 // Produces: per sample the same depth, ids and covered row pairs as the AVX2 pass, bit for
 //           bit: the same integer edge values, z = (a0_s + dadx·x) + dady·y in that order.
 #include "soft/rasterizer_msaa.hpp"
@@ -39,7 +39,7 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
                                       MsaaTileBuffers& b) {
     const int x0 = std::max(tileX, int(t.minX)) & ~7, x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
     const int y0 = std::max(tileY, int(t.minY)), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
-    const int groups = (x1 - x0) / 8 + 1; // 1 to 3
+    const int groups = (x1 - x0) / 8 + 1; // 1 to kMaxGroups (onePassFits)
     const __m512i column = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7);
     const __m512i row = _mm512_setr_epi32(0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1);
 
@@ -56,7 +56,7 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
         maxDelta[i] = _mm512_set1_epi32(se.maxDelta[i]);
     }
 
-    __m512 dzx[3];
+    __m512 dzx[kMaxGroups];
     const __m512 columns = _mm512_cvtepi32_ps(column);
     for (int g = 0; g < groups; ++g)
         dzx[g] = _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), _mm512_add_ps(_mm512_set1_ps(float(x0 + 8 * g)), columns));

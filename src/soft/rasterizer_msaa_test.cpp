@@ -17,10 +17,10 @@ using OnePass = void (*)(const SetupTriangle&, std::uint32_t, int, int, MsaaTile
 
 void expectSameAsPerSample(OnePass onePass) {
     std::mt19937 rng(17);
-    std::uniform_real_distribution<float> at(-4.0f, 68.0f), size(-9.0f, 9.0f), depth(-0.1f, 1.1f);
+    std::uniform_real_distribution<float> at(-4.0f, 68.0f), size(-16.0f, 16.0f), depth(-0.1f, 1.1f);
     auto fast = std::make_unique<MsaaTileBuffers>(), slow = std::make_unique<MsaaTileBuffers>();
     for (int s = 0; s < kMsaaSamples; ++s) clearTile(fast->sample[s]), clearTile(slow->sample[s]);
-    int drawn = 0;
+    int drawn = 0, large = 0;
     for (std::uint32_t id = 1; drawn < 3000; ++id) {
         const float x = at(rng), y = at(rng);
         const glm::vec4 w[3] = {{x, y, depth(rng), 1.0f},
@@ -28,11 +28,13 @@ void expectSameAsPerSample(OnePass onePass) {
                                 {x + size(rng), y + size(rng), depth(rng), 1.0f}};
         SetupTriangle t;
         int order[3];
-        if (!setupTriangleMsaa(w, Cull::None, 64, 64, t, order) || !t.small) continue;
+        if (!setupTriangleMsaa(w, Cull::None, 64, 64, t, order) || !onePassFits(t)) continue;
+        large += !t.small;
         ++drawn;
         onePass(t, id, 0, 0, *fast);
         for (int s = 0; s < kMsaaSamples; ++s) rasterizeTriangle(atSample(t, s), id, 0, 0, slow->sample[s], false);
     }
+    EXPECT_GT(large, 300) << "triangles over 15 px too";
     for (int s = 0; s < kMsaaSamples; ++s) {
         const TileBuffers &f = fast->sample[s], &w = slow->sample[s];
         int covered = 0;
