@@ -111,5 +111,25 @@ TEST(Bench, BaselineColumnBesideGlAndSoftOnTheChaptersScene) {
     EXPECT_NE(r.out.find("baseline: skipped: "), std::string::npos) << r.out;
 }
 
+// Issue 17: `--msaa 1,4` times each back end at both sample counts in one run, round by round:
+// a row per count (JSON key msaa; the table names them soft@1x, soft@4x, with their ratio).
+TEST(Bench, MsaaListTimesEachSampleCountSideBySide) {
+    const std::string args = "builtin:cube --size 32x32 --frames 1 --warmup 0 --backends soft --threads 1 --msaa 1,4";
+    const nlohmann::json runs = benchJson(args);
+    ASSERT_EQ(runs.size(), 2u);
+    EXPECT_EQ(runs[0]["backend"], "soft");
+    EXPECT_EQ(runs[1]["backend"], "soft");
+    EXPECT_EQ(runs[0]["msaa"], 1);
+    EXPECT_EQ(runs[1]["msaa"], 4);
+    RunResult table = runPhong("bench " + args);
+    ASSERT_EQ(table.exitCode, 0) << table.err;
+    EXPECT_NE(table.out.find("soft@4x/soft@1x median ratio"), std::string::npos) << table.out;
+    for (const char* bad : {"--msaa 1,3", "--msaa 1,", "--msaa x,4"}) {
+        RunResult r = runPhong(std::string("bench builtin:cube --size 32x32 --backends soft ") + bad);
+        EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
+        EXPECT_NE(r.err.find("--msaa"), std::string::npos) << r.err;
+    }
+}
+
 } // namespace
 } // namespace phong::testing

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -63,6 +64,8 @@ std::vector<int> msaaSweep(SceneOptions& o) {
         single.msaa = one;
         counts.push_back(buildRenderOptions(single).msaa); // checks it as --msaa does
     }
+    if (counts.size() != std::size_t(std::count(o.msaa->begin(), o.msaa->end(), ',')) + 1)
+        throw usageError("--msaa: expected 1, 4 or a list of them like 1,4, got '" + *o.msaa + "'");
     o.msaa = std::to_string(counts.front());
     return counts;
 }
