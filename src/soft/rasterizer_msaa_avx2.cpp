@@ -56,15 +56,16 @@ void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, in
         const int ly = y - tileY;
         const __m256 zy = _mm256_mul_ps(_mm256_set1_ps(t.z.dady), _mm256_set1_ps(float(y)));
         for (int g = 0; g < groups; ++g) {
-            const __m256i reach = _mm256_or_si256(_mm256_or_si256(_mm256_add_epi32(e0, maxDelta[0]),
-                                                                  _mm256_add_epi32(e1, maxDelta[1])),
-                                                  _mm256_add_epi32(e2, maxDelta[2]));
+            const __m256i reach =
+                _mm256_or_si256(_mm256_or_si256(_mm256_add_epi32(e0, maxDelta[0]), _mm256_add_epi32(e1, maxDelta[1])),
+                                _mm256_add_epi32(e2, maxDelta[2]));
             if (_mm256_movemask_ps(_mm256_castsi256_ps(reach)) != 0xFF)
                 for (int s = 0; s < kMsaaSamples; ++s) {
-                    const __m256i outside = _mm256_srai_epi32(
-                        _mm256_or_si256(_mm256_or_si256(_mm256_add_epi32(e0, delta[0][s]), _mm256_add_epi32(e1, delta[1][s])),
-                                        _mm256_add_epi32(e2, delta[2][s])),
-                        31);
+                    const __m256i outside =
+                        _mm256_srai_epi32(_mm256_or_si256(_mm256_or_si256(_mm256_add_epi32(e0, delta[0][s]),
+                                                                          _mm256_add_epi32(e1, delta[1][s])),
+                                                          _mm256_add_epi32(e2, delta[2][s])),
+                                          31);
                     if (_mm256_movemask_ps(_mm256_castsi256_ps(outside)) == 0xFF) continue;
                     TileBuffers& sb = b.sample[s];
                     sb.rowCovered[ly >> 1] = 1;

@@ -70,9 +70,9 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
         const __m512 zy =
             _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(y), row)));
         for (int g = 0; g < groups; ++g) {
-            const __m512i reach = _mm512_or_si512(
-                _mm512_or_si512(_mm512_add_epi32(e0, maxDelta[0]), _mm512_add_epi32(e1, maxDelta[1])),
-                _mm512_add_epi32(e2, maxDelta[2]));
+            const __m512i reach =
+                _mm512_or_si512(_mm512_or_si512(_mm512_add_epi32(e0, maxDelta[0]), _mm512_add_epi32(e1, maxDelta[1])),
+                                _mm512_add_epi32(e2, maxDelta[2]));
             if (_mm512_mask_cmpge_epi32_mask(rows, reach, none))
                 for (int s = 0; s < kMsaaSamples; ++s) {
                     const __m512i all = _mm512_or_si512(
@@ -87,7 +87,8 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
                     z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
                     const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
                     const std::size_t at = std::size_t(ly * kTileSize + (x0 + 8 * g - tileX));
-                    const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(inside, zq, loadRows(&sb.depth[at], rows)); // LESS
+                    const __mmask16 pass =
+                        _mm512_mask_cmplt_epi32_mask(inside, zq, loadRows(&sb.depth[at], rows)); // LESS
                     storeRows(&sb.depth[at], pass, zq);
                     storeRows(&sb.id[at], pass, idv);
                 }
