@@ -42,14 +42,15 @@ void printTable(const std::vector<Timing>& timings) {
                 "min_ms", "max_ms", "renderer");
     for (const Timing& t : timings) {
         std::string size = std::to_string(t.width) + "x" + std::to_string(t.height);
-        std::printf("%-8s %10s %10zu %8d %10.2f %10.2f %10.2f  %s\n", rowName(timings, t).c_str(), size.c_str(), t.triangles,
-                    t.threads, t.medianMs, t.minMs, t.maxMs, t.renderer.c_str());
+        std::printf("%-8s %10s %10zu %8d %10.2f %10.2f %10.2f  %s\n", rowName(timings, t).c_str(), size.c_str(),
+                    t.triangles, t.threads, t.medianMs, t.minMs, t.maxMs, t.renderer.c_str());
     }
     for (std::size_t i = 1; i < timings.size(); ++i) {
         const Timing &a = timings[0], &b = timings[i];
         Comparison c = compare(a.last, b.last);
         std::printf("%s/%s median ratio %.2f; images: PSNR %.1f dB, %.3f%% of pixels within 2 LSB\n",
-                    rowName(timings, b).c_str(), rowName(timings, a).c_str(), b.medianMs / a.medianMs, c.psnr, 100.0 * c.fractionWithin(2));
+                    rowName(timings, b).c_str(), rowName(timings, a).c_str(), b.medianMs / a.medianMs, c.psnr,
+                    100.0 * c.fractionWithin(2));
     }
 }
 

@@ -48,7 +48,7 @@ std::size_t triangleCount(const Scene& scene) {
 nlohmann::json jsonOf(const Timing& t) {
     return {{"backend", t.backend},     {"renderer", t.renderer}, {"width", t.width},   {"height", t.height},
             {"triangles", t.triangles}, {"threads", t.threads},   {"frames", t.frames}, {"median_ms", t.medianMs},
-            {"min_ms", t.minMs},        {"max_ms", t.maxMs},        {"msaa", t.msaa}};
+            {"min_ms", t.minMs},        {"max_ms", t.maxMs},      {"msaa", t.msaa}};
 }
 
 namespace {
@@ -80,8 +80,8 @@ std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& 
     for (std::size_t i = 0; i < contenders.size(); ++i) {
         const Contender& c = contenders[i];
         if (c.msaa) own[i].msaa = c.msaa;
-        timings.push_back({c.name, "", options.width, options.height, options.threads,
-                           frames, triangleCount(scene), own[i].msaa});
+        timings.push_back(
+            {c.name, "", options.width, options.height, options.threads, frames, triangleCount(scene), own[i].msaa});
     }
     std::vector<std::vector<double>> ms(contenders.size());
     // Round-robin: on a shared machine the load drifts over seconds, and each round gives

@@ -36,8 +36,7 @@ SampleEdges sampleEdges(const SetupTriangle& t, int x0, int y0) {
             out.delta[i][s] = std::int32_t(std::uint32_t(e) - std::uint32_t(out.base[i])); // wraps as the steps do
         }
     }
-    for (int i = 0; i < 3; ++i)
-        out.maxDelta[i] = *std::max_element(std::begin(out.delta[i]), std::end(out.delta[i]));
+    for (int i = 0; i < 3; ++i) out.maxDelta[i] = *std::max_element(std::begin(out.delta[i]), std::end(out.delta[i]));
     return out;
 }
 

@@ -56,8 +56,7 @@ SampleEdges sampleEdges(const SetupTriangle& t, int x0, int y0);
 
 // The same for a triangle onePassFits takes, all 4 samples in one pass with AVX2
 // (rasterizer_msaa_avx2.cpp): call only where avx2Available(). Bit-identical to the above.
-void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,
-                                    MsaaTileBuffers& b);
+void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, MsaaTileBuffers& b);
 // The same with AVX-512, two rows per vector (rasterizer_msaa_avx512.cpp): call only where
 // avx512Available().
 void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,

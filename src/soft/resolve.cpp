@@ -89,13 +89,15 @@ void MsaaTile::buildQuad(int pair, int lx) {
     alignas(16) std::uint32_t bySample[kMsaaSamples][4];
     for (int s = 0; s < kMsaaSamples; ++s) _mm_store_si128(reinterpret_cast<__m128i*>(bySample[s]), lanes[s]);
     // Bit i: pixel i's 4 samples hold one id (most pixels of a quad an edge crosses).
-    const __m128i same = _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi32(lanes[1], lanes[0]), _mm_cmpeq_epi32(lanes[2], lanes[0])),
-                                       _mm_cmpeq_epi32(lanes[3], lanes[0]));
+    const __m128i same =
+        _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi32(lanes[1], lanes[0]), _mm_cmpeq_epi32(lanes[2], lanes[0])),
+                      _mm_cmpeq_epi32(lanes[3], lanes[0]));
     const unsigned pure = unsigned(_mm_movemask_ps(_mm_castsi128_ps(same)));
     // Ranks by first appearance, pixel by pixel, sample by sample.
     std::uint32_t rank[kMaxLayers];
     int n = 0;
-    const std::uint32_t row = std::uint32_t(height_ - 1 - (tileY_ + ly)) * std::uint32_t(width_) + std::uint32_t(tileX_ + lx);
+    const std::uint32_t row =
+        std::uint32_t(height_ - 1 - (tileY_ + ly)) * std::uint32_t(width_) + std::uint32_t(tileX_ + lx);
     const std::uint32_t pixelOf[4] = {row, row + 1, row - std::uint32_t(width_), row + 1 - std::uint32_t(width_)};
     for (int i = 0; i < 4; ++i) {
         EdgePixel e{pixelOf[i], {}, {}};

@@ -36,7 +36,8 @@ TEST(Resolve, FourChannelsAtOnceMatchOneAtATime) {
     for (int n = 0; n < 20000; ++n) {
         std::uint8_t rgba[kMsaaSamples][4];
         for (auto& sample : rgba)
-            for (std::uint8_t& c : sample) c = std::uint8_t(n < 256 ? (n * 37 + (&c - &rgba[0][0]) * 11) & 0xFF : rng());
+            for (std::uint8_t& c : sample)
+                c = std::uint8_t(n < 256 ? (n * 37 + (&c - &rgba[0][0]) * 11) & 0xFF : rng());
         const std::uint32_t got = resolvePixel(rgba);
         for (int c = 0; c < 4; ++c) {
             const std::uint8_t v[kMsaaSamples] = {rgba[0][c], rgba[1][c], rgba[2][c], rgba[3][c]};

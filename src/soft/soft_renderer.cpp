@@ -108,8 +108,8 @@ struct TileScratch {
 };
 
 // [issue 17: MSAA] Pass 1 per sample, then shading by layers and the resolve (resolve.hpp).
-void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb,
-                 Image& scratch, bool avx2, bool avx512) {
+void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb, Image& scratch,
+                 bool avx2, bool avx512) {
     if (!s.msaa) {
         s.msaa = std::make_unique<MsaaTile>();
         for (TileBuffers& b : s.msaa->samples.sample) clearTile(b);
