@@ -88,7 +88,7 @@ void MsaaTile::buildQuad(int pair, int lx) {
     }
     alignas(16) std::uint32_t bySample[kMsaaSamples][4];
     for (int s = 0; s < kMsaaSamples; ++s) _mm_store_si128(reinterpret_cast<__m128i*>(bySample[s]), lanes[s]);
-    // Bit i: pixel i's 4 samples hold one id (most pixels of a quad an edge crosses).
+    // Bit i: pixel i's 4 samples hold one id.
     const __m128i same =
         _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi32(lanes[1], lanes[0]), _mm_cmpeq_epi32(lanes[2], lanes[0])),
                       _mm_cmpeq_epi32(lanes[3], lanes[0]));
