@@ -39,7 +39,7 @@ void rasterizeTriangleMsaa(const SetupTriangle& t, std::uint32_t id, int tileX, 
 // (its edges' steps are its vertices' differences), so that its bounds, samples' reach
 // included, are at most 32 px, kMaxGroups groups of 8 from an 8-aligned column, and every
 // edge value over them fits the 32 bits they step in (the TRI_16 argument, with room to
-// spare: |E| < 2^26 there).
+// spare: |E| < 2^28 there, 2^20 once reduced).
 constexpr int kMaxGroups = 5;
 bool onePassFits(const SetupTriangle& t);
 
