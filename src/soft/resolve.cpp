@@ -93,38 +93,61 @@ void MsaaTile::buildQuad(int pair, int lx) {
         _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi32(lanes[1], lanes[0]), _mm_cmpeq_epi32(lanes[2], lanes[0])),
                       _mm_cmpeq_epi32(lanes[3], lanes[0]));
     const unsigned pure = unsigned(_mm_movemask_ps(_mm_castsi128_ps(same)));
-    // Ranks by first appearance, pixel by pixel, sample by sample.
-    std::uint32_t rank[kMaxLayers];
+    // The quad's triangles by first appearance (pixel by pixel, sample by sample), the pixels
+    // each holds a sample of, and which one each sample holds.
+    std::uint32_t triangle[kMaxLayers];
+    unsigned holds[kMaxLayers];
+    std::uint8_t which[4][kMsaaSamples];
     int n = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int s = 0, distinct = (pure >> i) & 1 ? 1 : kMsaaSamples; s < distinct; ++s) {
+            const std::uint32_t id = bySample[s][i];
+            int r = 0;
+            while (r < n && triangle[r] != id) ++r;
+            if (r == n && id) triangle[n] = id, holds[n++] = 0;
+            which[i][s] = id ? std::uint8_t(r) : kNone;
+            if (id) holds[r] |= 1u << i;
+        }
+    // Each triangle goes to the first layer where none of its pixels is taken: it is shaded once,
+    // in that layer, at every pixel it holds a sample of (the colour a (quad, triangle) pair
+    // gets does not depend on the layer). Most quads then need layer 0 alone.
+    std::uint8_t layerOf[kMaxLayers];
+    unsigned taken[kMaxLayers] = {};
+    int used = 0;
+    for (int r = 0; r < n; ++r) {
+        int k = 0;
+        while (taken[k] & holds[r]) ++k;
+        taken[k] |= holds[r];
+        layerOf[r] = std::uint8_t(k);
+        used = std::max(used, k + 1);
+    }
+    useLayers(used, pair);
     const std::uint32_t row =
         std::uint32_t(height_ - 1 - (tileY_ + ly)) * std::uint32_t(width_) + std::uint32_t(tileX_ + lx);
     const std::uint32_t pixelOf[4] = {row, row + 1, row - std::uint32_t(width_), row + 1 - std::uint32_t(width_)};
     for (int i = 0; i < 4; ++i) {
         EdgePixel e{pixelOf[i], {}, {}};
+        if ((pure >> i) & 1) { // one triangle or none: layer 0's colour is the resolve
+            const std::uint8_t w = which[i][0];
+            if (w == kNone) continue;
+            const std::uint8_t k = layerOf[w];
+            layers_[k]->id[at[i]] = triangle[w];
+            if (k == 0) continue;
+            std::fill(std::begin(e.layer), std::end(e.layer), k);
+            byLayer_[k].push_back(std::uint16_t(edges_.size()));
+            edges_.push_back(e);
+            continue;
+        }
         unsigned layers = 0; // bit k: a sample is in layer k
-        const int distinct = (pure >> i) & 1 ? 1 : kMsaaSamples;
-        for (int s = 0; s < distinct; ++s) {
-            const std::uint32_t id = bySample[s][i];
-            int r = 0;
-            while (r < n && rank[r] != id) ++r;
-            if (r == n && id) rank[n++] = id;
-            e.layer[s] = id ? std::uint8_t(r) : kNone;
-            if (id) layers |= 1u << r;
+        for (int s = 0; s < kMsaaSamples; ++s) {
+            const std::uint8_t w = which[i][s];
+            e.layer[s] = w == kNone ? kNone : layerOf[w];
+            if (w == kNone) continue;
+            layers |= 1u << e.layer[s];
+            layers_[e.layer[s]]->id[at[i]] = triangle[w];
         }
-        if (distinct == 1) {
-            if (e.layer[0] == 0 || e.layer[0] == kNone) { // resolved by layer 0 alone
-                if (e.layer[0] == 0) useLayers(1, pair), layers_[0]->id[at[i]] = rank[0];
-                continue;
-            }
-            e.layer[1] = e.layer[2] = e.layer[3] = e.layer[0];
-        }
-        useLayers(n, pair);
         const std::uint16_t index = std::uint16_t(edges_.size());
-        for (unsigned todo = layers; todo; todo &= todo - 1) {
-            const int k = __builtin_ctz(todo);
-            layers_[std::size_t(k)]->id[at[i]] = rank[k];
-            byLayer_[k].push_back(index);
-        }
+        for (unsigned todo = layers; todo; todo &= todo - 1) byLayer_[__builtin_ctz(todo)].push_back(index);
         for (int s = 0; s < kMsaaSamples; ++s)
             if (e.layer[s] == kNone) std::memcpy(e.rgba[s], background_, 4);
         edges_.push_back(e);
