@@ -110,7 +110,8 @@ void MsaaTile::buildQuad(int pair, int lx) {
         }
     // Each triangle goes to the first layer where none of its pixels is taken: it is shaded once,
     // in that layer, at every pixel it holds a sample of (the colour a (quad, triangle) pair
-    // gets does not depend on the layer). Most quads then need layer 0 alone.
+    // gets does not depend on the layer). A quad whose pixels each hold one triangle needs layer
+    // 0 alone, and none of its pixels a resolve.
     std::uint8_t layerOf[kMaxLayers];
     unsigned taken[kMaxLayers] = {};
     int used = 0;

@@ -11,7 +11,7 @@
 // The fragment stage is reused as it is, on layers of id buffers: in each 2×2 quad the
 // triangles its 16 samples hold are taken in order of first appearance, and each goes to the
 // first layer where none of the quad's pixels it holds a sample of is taken — so each (quad,
-// triangle) pair is shaded exactly once, as in a GPU's quad, and most quads fit layer 0. Layer 0 is shaded straight into
+// triangle) pair is shaded exactly once, as in a GPU's quad. Layer 0 is shaded straight into
 // the image, the others into one scratch image. A pixel whose 4 samples hold its layer-0
 // triangle (or none) keeps that colour, which is exactly its resolve (4 · u/255 · ¼ rounds
 // back to u); only the others ("edge pixels") are resolved from the samples' colours.
