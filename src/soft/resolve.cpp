@@ -15,6 +15,22 @@ std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]) {
     return std::uint8_t(_mm_cvtss_si32(_mm_set_ss(std::clamp(average, 0.0f, 1.0f) * 255.0f)));
 }
 
+// resolveSamples for the 4 channels at once: the same float operations, lane by lane.
+std::uint32_t resolvePixel(const std::uint8_t rgba[kMsaaSamples][4]) {
+    const __m128i zero = _mm_setzero_si128();
+    __m128 sum = _mm_setzero_ps();
+    for (int s = 0; s < kMsaaSamples; ++s) {
+        std::int32_t packed;
+        std::memcpy(&packed, rgba[s], 4);
+        const __m128i u = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(packed), zero), zero);
+        sum = _mm_add_ps(sum, _mm_mul_ps(_mm_cvtepi32_ps(u), _mm_set1_ps(float(1.0 / 255.0))));
+    }
+    __m128 average = _mm_mul_ps(sum, _mm_set1_ps(1.0f / float(kMsaaSamples)));
+    average = _mm_min_ps(_mm_max_ps(average, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    const __m128i v = _mm_cvtps_epi32(_mm_mul_ps(average, _mm_set1_ps(255.0f)));
+    return std::uint32_t(_mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(v, zero), zero)));
+}
+
 namespace {
 
 // Whether any sample's rasterizer marked row pair `pair` (a superset of where ids are set).
@@ -24,24 +40,23 @@ bool anySampleCovers(const MsaaTileBuffers& b, int pair) {
     return false;
 }
 
-// The pixel (x, y) (GL window coordinates) of an image, top row first.
-const std::uint8_t* pixel(const Image& img, int x, int y) { return img.at(x, img.height - 1 - y); }
-
 } // namespace
 
-// A layer's ids are valid only in the row pairs it marks: a pair is cleared when first marked.
-void MsaaTile::setLayer(int layer, int pair, std::size_t at, std::uint32_t id) {
-    while (int(layers_.size()) <= layer) {
+// Layers 0..n−1 exist and hold row pair `pair`: a layer's ids are valid only in the row pairs
+// it marks, and a pair is cleared when first marked (layers 0..held_[pair]−1 already are).
+void MsaaTile::useLayers(int n, int pair) {
+    if (n <= held_[pair]) return;
+    while (int(layers_.size()) < n) {
         layers_.push_back(std::make_unique<TileBuffers>());
         std::fill(std::begin(layers_.back()->rowCovered), std::end(layers_.back()->rowCovered), std::uint8_t(0));
     }
-    TileBuffers& b = *layers_[std::size_t(layer)];
-    if (!b.rowCovered[pair]) {
+    for (int k = held_[pair]; k < n; ++k) {
+        TileBuffers& b = *layers_[std::size_t(k)];
         std::fill_n(&b.id[std::size_t(pair) * 2 * kTileSize], 2 * kTileSize, 0u);
         b.rowCovered[pair] = 1;
     }
-    b.id[at] = id;
-    used_ = std::max(used_, layer + 1);
+    held_[pair] = std::uint8_t(n);
+    used_ = std::max(used_, n);
 }
 
 // The 4 sample ids of each pixel of the quad at (lx, ly), pixel i in the fragment stage's
@@ -65,30 +80,78 @@ void MsaaTile::buildQuad(int pair, int lx) {
                                std::size_t((ly + 1) * kTileSize + lx), std::size_t((ly + 1) * kTileSize + lx + 1)};
     __m128i lanes[kMsaaSamples];
     if (quadIds(samples, lx, ly, lanes)) { // inside one triangle, or background: layer 0 is the resolve
-        if (const std::uint32_t id = std::uint32_t(_mm_cvtsi128_si32(lanes[0])))
-            for (int i = 0; i < 4; ++i) setLayer(0, pair, at[i], id);
+        if (const std::uint32_t id = std::uint32_t(_mm_cvtsi128_si32(lanes[0]))) {
+            useLayers(1, pair);
+            for (int i = 0; i < 4; ++i) layers_[0]->id[at[i]] = id;
+        }
         return;
     }
     alignas(16) std::uint32_t bySample[kMsaaSamples][4];
     for (int s = 0; s < kMsaaSamples; ++s) _mm_store_si128(reinterpret_cast<__m128i*>(bySample[s]), lanes[s]);
-    std::uint32_t rank[kMaxLayers];
+    // Bit i: pixel i's 4 samples hold one id.
+    const __m128i same =
+        _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi32(lanes[1], lanes[0]), _mm_cmpeq_epi32(lanes[2], lanes[0])),
+                      _mm_cmpeq_epi32(lanes[3], lanes[0]));
+    const unsigned pure = unsigned(_mm_movemask_ps(_mm_castsi128_ps(same)));
+    // The quad's triangles by first appearance (pixel by pixel, sample by sample), the pixels
+    // each holds a sample of, and which one each sample holds.
+    std::uint32_t triangle[kMaxLayers];
+    unsigned holds[kMaxLayers];
+    std::uint8_t which[4][kMsaaSamples];
     int n = 0;
     for (int i = 0; i < 4; ++i)
-        for (int s = 0; s < kMsaaSamples; ++s)
-            if (const std::uint32_t id = bySample[s][i]; id && std::find(rank, rank + n, id) == rank + n)
-                rank[n++] = id;
-    for (int i = 0; i < 4; ++i) {
-        EdgePixel e{std::uint16_t(at[i]), 0, {}, {}};
-        bool resolved = true; // all 4 samples hold the triangle layer 0 shows there (rank 0), or none
-        for (int s = 0; s < kMsaaSamples; ++s) {
+        for (int s = 0, distinct = (pure >> i) & 1 ? 1 : kMsaaSamples; s < distinct; ++s) {
             const std::uint32_t id = bySample[s][i];
-            const int r = id ? int(std::find(rank, rank + n, id) - rank) : -1;
-            e.layer[s] = r < 0 ? kNone : std::uint8_t(r);
-            if (r >= 0 && !(e.layers & (1u << r))) setLayer(r, pair, at[i], id);
-            if (r >= 0) e.layers |= std::uint16_t(1u << r);
-            resolved &= id == bySample[0][i] && (id == 0 || r == 0);
+            int r = 0;
+            while (r < n && triangle[r] != id) ++r;
+            if (r == n && id) triangle[n] = id, holds[n++] = 0;
+            which[i][s] = id ? std::uint8_t(r) : kNone;
+            if (id) holds[r] |= 1u << i;
         }
-        if (!resolved) edges_.push_back(e);
+    // Each triangle goes to the first layer where none of its pixels is taken: it is shaded once,
+    // in that layer, at every pixel it holds a sample of (the colour a (quad, triangle) pair
+    // gets does not depend on the layer). A quad whose pixels each hold one triangle needs layer
+    // 0 alone, and none of its pixels a resolve.
+    std::uint8_t layerOf[kMaxLayers];
+    unsigned taken[kMaxLayers] = {};
+    int used = 0;
+    for (int r = 0; r < n; ++r) {
+        int k = 0;
+        while (taken[k] & holds[r]) ++k;
+        taken[k] |= holds[r];
+        layerOf[r] = std::uint8_t(k);
+        used = std::max(used, k + 1);
+    }
+    useLayers(used, pair);
+    const std::uint32_t row =
+        std::uint32_t(height_ - 1 - (tileY_ + ly)) * std::uint32_t(width_) + std::uint32_t(tileX_ + lx);
+    const std::uint32_t pixelOf[4] = {row, row + 1, row - std::uint32_t(width_), row + 1 - std::uint32_t(width_)};
+    for (int i = 0; i < 4; ++i) {
+        EdgePixel e{pixelOf[i], {}, {}};
+        if ((pure >> i) & 1) { // one triangle or none: layer 0's colour is the resolve
+            const std::uint8_t w = which[i][0];
+            if (w == kNone) continue;
+            const std::uint8_t k = layerOf[w];
+            layers_[k]->id[at[i]] = triangle[w];
+            if (k == 0) continue;
+            std::fill(std::begin(e.layer), std::end(e.layer), k);
+            byLayer_[k].push_back(std::uint16_t(edges_.size()));
+            edges_.push_back(e);
+            continue;
+        }
+        unsigned layers = 0; // bit k: a sample is in layer k
+        for (int s = 0; s < kMsaaSamples; ++s) {
+            const std::uint8_t w = which[i][s];
+            e.layer[s] = w == kNone ? kNone : layerOf[w];
+            if (w == kNone) continue;
+            layers |= 1u << e.layer[s];
+            layers_[e.layer[s]]->id[at[i]] = triangle[w];
+        }
+        const std::uint16_t index = std::uint16_t(edges_.size());
+        for (unsigned todo = layers; todo; todo &= todo - 1) byLayer_[__builtin_ctz(todo)].push_back(index);
+        for (int s = 0; s < kMsaaSamples; ++s)
+            if (e.layer[s] == kNone) std::memcpy(e.rgba[s], background_, 4);
+        edges_.push_back(e);
     }
 }
 
@@ -96,47 +159,47 @@ void MsaaTile::buildLayers() {
     for (int k = 0; k < used_; ++k)
         std::fill(std::begin(layers_[std::size_t(k)]->rowCovered), std::end(layers_[std::size_t(k)]->rowCovered),
                   std::uint8_t(0));
+    for (int k = 0; k < used_; ++k) byLayer_[k].clear();
+    std::fill(std::begin(held_), std::end(held_), std::uint8_t(0));
     used_ = 0;
     edges_.clear();
+    edges_.reserve(kTileSize * kTileSize); // once: a tile has no more pixels
     for (int pair = 0; pair < kTileSize / 2; ++pair)
         if (anySampleCovers(samples, pair))
             for (int lx = 0; lx < kTileSize; lx += 2) buildQuad(pair, lx);
 }
 
-void MsaaTile::capture(int layer, const Image& from, int tileX, int tileY) {
-    for (EdgePixel& e : edges_) {
-        if (!(e.layers & (1u << layer))) continue;
+// Layer k's colour, from the image it was shaded into, at the samples it covers.
+void MsaaTile::capture(int layer, const Image& from) {
+    const std::uint8_t* pixels = from.pixels.data();
+    for (std::uint16_t index : byLayer_[layer]) {
+        EdgePixel& e = edges_[index];
         for (int s = 0; s < kMsaaSamples; ++s)
-            if (e.layer[s] == layer)
-                std::memcpy(e.rgba[s], pixel(from, tileX + e.at % kTileSize, tileY + e.at / kTileSize), 4);
+            if (e.layer[s] == layer) std::memcpy(e.rgba[s], pixels + std::size_t(e.pixel) * 4, 4);
     }
 }
 
 void MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameShading& frame,
                                std::span<const TileTriangle> triangles, int tileX, int tileY, const Framebuffer& fb,
                                Image& scratch) {
+    Image& img = *fb.image;
+    tileX_ = tileX, tileY_ = tileY, width_ = img.width, height_ = img.height;
+    std::memcpy(background_, fb.background, 4);
     buildLayers();
-    if (used_ == 0) {
-        const Image& img = *fb.image;
+    if (used_ == 0)
         return fillBackground(fb, tileX, tileY, std::min(kTileSize, img.width - tileX),
                               std::min(kTileSize, img.height - tileY));
-    }
     fragments.shadeTile(frame, triangles, *layers_[0], tileX, tileY, fb);
     if (edges_.empty()) return;
-    capture(0, *fb.image, tileX, tileY);
-    const Framebuffer layerFb{&scratch, {}};
+    capture(0, img);
+    const Framebuffer layerFb{&scratch, {}, true};
     for (int k = 1; k < used_; ++k) {
-        fragments.shadeTile(frame, triangles, *layers_[std::size_t(k)], tileX, tileY, layerFb);
-        capture(k, scratch, tileX, tileY);
+        fragments.shadeTile(frame, triangles, *layers_[std::size_t(k)], tileX, tileY, layerFb, true);
+        capture(k, scratch);
     }
-    Image& img = *fb.image;
-    for (EdgePixel& e : edges_) {
-        std::uint8_t* out = img.at(tileX + e.at % kTileSize, img.height - 1 - (tileY + e.at / kTileSize));
-        for (int c = 0; c < 4; ++c) {
-            std::uint8_t v[kMsaaSamples];
-            for (int s = 0; s < kMsaaSamples; ++s) v[s] = e.layer[s] == kNone ? fb.background[c] : e.rgba[s][c];
-            out[c] = resolveSamples(v);
-        }
+    for (const EdgePixel& e : edges_) {
+        const std::uint32_t rgba = resolvePixel(e.rgba);
+        std::memcpy(img.pixels.data() + std::size_t(e.pixel) * 4, &rgba, 4);
     }
 }
 

@@ -9,8 +9,8 @@
 // fragment (clamp, · 255, round to nearest even).
 //
 // The fragment stage is reused as it is, on layers of id buffers: in each 2×2 quad the
-// triangles its 16 samples hold are ranked by first appearance, and the triangle of rank r
-// goes to layer r at every pixel of the quad where it holds a sample — so each (quad,
+// triangles its 16 samples hold are taken in order of first appearance, and each goes to the
+// first layer where none of the quad's pixels it holds a sample of is taken — so each (quad,
 // triangle) pair is shaded exactly once, as in a GPU's quad. Layer 0 is shaded straight into
 // the image, the others into one scratch image. A pixel whose 4 samples hold its layer-0
 // triangle (or none) keeps that colour, which is exactly its resolve (4 · u/255 · ¼ rounds
@@ -27,6 +27,8 @@ namespace phong::soft {
 
 // llvmpipe's resolve of one channel's 4 unorm8 samples.
 std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]);
+// The same for the 4 channels of 4 RGBA8 samples at once: the resolved RGBA8 pixel.
+std::uint32_t resolvePixel(const std::uint8_t rgba[kMsaaSamples][4]);
 
 // At most one layer per sample of a quad.
 constexpr int kMaxLayers = 4 * kMsaaSamples;
@@ -42,11 +44,10 @@ class MsaaTile {
                          int tileX, int tileY, const Framebuffer& fb, Image& scratch);
 
   private:
-    // A pixel whose samples need the resolve: where it is, and each sample's layer (kNone: the
-    // background) and colour.
+    // A pixel whose samples need the resolve: where it is in the image (y · width + x, top row
+    // first), each sample's layer (kNone: the background) and colour.
     struct EdgePixel {
-        std::uint16_t at;
-        std::uint16_t layers; // bit k: a sample is in layer k
+        std::uint32_t pixel;
         std::uint8_t layer[kMsaaSamples];
         std::uint8_t rgba[kMsaaSamples][4];
     };
@@ -54,12 +55,17 @@ class MsaaTile {
 
     void buildLayers();
     void buildQuad(int pair, int lx);
-    void setLayer(int layer, int pair, std::size_t at, std::uint32_t id);
-    void capture(int layer, const Image& from, int tileX, int tileY);
+    void useLayers(int n, int pair);
+    void capture(int layer, const Image& from);
 
     std::vector<std::unique_ptr<TileBuffers>> layers_; // id and rowCovered only
     int used_ = 0;                                     // layers holding a pixel in this tile
+    std::uint8_t held_[kTileSize / 2] = {};            // per row pair: layers 0.. that hold it
     std::vector<EdgePixel> edges_;
+    std::vector<std::uint16_t> byLayer_[kMaxLayers]; // the edge pixels a sample of layer k covers
+    // This tile's origin and the image's size (for EdgePixel::pixel), and the background.
+    int tileX_ = 0, tileY_ = 0, width_ = 0, height_ = 0;
+    std::uint8_t background_[4] = {};
 };
 
 } // namespace phong::soft
