@@ -60,6 +60,9 @@ struct RunOptions {
     bool allowAnyPath = false;
     const std::atomic<bool>* stop = nullptr;         // once set, no more jobs are started
     std::function<void(const Progress&)> onProgress; // after each job, from one thread at a time
+    // The asset cache's bound in bytes (least recently used assets dropped past it); 0: as it is
+    // (1 GiB unless set before). The cache is the process's: the bound stays for later runs.
+    std::size_t cacheBytes = 0;
 };
 
 struct Failure {
@@ -73,9 +76,10 @@ struct Summary {
     std::vector<Failure> failures;  // in the jobs' order
     std::vector<const Job*> notRun; // after fail-fast or a stop, in the jobs' order
     double seconds = 0.0;
-    bool ok() const { return failures.empty() && notRun.empty(); }
+    std::string syncError; // the outputs could not be flushed to the disk at the end (syncOutputs)
+    bool ok() const { return failures.empty() && notRun.empty() && syncError.empty(); }
     // 0 when every job succeeded; else the highest exit code of a failure (3 asset, 4 output
-    // or back end), or 4 when jobs were only left unrun (a stop).
+    // or back end), or 4 when jobs were only left unrun (a stop) or the outputs not synced.
     int exitCode() const;
 };
 
@@ -94,8 +98,17 @@ struct OutputFile {
 std::vector<OutputFile> renderJob(const Job& job, bool allowAnyPath = false);
 void runJob(const Job& job, bool allowAnyPath = false);
 // Writes one output atomically, making its folder if need be (how runJob writes each file, and
-// how a client writes the bytes renderJob gathered). Throws backendError (exit 4).
+// how a client writes the bytes renderJob gathered). Throws backendError (exit 4). Not synced
+// to the disk one by one (an fsync costs more than a small render): whole for every reader at
+// once, a killed run's too; on the disk after syncOutputs, which runJobs calls at its end.
 void writeOutputFile(const std::string& path, std::string_view bytes);
+// Flushes the file systems of the jobs' output folders (syncfs). Throws backendError (exit 4).
+void syncOutputs(const std::vector<Job>& jobs);
+// Whether `path` is a whole PNG (its signature first, its IEND chunk last): what `resume`
+// skips. A file cut short by an OS crash before its data reached the disk is rendered again.
+bool outputComplete(const std::string& path);
+// Bounds the process's asset cache (RunOptions::cacheBytes; renderJob and runJob use it too).
+void setCacheBudget(std::size_t bytes);
 
 // JOBS.jsonl → JOBS.failed.jsonl (beside it, so that the paths in the lines still hold).
 std::string failedJobsPath(const std::string& jobsPath);

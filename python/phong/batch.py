@@ -77,20 +77,30 @@ class ProgressBar:
         self.stream.flush()
 
 
-def run(jobs, workers=0, resume=False, fail_fast=False, progress=False, folder=None, allow_any_path=False):
+def _cache_bytes(cache_mb):
+    """cache_mb (MiB, a number ≥ 1) in bytes; a ValueError otherwise."""
+    if isinstance(cache_mb, bool) or not isinstance(cache_mb, (int, float)) or not 1 <= cache_mb <= 1 << 24:
+        raise ValueError("cache_mb: expected a number of MiB from 1 to 16777216, got %r" % (cache_mb,))
+    return int(cache_mb * (1 << 20))
+
+
+def run(jobs, workers=0, resume=False, fail_fast=False, progress=False, folder=None, allow_any_path=False,
+        cache_mb=None):
     """Runs `jobs` (see read()) over `workers` threads (0: one per core) and returns the summary:
     a dict with total, rendered, skipped, failed (a list of {line, output, message, code}),
     not_run (lines), seconds, exit_code (0 only when every job succeeded) and interrupted.
-    resume: skip each job whose output exists. progress: True for a ProgressBar on stderr, or a
-    callable(done, total, rendered, seconds). For a jobs file, JOBS.failed.jsonl is written
-    beside it (and removed once every job succeeds)."""
+    resume: skip each job whose output exists whole. progress: True for a ProgressBar on stderr,
+    or a callable(done, total, rendered, seconds). cache_mb: the bound of this process's asset
+    cache in MiB (default 1024; least recently used assets dropped past it). For a jobs file,
+    JOBS.failed.jsonl is written beside it (and removed once every job succeeds)."""
     checked = read(jobs, folder, allow_any_path)
     _batch.remove_stale_temporaries(checked)
     failed_path = ""
     if isinstance(jobs, (str, os.PathLike)):
         failed_path = _batch.failed_jobs_path(os.fspath(jobs))
     report = ProgressBar() if progress is True else (progress or None)
-    summary = _batch.run_jobs(checked, workers, resume, fail_fast, allow_any_path, failed_path, report)
+    cache_bytes = 0 if cache_mb is None else _cache_bytes(cache_mb)
+    summary = _batch.run_jobs(checked, workers, resume, fail_fast, allow_any_path, failed_path, report, cache_bytes)
     if failed_path and (summary["failed"] or summary["not_run"]):
         summary["failed_jobs"] = failed_path
     return summary

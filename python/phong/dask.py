@@ -24,21 +24,26 @@ import sys
 import time
 
 from . import _batch
-from .batch import ProgressBar, read
+from .batch import ProgressBar, _cache_bytes, read
 from .errors import Error
 
 __all__ = ["render", "main"]
 
 
-def _render_chunk(jobs, gather, allow_any_path):
+def _render_chunk(jobs, gather, allow_any_path, cache_bytes=0):
     """Runs on a Dask worker: each job through this process's asset cache. Returns per job
-    (line, message or None, exit code, [(path, png bytes)] when gathering)."""
+    (line, message or None, exit code, [(path, png bytes)] when gathering). The outputs it wrote
+    are flushed to the disk before it returns (one syncfs per chunk, not an fsync per file)."""
+    if cache_bytes:
+        _batch.set_cache_budget(cache_bytes)
     results = []
     for job in jobs:
         try:
             results.append((job[1], None, 0, _batch.render_job(job, gather, allow_any_path)))
         except Error as e:
             results.append((job[1], str(e), e.code, []))
+    if not gather:
+        _batch.sync_outputs(jobs)
     return results
 
 
@@ -61,20 +66,23 @@ def _completed(futures, timeout):
 
 
 def render(jobs, client, chunk=64, gather=False, resume=False, progress=False, folder=None,
-           allow_any_path=False, timeout=None):
+           allow_any_path=False, timeout=None, cache_mb=None):
     """Renders `jobs` (a jobs file, or a list of dicts: see phong.batch.read) on `client`'s
     cluster; returns the summary phong.batch.run returns. resume: skip each job whose output
-    exists. progress: True for a bar on stderr, or a callable(done, total, rendered, seconds).
-    timeout: seconds for the whole run (distributed's TimeoutError past it)."""
+    exists whole. progress: True for a bar on stderr, or a callable(done, total, rendered, seconds).
+    timeout: seconds for the whole run (distributed's TimeoutError past it). cache_mb: the bound
+    of each worker's asset cache in MiB (default 1024)."""
     start = time.monotonic()
     checked = read(jobs, folder, allow_any_path)
-    todo = [job for job in checked if not (resume and os.path.exists(job[4]))]
+    todo = [job for job in checked if not (resume and _batch.output_complete(job[4]))]
+    cache_bytes = 0 if cache_mb is None else _cache_bytes(cache_mb)
     by_line = {job[1]: job for job in checked}
     report = ProgressBar() if progress is True else (progress or None)
     summary = {"total": len(checked), "rendered": 0, "skipped": len(checked) - len(todo), "failed": [],
                "not_run": [], "interrupted": False}
     parts = _chunks(todo, max(int(chunk), 1))
-    futures = {client.submit(_render_chunk, part, gather, allow_any_path, pure=False): part for part in parts}
+    futures = {client.submit(_render_chunk, part, gather, allow_any_path, cache_bytes, pure=False): part
+               for part in parts}
     done = summary["skipped"]
     for future in _completed(futures, timeout):
         try:
@@ -95,6 +103,8 @@ def render(jobs, client, chunk=64, gather=False, resume=False, progress=False, f
     # A worker killed mid-write leaves its temporary beside the output; every chunk is over now,
     # so whatever temporaries remain beside these outputs are such leftovers (on any machine).
     _batch.remove_stale_temporaries(checked, True)
+    if gather and summary["rendered"]:
+        _batch.sync_outputs(todo)  # what the client wrote
     summary["failed"].sort(key=lambda f: f["line"])
     summary["seconds"] = time.monotonic() - start
     summary["exit_code"] = max([f["code"] for f in summary["failed"]], default=0)
@@ -123,7 +133,7 @@ def main(argv=None):
     where.add_argument("--local", metavar="N", type=int, help="start a LocalCluster of N single-threaded processes")
     parser.add_argument("--gather", action="store_true", help="send the PNGs back; the client writes them")
     parser.add_argument("--chunk", type=int, default=64, help="jobs per Dask task (default 64)")
-    parser.add_argument("--resume", action="store_true", help="skip each job whose output exists")
+    parser.add_argument("--resume", action="store_true", help="skip each job whose output exists whole")
     args = parser.parse_args(argv)
     from distributed import Client, LocalCluster
 

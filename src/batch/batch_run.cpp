@@ -44,7 +44,7 @@ class Run {
 
     Outcome runOne(Worker& worker, std::size_t i) {
         const Job& job = jobs_[i];
-        if (options_.resume && std::filesystem::exists(job.output)) return Outcome::Skipped;
+        if (options_.resume && outputComplete(job.output)) return Outcome::Skipped;
         try {
             worker.run(job);
             return Outcome::Rendered;
@@ -127,12 +127,17 @@ long temporaryOwner(const std::string& name) {
 int Summary::exitCode() const {
     int code = 0;
     for (const Failure& f : failures) code = std::max(code, int(f.code));
-    return code == 0 && !notRun.empty() ? int(ExitCode::Backend) : code;
+    return code == 0 && (!notRun.empty() || !syncError.empty()) ? int(ExitCode::Backend) : code;
 }
 
 AssetCache& processAssets(bool allowAnyPath) {
     static AssetCache plain(LoadOptions{false}), anyPath(LoadOptions{true});
     return allowAnyPath ? anyPath : plain;
+}
+
+void setCacheBudget(std::size_t bytes) {
+    processAssets(false).setBudget(bytes);
+    processAssets(true).setBudget(bytes);
 }
 
 Summary runJobs(const std::vector<Job>& jobs, const RunOptions& options) {
@@ -141,6 +146,7 @@ Summary runJobs(const std::vector<Job>& jobs, const RunOptions& options) {
 
 Summary runJobs(const std::vector<Job>& jobs, AssetCache& assets, const RunOptions& options) {
     Clock::time_point start = Clock::now();
+    if (options.cacheBytes > 0) assets.setBudget(options.cacheBytes);
     Run run(jobs, assets, options);
     {
         std::vector<std::jthread> threads;
@@ -148,7 +154,14 @@ Summary runJobs(const std::vector<Job>& jobs, AssetCache& assets, const RunOptio
         for (int t = 1; t < n; ++t) threads.emplace_back([&run] { run.work(); });
         run.work(); // the calling thread is a worker too
     }
-    return run.summary(std::chrono::duration<double>(Clock::now() - start).count());
+    Summary s = run.summary(0.0);
+    try {
+        if (s.rendered > 0) syncOutputs(jobs); // written without an fsync each: on the disk now
+    } catch (const Error& e) {
+        s.syncError = e.what();
+    }
+    s.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return s;
 }
 
 std::string failedJobsPath(const std::string& jobsPath) {

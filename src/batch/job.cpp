@@ -73,7 +73,8 @@ Camera framed(const Scene& scene, const RenderOptions& o) {
 // "mesh": as `phong render MESH`: the chapter's camera for a built-in, else framing; a glTF's
 // lights unless "lights" is given.
 void meshScene(const Value& root, const Value& mesh, const std::string& folder, AssetCache& assets, JobPlan& plan) {
-    const LoadedAsset& asset = doc::meshOf(mesh, folder, assets);
+    std::shared_ptr<const LoadedAsset> held = doc::meshOf(mesh, folder, assets); // evictable from the cache
+    const LoadedAsset& asset = *held;
     Scene& scene = plan.scene;
     scene.objects = asset.objects;
     if (auto v = root.find("lights"))
@@ -111,7 +112,8 @@ JobPlan planOf(const Value& root, const std::string& folder, AssetCache& assets)
     if (root.get("output").string().empty()) throw root.get("output").error("expected a file name");
     JobPlan plan;
     readRenderOptions(root, plan);
-    const SceneFile* file = scene ? &assets.sceneFile(relativeTo(folder, scene->string())) : nullptr;
+    std::shared_ptr<const SceneFile> held = scene ? assets.sceneFile(relativeTo(folder, scene->string())) : nullptr;
+    const SceneFile* file = held.get();
     glm::ivec2 size = root.find("size") ? doc::sizeOf(*root.find("size"))
                       : file            ? file->size.value_or(glm::ivec2(800, 600))
                                         : glm::ivec2(800, 600);

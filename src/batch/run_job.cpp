@@ -7,7 +7,9 @@
 #include "image/atomic_file.hpp"
 #include "image/png.hpp"
 
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 
 namespace phong::batch {
@@ -64,7 +66,29 @@ void writeOutputFile(const std::string& path, std::string_view bytes) {
     std::filesystem::path folder = std::filesystem::path(path).parent_path();
     std::error_code ignored; // a folder that cannot be made is reported by the write itself
     if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
-    writeFileAtomically(path, {reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()}, "PNG");
+    writeFileAtomically(path, {reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()}, "PNG", Sync::Later);
+}
+
+void syncOutputs(const std::vector<Job>& jobs) {
+    std::vector<std::string> folders;
+    std::string last;
+    for (const Job& job : jobs) {
+        std::string folder = std::filesystem::path(job.output).parent_path().string();
+        if (folders.empty() || folder != last) folders.push_back(folder), last = folder; // syncFolders dedups the rest
+    }
+    std::string reason = syncFolders(folders);
+    if (!reason.empty()) throw backendError("cannot sync the outputs: " + reason);
+}
+
+bool outputComplete(const std::string& path) {
+    static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    static constexpr unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+    std::ifstream in(path, std::ios::binary);
+    unsigned char head[8] = {}, tail[12] = {};
+    if (!in.read(reinterpret_cast<char*>(head), 8) || !in.seekg(-12, std::ios::end) ||
+        !in.read(reinterpret_cast<char*>(tail), 12))
+        return false;
+    return std::memcmp(head, kSignature, 8) == 0 && std::memcmp(tail, kIend, 12) == 0;
 }
 
 namespace {

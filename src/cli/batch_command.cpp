@@ -38,6 +38,7 @@ void printSummary(const batch::Summary& s, const std::string& failedPath, bool w
     std::vector<std::string> messages;
     for (const batch::Failure& f : s.failures) messages.push_back(f.message);
     printErrors(messages, "failed jobs");
+    if (!s.syncError.empty()) std::cerr << "phong: " << s.syncError << "\n";
     double rate = s.seconds > 0.0 ? double(s.rendered) / s.seconds : 0.0;
     std::printf("phong: batch: %zu jobs: %zu rendered, %zu skipped, %zu failed, %zu not run; %.2f s, %.1f images/s\n",
                 s.total, s.rendered, s.skipped, s.failures.size(), s.notRun.size(), s.seconds, rate);
@@ -54,14 +55,18 @@ BatchCommand::BatchCommand(CLI::App& app) {
         ->required();
     command_->add_option("--workers", workers_, "worker threads, each rendering one job at a time (0 = all cores)")
         ->capture_default_str();
-    command_->add_flag("--resume", resume_, "skip each job whose output exists (a stopped run goes on)");
+    command_->add_flag("--resume", resume_, "skip each job whose output exists whole (a stopped run goes on)");
     command_->add_flag("--fail-fast", failFast_, "stop at the first failed job (the others are listed to rerun)");
     command_->add_flag("--allow-any-path", allowAnyPath_,
                        "let glTF files read buffers and images outside their folder");
+    command_
+        ->add_option("--cache-mb", cacheMb_, "bound of the asset cache in MiB (least recently used dropped past it)")
+        ->capture_default_str();
 }
 
 int BatchCommand::run() {
     if (workers_ < 0 || workers_ > 1024) throw usageError("--workers: expected 0 (all cores) to 1024");
+    if (cacheMb_ < 1 || cacheMb_ > (1 << 24)) throw usageError("--cache-mb: expected 1 to 16777216");
     batch::JobList list = batch::readJobsFile(jobs_, allowAnyPath_);
     if (!list.errors.empty()) { // nothing is rendered while any line is wrong
         printErrors(list.errors, "bad lines");
@@ -74,6 +79,7 @@ int BatchCommand::run() {
     options.resume = resume_;
     options.failFast = failFast_;
     options.allowAnyPath = allowAnyPath_;
+    options.cacheBytes = std::size_t(cacheMb_) << 20;
     options.stop = &interrupted;
     options.onProgress = [&report](const batch::Progress& p) { report.update(p); };
     std::signal(SIGINT, onInterrupt);

@@ -132,6 +132,7 @@ private:
     bool resume_ = false;
     bool failFast_ = false;
     bool allowAnyPath_ = false;
+    long long cacheMb_ = 1024; // AssetCache::kDefaultBudget
 };
 
 } // namespace phong::cli

@@ -27,6 +27,7 @@
 #include <sstream>
 #include <unistd.h>
 #include <vector>
+#include <zlib.h>
 
 namespace phong {
 namespace {
@@ -104,8 +105,19 @@ std::vector<png_bytep> rowPointers(std::uint8_t* pixels, int width, int height) 
 
 // [SECTION] Writing
 
+// The compression every PNG phong writes uses (the pixels are the same whatever it is): the
+// SUB filter on every row and zlib's run-length strategy. On rendered images (flat
+// backgrounds, smooth shading) that is 3-5x faster to encode than libpng's default (level 6,
+// the best of five filters per row) for files 5-10 % larger: a batch of small images spends
+// most of its time here otherwise (docs/design-notes.md, "Batch rendering").
+void setFastCompression(png_structp png) {
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_compression_strategy(png, Z_RLE);
+}
+
 bool encode(png_structp png, png_infop info, png_bytepp rows, const Image& image) {
     if (setjmp(png_jmpbuf(png))) return false;
+    setFastCompression(png);
     png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
@@ -242,6 +254,11 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
     if (image.empty() || image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
         throw backendError("cannot encode PNG: the image is empty or its pixel buffer does not match its size");
     std::vector<std::uint8_t> bytes;
+    try {
+        bytes.reserve(std::size_t(image.width) * std::size_t(image.height) / 2 + 1024); // most fit: few copies
+    } catch (const std::bad_alloc&) {
+        throw backendError("cannot encode PNG: out of memory");
+    }
     PngFailure failure;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, onPngError, onPngWarning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;

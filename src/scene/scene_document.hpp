@@ -23,7 +23,7 @@ std::vector<Light> lightsOf(const json::Value& v);       // the "lights" array
 void applyMaterial(const json::Value& v, Material& m, const std::string& folder, AssetCache& assets);
 // The asset a "mesh" value names (relative to `folder` unless `builtin:`); its errors are
 // reported at the value's pointer.
-const LoadedAsset& meshOf(const json::Value& v, const std::string& folder, AssetCache& assets);
+std::shared_ptr<const LoadedAsset> meshOf(const json::Value& v, const std::string& folder, AssetCache& assets);
 
 // Every scene key of `root` ("size", "background", "camera", "lights", "objects"; the caller
 // checks that no other key is there), meshes and textures relative to `folder`.

@@ -199,19 +199,19 @@ std::shared_ptr<const Texture> textureOf(const Value& v, const std::string& fold
 void readObject(const Value& v, const std::string& folder, AssetCache& assets, SceneFile& out,
                 std::vector<Light>& lights) {
     v.onlyKeys({"mesh", "transform", "matrix", "material"});
-    const LoadedAsset& asset = meshOf(v.get("mesh"), folder, assets);
+    std::shared_ptr<const LoadedAsset> asset = meshOf(v.get("mesh"), folder, assets);
     glm::mat4 world = transformOf(v);
     std::optional<Value> material = v.find("material");
     if (material && assets.validateOnly()) { // no objects to wear it: checked on its own
         Material unused;
         applyMaterial(*material, unused, folder, assets);
     }
-    for (Object object : asset.objects) {
+    for (Object object : asset->objects) {
         object.world = world * object.world;
         if (material) applyMaterial(*material, object.material, folder, assets);
         out.scene.objects.push_back(std::move(object));
     }
-    for (const Light& light : asset.lights) {
+    for (const Light& light : asset->lights) {
         Light placed = light;
         placed.position = glm::vec3(world * glm::vec4(light.position, 1.0f));
         placed.direction = glm::normalize(glm::mat3(world) * light.direction);
@@ -240,7 +240,7 @@ void applyMaterial(const Value& v, Material& m, const std::string& folder, Asset
     if (auto x = v.find("emissiveMap")) m.emissiveMap = textureOf(*x, folder, assets);
 }
 
-const LoadedAsset& meshOf(const Value& v, const std::string& folder, AssetCache& assets) {
+std::shared_ptr<const LoadedAsset> meshOf(const Value& v, const std::string& folder, AssetCache& assets) {
     std::string spec = v.string();
     if (spec.rfind("builtin:", 0) != 0) spec = relativeTo(folder, spec);
     try {

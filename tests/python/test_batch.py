@@ -64,3 +64,18 @@ def test_a_missing_mesh_fails_its_job_only_and_is_listed_for_a_rerun(tmp_path):
     assert summary["failed_jobs"] == str(tmp_path / "jobs.failed.jsonl")
     assert (tmp_path / "jobs.failed.jsonl").read_text() == bad + "\n"
     assert not os.path.exists(tmp_path / "bad.png")
+
+
+def test_a_bounded_cache_renders_the_same_bytes_and_a_bad_bound_is_refused(tmp_path):
+    # cube, sphere and teapot in turn through a cache of 1 MiB (the teapot alone is bigger):
+    # meshes are dropped and read again, the images do not change.
+    meshes = ["builtin:cube", "builtin:sphere", "builtin:teapot"]
+    jobs = [{"mesh": meshes[i % 3], "size": "16x16", "backend": "soft", "output": "%d.png" % i} for i in range(9)]
+    small = phong.batch.run(jobs, workers=2, folder=tmp_path / "small", cache_mb=1)
+    big = phong.batch.run(jobs, workers=2, folder=tmp_path / "big", cache_mb=1024)
+    assert small["exit_code"] == 0 and big["exit_code"] == 0 and small["sync_error"] == ""
+    for i in range(9):
+        assert read_bytes(tmp_path / "small" / ("%d.png" % i)) == read_bytes(tmp_path / "big" / ("%d.png" % i))
+    for bad in (0, -1, "1", True):
+        with pytest.raises(ValueError, match="cache_mb"):
+            phong.batch.run(jobs, folder=tmp_path / "bad", cache_mb=bad)

@@ -85,17 +85,17 @@ py::dict summaryDict(const batch::Summary& s) {
     for (const Job* j : s.notRun) notRun.append(j->line);
     return py::dict(py::arg("total") = s.total, py::arg("rendered") = s.rendered, py::arg("skipped") = s.skipped,
                     py::arg("failed") = failures, py::arg("not_run") = notRun, py::arg("seconds") = s.seconds,
-                    py::arg("exit_code") = s.exitCode());
+                    py::arg("exit_code") = s.exitCode(), py::arg("sync_error") = s.syncError);
 }
 
 // runJobs with the GIL released; `progress(done, total, rendered, seconds)` is called with it
 // held, and a KeyboardInterrupt there stops the run after the jobs in flight.
 py::dict runJobs(const std::vector<JobTuple>& tuples, int workers, bool resume, bool failFast, bool allowAnyPath,
-                 const std::string& failedPath, const py::object& progress) {
+                 const std::string& failedPath, const py::object& progress, std::size_t cacheBytes) {
     std::vector<Job> jobs = fromTuples(tuples);
     std::atomic<bool> stop{false};
     std::exception_ptr callbackError;
-    batch::RunOptions options{workers, resume, failFast, allowAnyPath, &stop, {}};
+    batch::RunOptions options{workers, resume, failFast, allowAnyPath, &stop, {}, cacheBytes};
     options.onProgress = [&](const batch::Progress& p) {
         py::gil_scoped_acquire gil;
         if (PyErr_CheckSignals() != 0) {
@@ -154,10 +154,20 @@ PYBIND11_MODULE(_batch, m) {
         py::arg("lines"), py::arg("source"), py::arg("folder"), py::arg("allow_any_path") = false);
     m.def("run_jobs", &runJobs, py::arg("jobs"), py::arg("workers") = 0, py::arg("resume") = false,
           py::arg("fail_fast") = false, py::arg("allow_any_path") = false, py::arg("failed_path") = "",
-          py::arg("progress") = py::none(), "the jobs over worker threads; a summary dict");
+          py::arg("progress") = py::none(), py::arg("cache_bytes") = 0, "the jobs over worker threads; a summary dict");
     m.def("render_job", &renderJob, py::arg("job"), py::arg("gather") = false, py::arg("allow_any_path") = false,
           "one job on this thread, through this process's asset cache");
     m.def("failed_jobs_path", &batch::failedJobsPath);
+    m.def("set_cache_budget", &batch::setCacheBudget, py::arg("bytes"),
+          "bounds this process's asset cache (least recently used assets dropped past it)");
+    m.def(
+        "sync_outputs",
+        [](const std::vector<JobTuple>& jobs) {
+            std::vector<Job> checked = fromTuples(jobs);
+            released([&] { return batch::syncOutputs(checked), 0; });
+        },
+        py::arg("jobs"), "flushes the file systems the jobs' outputs are on (after render_job wrote them)");
+    m.def("output_complete", &batch::outputComplete, py::arg("path"), "whether the file is a whole PNG");
     m.def(
         "remove_stale_temporaries",
         [](const std::vector<JobTuple>& jobs, bool anyOwner) {
