@@ -105,7 +105,7 @@ std::vector<png_bytep> rowPointers(std::uint8_t* pixels, int width, int height) 
 
 // [SECTION] Writing
 
-// The compression every PNG phong writes uses (the pixels are the same whatever it is): the
+// The compression every 8-bit PNG phong writes uses (the pixels are the same whatever it is): the
 // SUB filter on every row and zlib's run-length strategy. On rendered images (flat
 // backgrounds, smooth shading) that is 3-5x faster to encode than libpng's default (level 6,
 // the best of five filters per row) for files 5-10 % larger: a batch of small images spends
