@@ -206,7 +206,7 @@ void writeImage(const Image& image, const std::string& path, ImageFormat format,
         return writeImage(f, path, format, options);
     }
     if (!isStandardOutput(path)) return writePng(image, path); // streams to its temporary file
-    writeOut(path, phong::encodePng(image), "PNG");              // the same bytes as the file
+    writeOut(path, phong::encodePng(image), "PNG");            // the same bytes as the file
 }
 
 void writeImage(const FloatImage& image, const std::string& path, ImageFormat format,

@@ -151,29 +151,15 @@ void AssetCache::setBudget(std::size_t bytes) {
     evictPastBudget();
 }
 
-std::size_t AssetCache::budget() const {
+std::size_t AssetCache::counter(const std::size_t& field) const {
     std::lock_guard lock(mutex_);
-    return budget_;
+    return field;
 }
 
-std::size_t AssetCache::bytes() const {
-    std::lock_guard lock(mutex_);
-    return bytes_;
-}
-
-std::size_t AssetCache::peakBytes() const {
-    std::lock_guard lock(mutex_);
-    return peak_;
-}
-
-std::size_t AssetCache::loads() const {
-    std::lock_guard lock(mutex_);
-    return loads_;
-}
-
-std::size_t AssetCache::evictions() const {
-    std::lock_guard lock(mutex_);
-    return evictions_;
-}
+std::size_t AssetCache::budget() const { return counter(budget_); }
+std::size_t AssetCache::bytes() const { return counter(bytes_); }
+std::size_t AssetCache::peakBytes() const { return counter(peak_); }
+std::size_t AssetCache::loads() const { return counter(loads_); }
+std::size_t AssetCache::evictions() const { return counter(evictions_); }
 
 } // namespace phong

@@ -68,7 +68,8 @@ class AssetCache {
     std::shared_ptr<Entry> entry(const std::string& key); // found or made, and now the most recent
     // Runs `load` (returning the bytes it holds) once for `e`; a failure is kept and rethrown.
     void fillOnce(Entry& e, const std::function<std::size_t()>& load);
-    void evictPastBudget(); // with mutex_ held
+    void evictPastBudget();                              // with mutex_ held
+    std::size_t counter(const std::size_t& field) const; // read under mutex_
 
     LoadOptions options_;
     Mode mode_;
