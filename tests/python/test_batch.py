@@ -67,8 +67,8 @@ def test_a_missing_mesh_fails_its_job_only_and_is_listed_for_a_rerun(tmp_path):
 
 
 def test_a_bounded_cache_renders_the_same_bytes_and_a_bad_bound_is_refused(tmp_path):
-    # cube, sphere and teapot in turn through a cache of 1 MiB (the teapot alone is bigger):
-    # meshes are dropped and read again, the images do not change.
+    # cube, sphere and teapot in turn through a cache of 1 MiB: whatever the bound drops is read
+    # again by the next job that needs it, and the images do not change.
     meshes = ["builtin:cube", "builtin:sphere", "builtin:teapot"]
     jobs = [{"mesh": meshes[i % 3], "size": "16x16", "backend": "soft", "output": "%d.png" % i} for i in range(9)]
     small = phong.batch.run(jobs, workers=2, folder=tmp_path / "small", cache_mb=1)
