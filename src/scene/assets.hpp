@@ -23,6 +23,7 @@ struct LoadOptions {
     bool allowAnyPath = false;                         // glTF: read buffers and images outside the asset's folder too
     bool strict = false;                               // --strict: every warning is an error
     std::function<void(const std::string&)> onWarning; // each `FILE:LINE: warning: …` line; unset: stderr
+    int threads = 0; // OBJ: threads that parse (0 = all cores); the result is the same for any count
 };
 
 // OBJ (+ MTL) → one Object per material used, world = identity. Every damaged line throws

@@ -19,13 +19,16 @@
 //   All vertices of one face use the same form: a face with uvs on some corners only has no
 //   sensible texture mapping. Convex polygons become triangle fans (0, i, i+1), concave ones
 //   are ear-clipped in their plane (polygon.hpp).
-// - Vertices are de-duplicated per (v, vt, vn) triple, per object: a table indexed by the
-//   position holds the first vertex made from it, and only a position with several (vt, vn)
-//   pairs (a uv or normal seam) goes on to a hash map — no hash lookup per corner.
+// - Vertices are de-duplicated per (v, vt, vn) triple, per object (obj_objects.hpp): a table
+//   indexed by the position holds the first vertex made from it, and only a position with
+//   several (vt, vn) pairs (a uv or normal seam) goes on to a hash map — no hash per corner.
 // - Normals: a vertex without vn (or whose vn is zero) gets the area-weighted smooth normal
-//   of computeSmoothNormals over *all* the object's triangles around its OBJ position index.
-//   Welding by position index, not by (v, vt), keeps uv seams from showing as normal seams;
+//   of computeSmoothNormals over *all* the object's triangles around its OBJ position index;
 //   vertices that have a vn keep it (normalized).
+// - Parallel (README "Loading speed"): chunks of the file are parsed on LoadOptions::threads
+//   threads (obj_chunks.hpp), and consumed in file order here: a plain chunk from its arrays,
+//   any other chunk statement by statement. So messages, lines, warnings and the meshes are
+//   the sequential reader's, byte for byte, for any thread count.
 // - Missing vt → uv (0, 0). OBJ's v runs up from the image's bottom: stored as (u, 1 − v).
 // - A material's map -s/-o (mtl_loader.hpp) are baked into its object's uvs, in OBJ's
 //   convention (u·su + ou, v·sv + ov) before the flip: one Object per material makes that exact.
@@ -34,7 +37,10 @@
 #include "scene/assets.hpp"
 #include "scene/load_warnings.hpp"
 #include "scene/mtl_loader.hpp"
+#include "scene/obj_chunks.hpp"
+#include "scene/obj_objects.hpp"
 #include "scene/obj_parse.hpp"
+#include "scene/ordered_pipeline.hpp"
 #include "scene/polygon.hpp"
 
 #include <phong/limits.hpp>
@@ -44,9 +50,8 @@
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
-#include <limits>
+#include <mutex>
 #include <string_view>
-#include <unordered_map>
 
 namespace phong {
 namespace {
@@ -61,88 +66,95 @@ constexpr std::array<std::string_view, 25> kFreeForm{
     "vp",  "cstype", "deg", "bmat", "step", "curv", "curv2", "surf",  "parm",  "trim",   "hole",   "scrv", "sp",
     "end", "con",    "bsp", "bzp",  "cdc",  "cdp",  "res",   "ctech", "stech", "usemap", "maplib", "csh"};
 
-// One corner of a face: 0-based indices into the file's v, vt and vn lists; −1 = absent.
-struct Corner {
-    int v = -1, vt = -1, vn = -1;
-    bool operator==(const Corner&) const = default;
-};
-
-struct CornerHash {
-    std::size_t operator()(const Corner& c) const {
-        return (std::size_t(unsigned(c.v)) * 73856093u) ^ (std::size_t(unsigned(c.vt)) * 19349663u) ^
-               (std::size_t(unsigned(c.vn)) * 83492791u);
-    }
-};
+using obj::Corner;
+using obj::ObjectBuilder;
 
 // "v", "v/vt", "v//vn" or "v/vt/vn", for messages.
 std::string formOf(const Corner& c) { return c.vt < 0 ? (c.vn < 0 ? "v" : "v//vn") : (c.vn < 0 ? "v/vt" : "v/vt/vn"); }
 
-// The triangles of one material, and what smoothing needs to know about their vertices.
-struct ObjectBuilder {
-    std::string materialName; // empty: the default material
-    int usemtlLine = 0;       // where materialName was first used, for the warning if no library has it
-    Mesh mesh;
-    std::unordered_map<Corner, std::uint32_t, CornerHash> seamVertexOf; // vertices not in ObjReader::firstOf_
-    std::vector<Corner> cornerOf;  // per mesh vertex: the (v, vt, vn) it was made from
-    std::vector<int> positionOf;   // per mesh vertex: its OBJ position index
-    std::vector<bool> needsNormal; // per mesh vertex: no usable vn
-};
+// Room for `extra` more, and for the rest of the file at this chunk's rate (+ 25 %): one
+// reallocation per section of the file instead of a doubling's many copies of a growing array.
+// Reserved memory that is never touched is not resident.
+template <typename T> void reserveAhead(std::vector<T>& v, std::size_t extra, double chunksLeft) {
+    if (v.size() + extra <= v.capacity()) return;
+    v.reserve(v.size() + extra + std::size_t(1.25 * double(extra) * chunksLeft));
+}
 
 class ObjReader {
   public:
-    ObjReader(const std::string& path, std::string_view text, LoadWarnings& warnings)
-        : in_(path, text), warnings_(warnings) {}
-    std::vector<Object> read();
+    ObjReader(const std::string& path, obj::FileText& file, LoadWarnings& warnings)
+        : in_(path, file.text()), file_(file), warnings_(warnings) {}
+    std::vector<Object> read(std::size_t chunkBytes, int threads);
 
   private:
+    void consume(const obj::ChunkParse& chunk, obj::ChunkSpan span);
+    bool fits(const obj::ChunkParse& chunk) const;
+    void applyPlain(const obj::ChunkParse& chunk, double chunksLeft);
+    void plainFace(const obj::RawIndex* corners, std::size_t n, const std::array<std::size_t, 3>& before);
     void statement(const Statement& s);
     void vertex(const Statement& s);
     void face(const Statement& s);
     void materialLibraries(const Statement& s);
-    void useMaterial(const Statement& s);
+    void useMaterial(std::string_view name, int line);
+    ObjectBuilder& currentObject();
     Corner corner(const Statement& s, std::string_view token);
     Material material(ObjectBuilder& object, obj::TextureCache& textures);
     int index(const Statement& s, std::string_view text, std::string_view token, std::size_t count,
               const char* what) const;
-    std::uint32_t meshVertex(const Statement& s, ObjectBuilder& object, const Corner& c);
-    static void smoothMissingNormals(ObjectBuilder& object);
+    void addTriangles(ObjectBuilder& object, int line);
     static void bakeUvTransform(Mesh& mesh, const obj::MtlEntry& entry);
 
-    StatementReader in_;
+    StatementReader in_; // for path, numbers and messages (chunks have readers of their own)
+    obj::FileText& file_;
     LoadWarnings& warnings_;
+    int linesBefore_ = 0; // in the chunks consumed so far
     std::vector<glm::vec3> positions_;
     std::vector<glm::vec2> uvs_;
     std::vector<glm::vec3> normals_; // normalized; zero where the file's vn was zero
     obj::MaterialLibrary library_;
     std::vector<std::string> librariesRead_;
-    std::vector<ObjectBuilder> objects_;
+    obj::ObjectSet objects_;
     std::string material_; // the current `usemtl`; empty = default
     int usemtlLine_ = 0;
     ObjectBuilder* object_ = nullptr; // material_'s builder; null after usemtl (so before any emplace_back)
     std::vector<float> numbers_;      // the current statement's, reused
     std::size_t triangles_ = 0;       // in all objects, against kMaxTriangles
-    // Per OBJ position: the first mesh vertex made from it, and in which object. One table for
-    // the file (not one per object: a file of many materials would multiply it).
-    struct First {
-        static constexpr std::uint32_t kNone = ~0u;
-        std::uint32_t object = kNone, vertex = 0;
-    };
-    std::vector<First> firstOf_;
     std::vector<Corner> corners_;                            // the current face's corners
     std::vector<std::uint32_t> vertices_;                    // and mesh vertices
     std::vector<glm::vec3> polygon_;                         // and positions, for triangulate
     std::vector<std::array<std::uint32_t, 3>> triangles_of_; // its triangles, as corner numbers
 };
 
-std::vector<Object> ObjReader::read() {
+std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
     if (in_.hadByteOrderMark()) warnings_.warn(in_.path(), 1, "BOM", "UTF-8 byte-order mark ignored");
-    Statement s;
-    while (in_.next(s)) statement(s);
-    if (objects_.empty()) throw inputError(in_.path(), 0, "contains no faces");
+    std::string_view text = file_.text();
+    std::vector<obj::ChunkSpan> spans = obj::splitChunks(text, in_.hadByteOrderMark() ? 3 : 0, chunkBytes);
+    std::vector<obj::ChunkParse> chunks(spans.size());
+    // Consumed chunks' arrays are parsed into again: their memory is already there.
+    std::vector<obj::ChunkParse> spare;
+    std::mutex spareMutex;
+    threads = loaderThreads(threads);
+    orderedPipeline(
+        spans.size(), threads, 2 * std::size_t(threads) + 2,
+        [&](std::size_t k) {
+            {
+                std::lock_guard lock(spareMutex);
+                if (!spare.empty()) chunks[k] = std::move(spare.back()), spare.pop_back();
+            }
+            obj::parseChunk(text, spans[k], chunks[k]);
+        },
+        [&](std::size_t k) {
+            consume(chunks[k], spans[k]);
+            file_.release(spans[k].end);
+            std::lock_guard lock(spareMutex);
+            spare.push_back(std::move(chunks[k]));
+        });
+    std::vector<ObjectBuilder>& objects = objects_.objects();
+    if (objects.empty()) throw inputError(in_.path(), 0, "contains no faces");
+    objects_.finish(positions_, uvs_, normals_);
     obj::TextureCache textures;
     std::vector<Object> result;
-    for (ObjectBuilder& object : objects_) {
-        smoothMissingNormals(object);
+    for (ObjectBuilder& object : objects) {
         Object o;
         o.material = material(object, textures);
         object.mesh.name =
@@ -151,6 +163,67 @@ std::vector<Object> ObjReader::read() {
         result.push_back(std::move(o));
     }
     return result;
+}
+
+// In file order: a plain chunk from its arrays when the counts and limits so far allow all of
+// it; otherwise (and for every chunk that is not plain) statement by statement, as it always was.
+void ObjReader::consume(const obj::ChunkParse& chunk, obj::ChunkSpan span) {
+    if (chunk.plain && fits(chunk)) {
+        const double left = double(file_.text().size() - span.end) / double(std::max<std::size_t>(span.end - span.begin, 1));
+        applyPlain(chunk, left);
+    } else {
+        StatementReader reader(in_.path(), file_.text().substr(span.begin, span.end - span.begin), linesBefore_);
+        Statement s;
+        while (reader.next(s)) statement(s);
+    }
+    linesBefore_ += int(chunk.lines);
+}
+
+bool ObjReader::fits(const obj::ChunkParse& chunk) const {
+    std::size_t before[3] = {positions_.size(), uvs_.size(), normals_.size()};
+    for (std::size_t k = 0; k < 3; ++k)
+        if (chunk.needed[k] > std::int64_t(before[k])) return false; // an index out of range: its error
+    std::size_t elements = before[0] + before[1] + before[2];
+    return elements + chunk.positions.size() + chunk.uvs.size() + chunk.normals.size() <= kMaxVertices &&
+           triangles_ + chunk.triangles <= kMaxTriangles;
+}
+
+void ObjReader::applyPlain(const obj::ChunkParse& chunk, double chunksLeft) {
+    std::array<std::size_t, 3> before{positions_.size(), uvs_.size(), normals_.size()};
+    reserveAhead(positions_, chunk.positions.size(), chunksLeft);
+    reserveAhead(uvs_, chunk.uvs.size(), chunksLeft);
+    reserveAhead(normals_, chunk.normals.size(), chunksLeft);
+    if (!chunk.faceEnds.empty() && (chunk.materials.empty() || chunk.materials[0].faces > 0))
+        reserveAhead(currentObject().mesh.indices, 3 * chunk.triangles, chunksLeft);
+    positions_.insert(positions_.end(), chunk.positions.begin(), chunk.positions.end());
+    uvs_.insert(uvs_.end(), chunk.uvs.begin(), chunk.uvs.end());
+    normals_.insert(normals_.end(), chunk.normals.begin(), chunk.normals.end());
+    std::size_t m = 0, first = 0;
+    for (std::size_t f = 0; f <= chunk.faceEnds.size(); ++f) {
+        for (; m < chunk.materials.size() && chunk.materials[m].faces == f; ++m)
+            useMaterial(chunk.materials[m].name, linesBefore_ + chunk.materials[m].line + 1);
+        if (f == chunk.faceEnds.size()) break;
+        plainFace(chunk.corners.data() + 3 * first, chunk.faceEnds[f] - first, before);
+        first = chunk.faceEnds[f];
+    }
+}
+
+void ObjReader::plainFace(const obj::RawIndex* raw, std::size_t n, const std::array<std::size_t, 3>& before) {
+    ObjectBuilder& object = currentObject();
+    triangles_ += n - 2;
+    corners_.resize(n);
+    for (std::size_t i = 0; i < n; ++i, raw += 3) {
+        Corner& c = corners_[i];
+        c.v = int(obj::resolve(raw[0], before[0]));
+        c.vt = raw[1] == obj::kAbsent ? -1 : int(obj::resolve(raw[1], before[1]));
+        c.vn = raw[2] == obj::kAbsent ? -1 : int(obj::resolve(raw[2], before[2]));
+    }
+    addTriangles(object, 0); // n ≤ kMaxEarClippedCorners: no warning, no line needed
+}
+
+ObjectBuilder& ObjReader::currentObject() {
+    if (!object_) object_ = &objects_.of(material_, usemtlLine_);
+    return *object_;
 }
 
 Material ObjReader::material(ObjectBuilder& object, obj::TextureCache& textures) {
@@ -170,7 +243,10 @@ void ObjReader::statement(const Statement& s) {
     if (s.keyword == "v" || s.keyword == "vt" || s.keyword == "vn") return vertex(s);
     if (s.keyword == "f") return face(s);
     if (s.keyword == "mtllib") return materialLibraries(s);
-    if (s.keyword == "usemtl") return useMaterial(s);
+    if (s.keyword == "usemtl") {
+        if (s.rest.empty()) throw in_.error(s, "'usemtl' needs a material name");
+        return useMaterial(s.rest, s.line);
+    }
     for (std::string_view k : kIgnored)
         if (s.keyword == k) return;
     for (std::string_view k : kFreeForm)
@@ -197,12 +273,9 @@ void ObjReader::vertex(const Statement& s) {
         uvs_.push_back({x[0], 1.0f - x[1]});
     } else {
         if (n != 3) throw in_.error(s, "'vn' needs 3 numbers, got " + std::to_string(n));
-        glm::vec3 normal{x[0], x[1], x[2]};
-        float length = glm::length(normal);
-        normals_.push_back(length > 0.0f ? normal / length : glm::vec3(0.0f));
+        normals_.push_back(obj::unitOrZero({x[0], x[1], x[2]}));
     }
 }
-
 int ObjReader::index(const Statement& s, std::string_view text, std::string_view token, std::size_t count,
                      const char* what) const {
     long long i = 0;
@@ -240,30 +313,6 @@ Corner ObjReader::corner(const Statement& s, std::string_view token) {
     return c;
 }
 
-std::uint32_t ObjReader::meshVertex(const Statement& s, ObjectBuilder& object, const Corner& c) {
-    if (std::size_t(c.v) >= firstOf_.size()) firstOf_.resize(positions_.size(), First{});
-    First& first = firstOf_[std::size_t(c.v)];
-    std::uint32_t objectIndex = std::uint32_t(&object - objects_.data());
-    std::uint32_t next = std::uint32_t(object.mesh.positions.size());
-    if (first.object == First::kNone) {
-        first = {objectIndex, next};
-    } else {
-        if (first.object == objectIndex && object.cornerOf[first.vertex] == c) return first.vertex;
-        auto [it, added] = object.seamVertexOf.try_emplace(c, next);
-        if (!added) return it->second;
-    }
-    if (object.mesh.positions.size() >= std::numeric_limits<std::uint32_t>::max())
-        throw in_.error(s, "more vertices than 32-bit indices can address");
-    bool hasNormal = c.vn >= 0 && normals_[std::size_t(c.vn)] != glm::vec3(0.0f);
-    object.mesh.positions.push_back(positions_[std::size_t(c.v)]);
-    object.mesh.uvs.push_back(c.vt >= 0 ? uvs_[std::size_t(c.vt)] : glm::vec2(0.0f));
-    object.mesh.normals.push_back(hasNormal ? normals_[std::size_t(c.vn)] : glm::vec3(0.0f));
-    object.positionOf.push_back(c.v);
-    object.cornerOf.push_back(c);
-    object.needsNormal.push_back(!hasNormal);
-    return next;
-}
-
 void ObjReader::face(const Statement& s) {
     if (s.args.size() < 3) throw in_.error(s, "'f' needs at least 3 vertices, got " + std::to_string(s.args.size()));
     std::vector<Corner>& corners = corners_;
@@ -274,27 +323,29 @@ void ObjReader::face(const Statement& s) {
             throw in_.error(s, "face mixes vertex forms '" + formOf(corners.front()) + "' and '" +
                                    formOf(corners.back()) + "'");
     }
-    if (!object_) {
-        auto it = std::find_if(objects_.begin(), objects_.end(),
-                               [&](const ObjectBuilder& o) { return o.materialName == material_; });
-        object_ = it != objects_.end() ? &*it : &objects_.emplace_back(ObjectBuilder{material_, usemtlLine_});
-    }
-    ObjectBuilder& object = *object_;
+    ObjectBuilder& object = currentObject();
     std::size_t triangles = corners.size() - 2;
     if ((triangles_ += triangles) > kMaxTriangles)
         throw in_.error(s, "more than the limit of " + std::to_string(kMaxTriangles) + " triangles (kMaxTriangles)");
+    // (kMaxTriangles keeps every object's vertices, at most 3 per triangle, within 32-bit indices.)
+    addTriangles(object, s.line);
+}
+
+// The current face (corners_) as triangles of `object`: a triangle as it is, a polygon
+// triangulated in its plane (a fan, with a warning at `line`, when concave and too large).
+void ObjReader::addTriangles(ObjectBuilder& object, int line) {
     vertices_.clear();
-    for (const Corner& c : corners) vertices_.push_back(meshVertex(s, object, c));
-    if (corners.size() == 3) {
-        object.mesh.indices.insert(object.mesh.indices.end(), vertices_.begin(), vertices_.end());
+    for (const Corner& c : corners_) vertices_.push_back(objects_.vertex(object, c, positions_.size()));
+    if (corners_.size() == 3) { // (three push_backs: insert's memmove cost 5 % of a load)
+        for (std::uint32_t v : vertices_) object.mesh.indices.push_back(v);
         return;
     }
     polygon_.clear();
-    for (const Corner& c : corners) polygon_.push_back(positions_[std::size_t(c.v)]);
+    for (const Corner& c : corners_) polygon_.push_back(positions_[std::size_t(c.v)]);
     triangles_of_.clear();
     if (!triangulate(polygon_, triangles_of_))
-        warnings_.warn(in_.path(), s.line, "large concave polygon",
-                       "concave polygon of " + std::to_string(corners.size()) + " corners (over " +
+        warnings_.warn(in_.path(), line, "large concave polygon",
+                       "concave polygon of " + std::to_string(corners_.size()) + " corners (over " +
                            std::to_string(kMaxEarClippedCorners) + ") drawn as a fan");
     for (const auto& t : triangles_of_)
         for (std::uint32_t k : t) object.mesh.indices.push_back(vertices_[k]);
@@ -328,26 +379,10 @@ void ObjReader::materialLibraries(const Statement& s) {
     }
 }
 
-void ObjReader::useMaterial(const Statement& s) {
-    if (s.rest.empty()) throw in_.error(s, "'usemtl' needs a material name");
-    material_ = std::string(s.rest);
-    usemtlLine_ = s.line;
+void ObjReader::useMaterial(std::string_view name, int line) {
+    material_ = std::string(name);
+    usemtlLine_ = line;
     object_ = nullptr;
-}
-
-void ObjReader::smoothMissingNormals(ObjectBuilder& object) {
-    if (std::find(object.needsNormal.begin(), object.needsNormal.end(), true) == object.needsNormal.end()) return;
-    // A mesh of the object's OBJ positions (each once) and its triangles, for computeSmoothNormals.
-    Mesh welded;
-    std::unordered_map<int, std::uint32_t> weldedIndex;
-    for (std::size_t i = 0; i < object.positionOf.size(); ++i) {
-        auto [it, added] = weldedIndex.try_emplace(object.positionOf[i], std::uint32_t(welded.positions.size()));
-        if (added) welded.positions.push_back(object.mesh.positions[i]);
-    }
-    for (std::uint32_t i : object.mesh.indices) welded.indices.push_back(weldedIndex[object.positionOf[i]]);
-    computeSmoothNormals(welded);
-    for (std::size_t i = 0; i < object.mesh.normals.size(); ++i)
-        if (object.needsNormal[i]) object.mesh.normals[i] = welded.normals[weldedIndex[object.positionOf[i]]];
 }
 
 void ObjReader::bakeUvTransform(Mesh& mesh, const obj::MtlEntry& entry) {
@@ -360,12 +395,16 @@ void ObjReader::bakeUvTransform(Mesh& mesh, const obj::MtlEntry& entry) {
 
 } // namespace
 
-std::vector<Object> loadObj(const std::string& path, const LoadOptions& options) {
+std::vector<Object> obj::loadObjChunked(const std::string& path, const LoadOptions& options, std::size_t chunkBytes) {
     obj::FileText file;
     std::string reason;
     if (!file.open(path, reason)) throw inputError(path, 0, "cannot open: " + reason);
     LoadWarnings warnings(options);
-    return ObjReader(path, file.text(), warnings).read();
+    return ObjReader(path, file, warnings).read(chunkBytes, options.threads);
+}
+
+std::vector<Object> loadObj(const std::string& path, const LoadOptions& options) {
+    return obj::loadObjChunked(path, options, obj::kChunkBytes);
 }
 
 } // namespace phong

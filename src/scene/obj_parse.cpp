@@ -4,6 +4,7 @@
 
 #include <phong/limits.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -82,6 +83,9 @@ StatementReader::StatementReader(std::string path, std::string_view text) : path
     pos_ = bom_ ? 3 : 0;
 }
 
+StatementReader::StatementReader(std::string path, std::string_view text, int linesBefore)
+    : path_(std::move(path)), text_(text), lineNumber_(linesBefore) {}
+
 FileText::~FileText() {
     if (map_) munmap(map_, size_);
 }
@@ -92,11 +96,19 @@ bool FileText::open(const std::string& path, std::string& reason) {
     bool regular = fd >= 0 && fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0 &&
                    std::uint64_t(info.st_size) <= kMaxFileBytes;
     if (regular) {
-        void* map = mmap(nullptr, std::size_t(info.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+        void* map = mmap(nullptr, std::size_t(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
         if (map != MAP_FAILED) map_ = map, size_ = std::size_t(info.st_size);
     }
     if (fd >= 0) ::close(fd);
     return map_ ? true : readWholeFile(path, read_, reason); // and its messages for every other case
+}
+
+void FileText::release(std::size_t upTo) {
+    const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
+    std::size_t end = std::min(upTo, size_) / page * page;
+    if (!map_ || end <= released_) return;
+    madvise(static_cast<char*>(map_) + released_, end - released_, MADV_DONTNEED); // a hint: failure is harmless
+    released_ = end;
 }
 
 std::string_view FileText::text() const {

@@ -29,6 +29,8 @@ bool readWholeFile(const std::string& path, std::string& text, std::string& reas
 // A file's bytes for parsing, within kMaxFileBytes: a regular file is mapped read-only (no
 // copy: reading a 100 MB OBJ into a string spent half of the load in memmove and the page
 // faults of fresh memory); anything else (a pipe, a device) is read as readWholeFile reads.
+// The map is not populated up front: the OBJ reader touches it chunk by chunk and hands back
+// (release) what it has read, so that a 100 MB file never is 100 MB of resident memory.
 class FileText {
   public:
     FileText() = default;
@@ -37,10 +39,14 @@ class FileText {
     FileText& operator=(const FileText&) = delete;
     bool open(const std::string& path, std::string& reason); // false: `reason` says why
     std::string_view text() const;
+    // Drops the mapped pages wholly before text()[upTo] from memory (they are read again from
+    // the file if touched); nothing for read text.
+    void release(std::size_t upTo);
 
   private:
     void* map_ = nullptr;
     std::size_t size_ = 0;
+    std::size_t released_ = 0;
     std::string read_;
 };
 
@@ -50,6 +56,8 @@ class StatementReader {
     // reader's owner decides whether to warn (hadByteOrderMark).
     StatementReader(std::string path, std::string text);      // owns the text
     StatementReader(std::string path, std::string_view text); // the caller keeps it alive
+    // A part of a file that starts at a statement, after `linesBefore` lines (no BOM there).
+    StatementReader(std::string path, std::string_view text, int linesBefore);
     StatementReader(const StatementReader&) = delete;
     StatementReader& operator=(const StatementReader&) = delete;
     bool hadByteOrderMark() const { return bom_; }

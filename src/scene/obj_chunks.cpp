@@ -1,0 +1,244 @@
+// The OBJ reader's parallel first pass (see obj_chunks.hpp). Each function here accepts only
+// what it is sure the statement reader would accept the same way; on anything else it gives up
+// on the chunk (plain = false), and the chunk is read again by the reference path.
+
+#include "scene/obj_chunks.hpp"
+#include "scene/polygon.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace phong::obj {
+namespace {
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+// After a token: whitespace, the line's end or the chunk's end.
+bool endsToken(const char* p, const char* end) { return p == end || *p == '\n' || isSpace(*p); }
+
+void skipSpaces(const char*& p, const char* end) {
+    while (p < end && isSpace(*p)) ++p;
+}
+
+// A physical line continues when, without its comment and trailing blanks, it ends in '\'.
+bool continues(std::string_view line) {
+    if (std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    while (!line.empty() && isSpace(line.back())) line.remove_suffix(1);
+    return !line.empty() && line.back() == '\\';
+}
+
+constexpr std::string_view kIgnored[] = {"g",   "o",          "s",         "l",     "p",        "mg",
+                                         "lod", "shadow_obj", "trace_obj", "bevel", "c_interp", "d_interp"};
+
+class ChunkParser {
+  public:
+    ChunkParser(const char* p, const char* end, ChunkParse& out) : p_(p), end_(end), out_(out) {}
+
+    void run() {
+        while (out_.plain && p_ < end_) line();
+    }
+
+  private:
+    void line() {
+        skipSpaces(p_, end_);
+        if (p_ == end_) return;
+        if (*p_ == '\n') return newline();
+        if (*p_ == '#') return skipLine();
+        const char* k = p_;
+        while (p_ < end_ && *p_ != '\n' && !isSpace(*p_)) ++p_;
+        std::string_view keyword(k, std::size_t(p_ - k));
+        bool ok = keyword == "v" ? vertex(3, 4, 6, out_.positions)
+                  : keyword == "vt" ? uv()
+                  : keyword == "vn" ? vertex(3, 3, 3, out_.normals)
+                  : keyword == "f" ? face()
+                  : keyword == "usemtl" ? useMaterial()
+                                        : ignored(keyword);
+        if (ok) skipSpaces(p_, end_);
+        if (!ok || (p_ < end_ && *p_ != '\n')) {
+            out_.plain = false;
+            return;
+        }
+        if (p_ < end_) newline();
+    }
+
+    void newline() {
+        ++p_;
+        ++out_.lines;
+    }
+
+    void skipLine() {
+        const void* nl = std::memchr(p_, '\n', std::size_t(end_ - p_));
+        p_ = nl ? static_cast<const char*>(nl) : end_;
+        if (p_ < end_) newline();
+    }
+
+    // Up to `most` + 1 finite numbers (the + 1 tells "too many"); false on anything else.
+    int numbers(float* x, int most) {
+        int n = 0;
+        for (;;) {
+            skipSpaces(p_, end_);
+            if (p_ == end_ || *p_ == '\n') return n;
+            if (n > most) return -1;
+            auto [next, ec] = std::from_chars(p_, end_, x[n]);
+            if (ec != std::errc() || !endsToken(next, end_) || !std::isfinite(x[n])) return -1;
+            p_ = next;
+            ++n;
+        }
+    }
+
+    bool vertex(int a, int b, int c, std::vector<glm::vec3>& to) {
+        float x[8];
+        int n = numbers(x, 6);
+        if (n != a && n != b && n != c) return false;
+        glm::vec3 p{x[0], x[1], x[2]};
+        to.push_back(&to == &out_.normals ? unitOrZero(p) : p);
+        return true;
+    }
+
+    bool uv() {
+        float x[8];
+        int n = numbers(x, 6);
+        if (n != 2 && n != 3) return false;
+        out_.uvs.push_back({x[0], 1.0f - x[1]});
+        return true;
+    }
+
+    // 1 to 9 digits, optionally negative, not zero (so it fits and needs no overflow check).
+    bool index(std::int64_t& i) {
+        bool negative = p_ < end_ && *p_ == '-';
+        const char* d = p_ + (negative ? 1 : 0);
+        const char* q = d;
+        std::int64_t value = 0;
+        while (q < end_ && q - d < 10 && *q >= '0' && *q <= '9') value = value * 10 + (*q++ - '0');
+        if (q == d || q - d > 9 || value == 0) return false;
+        p_ = q;
+        i = negative ? -value : value;
+        return true;
+    }
+
+    // A corner of kind k (0 v, 1 vt, 2 vn), given the elements of that kind the chunk read so far.
+    RawIndex raw(std::int64_t i, int k) {
+        std::int64_t before = std::int64_t(k == 0 ? out_.positions.size() : k == 1 ? out_.uvs.size()
+                                                                                   : out_.normals.size());
+        std::int64_t& needed = out_.needed[std::size_t(k)];
+        if (i > 0) {
+            needed = std::max(needed, i - before);
+            return i - 1;
+        }
+        needed = std::max(needed, -(before + i));
+        return kRelative + before + i;
+    }
+
+    // v, v/vt, v//vn or v/vt/vn (a trailing '/' warns: the reference path's business).
+    bool corner() {
+        std::int64_t v = 0, vt = 0, vn = 0;
+        if (!index(v)) return false;
+        if (p_ < end_ && *p_ == '/') {
+            ++p_;
+            bool noVt = p_ < end_ && *p_ == '/';
+            if (!noVt && !index(vt)) return false;
+            if (p_ < end_ && *p_ == '/') {
+                ++p_;
+                if (!index(vn)) return false;
+            } else if (noVt) {
+                return false;
+            }
+        }
+        if (!endsToken(p_, end_)) return false;
+        out_.corners.push_back(raw(v, 0));
+        out_.corners.push_back(vt ? raw(vt, 1) : kAbsent);
+        out_.corners.push_back(vn ? raw(vn, 2) : kAbsent);
+        return true;
+    }
+
+    bool face() {
+        std::size_t first = out_.corners.size();
+        for (;;) {
+            skipSpaces(p_, end_);
+            if (p_ == end_ || *p_ == '\n') break;
+            if (!corner()) return false;
+            std::size_t last = out_.corners.size() - 3;
+            if ((out_.corners[last + 1] == kAbsent) != (out_.corners[first + 1] == kAbsent) ||
+                (out_.corners[last + 2] == kAbsent) != (out_.corners[first + 2] == kAbsent))
+                return false; // mixed forms: an error
+        }
+        std::size_t n = (out_.corners.size() - first) / 3;
+        // Over kMaxEarClippedCorners a concave polygon warns (with its line): the reference path's.
+        if (n < 3 || n > kMaxEarClippedCorners || out_.corners.size() / 3 > UINT32_MAX) return false;
+        out_.faceEnds.push_back(std::uint32_t(out_.corners.size() / 3));
+        out_.triangles += n - 2;
+        return true;
+    }
+
+    // The rest of the line is the name; a comment or '\' there is the reference path's.
+    bool useMaterial() {
+        skipSpaces(p_, end_);
+        const char* name = p_;
+        while (p_ < end_ && *p_ != '\n' && *p_ != '#' && *p_ != '\\') ++p_;
+        const char* last = p_;
+        while (last > name && isSpace(last[-1])) --last;
+        if (last == name || (p_ < end_ && *p_ != '\n')) return false;
+        out_.materials.push_back({out_.faceEnds.size(), int(out_.lines), std::string_view(name, std::size_t(last - name))});
+        return true;
+    }
+
+    bool ignored(std::string_view keyword) {
+        if (std::find(std::begin(kIgnored), std::end(kIgnored), keyword) == std::end(kIgnored)) return false;
+        const char* start = p_;
+        const void* nl = std::memchr(p_, '\n', std::size_t(end_ - p_));
+        p_ = nl ? static_cast<const char*>(nl) : end_;
+        return !continues(std::string_view(start, std::size_t(p_ - start)));
+    }
+
+    const char* p_;
+    const char* end_;
+    ChunkParse& out_;
+};
+
+} // namespace
+
+glm::vec3 unitOrZero(glm::vec3 normal) {
+    float length = glm::length(normal);
+    return length > 0.0f ? normal / length : glm::vec3(0.0f);
+}
+
+std::vector<ChunkSpan> splitChunks(std::string_view text, std::size_t begin, std::size_t chunkBytes) {
+    std::vector<ChunkSpan> spans;
+    std::size_t b = begin;
+    while (b < text.size()) {
+        std::size_t nl = b + std::max<std::size_t>(chunkBytes, 1) - 1;
+        for (;;) { // the '\n' that ends a statement, at or after b + chunkBytes − 1
+            nl = nl < text.size() ? text.find('\n', nl) : std::string_view::npos;
+            if (nl == std::string_view::npos) break;
+            std::size_t start = text.rfind('\n', nl == 0 ? 0 : nl - 1);
+            start = start == std::string_view::npos || start < b || start == nl ? b : start + 1;
+            if (!continues(text.substr(start, nl - start))) break;
+            ++nl;
+        }
+        std::size_t e = nl == std::string_view::npos ? text.size() : nl + 1;
+        spans.push_back({b, e});
+        b = e;
+    }
+    return spans;
+}
+
+void parseChunk(std::string_view text, ChunkSpan span, ChunkParse& out) {
+    out.plain = true;
+    out.lines = out.triangles = 0;
+    out.needed = {0, 0, 0};
+    for (auto* v : {&out.positions, &out.normals}) v->clear();
+    out.uvs.clear();
+    out.corners.clear();
+    out.faceEnds.clear();
+    out.materials.clear();
+    ChunkParser(text.data() + span.begin, text.data() + span.end, out).run();
+    if (!out.plain) // only its line count is of use
+        out.lines = std::size_t(
+            std::count(text.begin() + std::ptrdiff_t(span.begin), text.begin() + std::ptrdiff_t(span.end), '\n'));
+}
+
+} // namespace phong::obj

@@ -1,0 +1,89 @@
+// The OBJ reader's objects (see obj_objects.hpp): vertex numbering while the file is read, the
+// vertex arrays and the smooth normals once it has been.
+
+#include "scene/obj_objects.hpp"
+
+#include <algorithm>
+
+namespace phong::obj {
+namespace {
+
+// The area-weighted smooth normal of computeSmoothNormals over *all* the object's triangles
+// around its OBJ position index, for each vertex without a usable vn (its normal is zero).
+// Welding by position index, not by (v, vt), keeps uv seams from showing as normal seams.
+void smoothMissingNormals(ObjectBuilder& object, std::size_t positionCount) {
+    Mesh& mesh = object.mesh;
+    std::vector<bool> needsNormal(mesh.normals.size());
+    for (std::size_t i = 0; i < mesh.normals.size(); ++i) needsNormal[i] = mesh.normals[i] == glm::vec3(0.0f);
+    if (std::find(needsNormal.begin(), needsNormal.end(), true) == needsNormal.end()) return;
+    // A mesh of the object's OBJ positions (each once, in order of first use) and its triangles.
+    constexpr std::uint32_t kNone = ~0u;
+    Mesh welded;
+    std::vector<std::uint32_t> weldedOf(positionCount, kNone); // per OBJ position
+    for (std::size_t i = 0; i < object.cornerOf.size(); ++i) {
+        std::uint32_t& w = weldedOf[std::size_t(object.cornerOf[i].v)];
+        if (w == kNone) w = std::uint32_t(welded.positions.size()), welded.positions.push_back(mesh.positions[i]);
+    }
+    auto weldedIndex = [&](std::uint32_t i) { return weldedOf[std::size_t(object.cornerOf[i].v)]; };
+    welded.indices.reserve(mesh.indices.size());
+    for (std::uint32_t i : mesh.indices) welded.indices.push_back(weldedIndex(i));
+    computeSmoothNormals(welded);
+    for (std::size_t i = 0; i < mesh.normals.size(); ++i)
+        if (needsNormal[i]) mesh.normals[i] = welded.normals[weldedIndex(std::uint32_t(i))];
+}
+
+template <typename T> void freeVector(T& v) { T().swap(v); } // clear() keeps the memory
+
+} // namespace
+
+ObjectBuilder& ObjectSet::of(const std::string& material, int usemtlLine) {
+    auto it = std::find_if(objects_.begin(), objects_.end(),
+                           [&](const ObjectBuilder& o) { return o.materialName == material; });
+    return it != objects_.end() ? *it : objects_.emplace_back(ObjectBuilder{material, usemtlLine, {}, {}, {}});
+}
+
+std::uint32_t ObjectSet::vertex(ObjectBuilder& object, const Corner& c, std::size_t positions) {
+    if (std::size_t(c.v) >= firstOf_.size()) firstOf_.resize(positions, First{});
+    First& first = firstOf_[std::size_t(c.v)];
+    std::uint32_t objectIndex = std::uint32_t(&object - objects_.data());
+    std::uint32_t next = std::uint32_t(object.cornerOf.size());
+    if (first.object == First::kNone) {
+        first = {objectIndex, next};
+    } else {
+        if (first.object == objectIndex && object.cornerOf[first.vertex] == c) return first.vertex;
+        auto [it, added] = object.seamVertexOf.try_emplace(c, next);
+        if (!added) return it->second;
+    }
+    object.cornerOf.push_back(c);
+    return next;
+}
+
+void ObjectSet::finish(std::vector<glm::vec3>& positions, std::vector<glm::vec2>& uvs,
+                       std::vector<glm::vec3>& normals) {
+    freeVector(firstOf_);
+    std::size_t positionCount = positions.size();
+    for (ObjectBuilder& o : objects_) {
+        freeVector(o.seamVertexOf);
+        o.mesh.positions.resize(o.cornerOf.size());
+        for (std::size_t i = 0; i < o.cornerOf.size(); ++i) o.mesh.positions[i] = positions[std::size_t(o.cornerOf[i].v)];
+    }
+    freeVector(positions);
+    for (ObjectBuilder& o : objects_) {
+        o.mesh.uvs.resize(o.cornerOf.size());
+        for (std::size_t i = 0; i < o.cornerOf.size(); ++i)
+            o.mesh.uvs[i] = o.cornerOf[i].vt >= 0 ? uvs[std::size_t(o.cornerOf[i].vt)] : glm::vec2(0.0f);
+    }
+    freeVector(uvs);
+    for (ObjectBuilder& o : objects_) { // normals are unit length or zero: zero = no usable vn
+        o.mesh.normals.resize(o.cornerOf.size());
+        for (std::size_t i = 0; i < o.cornerOf.size(); ++i)
+            o.mesh.normals[i] = o.cornerOf[i].vn >= 0 ? normals[std::size_t(o.cornerOf[i].vn)] : glm::vec3(0.0f);
+    }
+    freeVector(normals);
+    for (ObjectBuilder& o : objects_) {
+        smoothMissingNormals(o, positionCount);
+        freeVector(o.cornerOf);
+    }
+}
+
+} // namespace phong::obj

@@ -1,0 +1,64 @@
+// The OBJ reader's objects. Consumes face corners in file order, as (v, vt, vn) index triples
+// into the file's lists, and the material each face uses; produces one indexed Mesh per
+// material, its vertices de-duplicated per (v, vt, vn) and numbered in order of first use.
+#pragma once
+
+#include <phong/mesh.hpp>
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace phong::obj {
+
+// One corner of a face: 0-based indices into the file's v, vt and vn lists; −1 = absent.
+struct Corner {
+    int v = -1, vt = -1, vn = -1;
+    bool operator==(const Corner&) const = default;
+};
+
+struct CornerHash {
+    std::size_t operator()(const Corner& c) const {
+        return (std::size_t(unsigned(c.v)) * 73856093u) ^ (std::size_t(unsigned(c.vt)) * 19349663u) ^
+               (std::size_t(unsigned(c.vn)) * 83492791u);
+    }
+};
+
+// The triangles of one material, and the corner each of its vertices was made from.
+struct ObjectBuilder {
+    std::string materialName; // empty: the default material
+    int usemtlLine = 0;       // where materialName was first used, for the warning if no library has it
+    Mesh mesh;                // indices while reading; ObjectSet::finish fills the vertex arrays
+    std::unordered_map<Corner, std::uint32_t, CornerHash> seamVertexOf; // vertices not in ObjectSet::firstOf_
+    std::vector<Corner> cornerOf;                                       // per mesh vertex
+};
+
+class ObjectSet {
+  public:
+    std::vector<ObjectBuilder>& objects() { return objects_; }
+
+    // The object of `material` (made by its first face; `usemtlLine` names it in warnings).
+    ObjectBuilder& of(const std::string& material, int usemtlLine);
+
+    // The mesh vertex of corner `c` of `object` (made on its first use); `positions` is the
+    // count of v read so far.
+    std::uint32_t vertex(ObjectBuilder& object, const Corner& c, std::size_t positions);
+
+    // Every object's vertex arrays from the file's lists, each list freed once used (so that
+    // the peak stays near the meshes' own size), then smooth normals where a vertex has no vn.
+    void finish(std::vector<glm::vec3>& positions, std::vector<glm::vec2>& uvs, std::vector<glm::vec3>& normals);
+
+  private:
+    std::vector<ObjectBuilder> objects_;
+    // Per OBJ position: the first mesh vertex made from it, and in which object. One table for
+    // the file (not one per object: a file of many materials would multiply it). Only a
+    // position with several (vt, vn) pairs (a uv or normal seam) goes on to a hash map.
+    struct First {
+        static constexpr std::uint32_t kNone = ~0u;
+        std::uint32_t object = kNone, vertex = 0;
+    };
+    std::vector<First> firstOf_;
+};
+
+} // namespace phong::obj
