@@ -31,6 +31,30 @@ bool continues(std::string_view line) {
     return !line.empty() && line.back() == '\\';
 }
 
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// "[-]digits[.digits]", 9 digits at most: m / 10^k is one correctly rounded division of two
+// exact floats when m ≤ 2^24 and k ≤ 10 (Clinger's fast path), so it is bit for bit what
+// from_chars gives. false: from_chars decides (exponents, long mantissas, ".5", "5.").
+bool simpleDecimal(const char*& p, const char* end, float& out) {
+    static constexpr float kPow10[] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f};
+    const char* q = p + (p < end && *p == '-' ? 1 : 0);
+    std::uint32_t m = 0;
+    int digits = 0, fraction = 0;
+    for (; q < end && isDigit(*q); ++q, ++digits) m = m * 10 + std::uint32_t(*q - '0');
+    if (digits == 0 || digits > 9) return false;
+    if (q < end && *q == '.') {
+        ++q;
+        for (; q < end && isDigit(*q); ++q, ++fraction) m = m * 10 + std::uint32_t(*q - '0');
+        if (fraction == 0 || digits + fraction > 9) return false;
+    }
+    if (m > (1u << 24) || !endsToken(q, end)) return false;
+    float value = float(m) / kPow10[fraction];
+    out = *p == '-' ? -value : value;
+    p = q;
+    return true;
+}
+
 constexpr std::string_view kIgnored[] = {"g",   "o",          "s",         "l",     "p",        "mg",
                                          "lod", "shadow_obj", "trace_obj", "bevel", "c_interp", "d_interp"};
 
@@ -83,6 +107,10 @@ class ChunkParser {
             skipSpaces(p_, end_);
             if (p_ == end_ || *p_ == '\n') return n;
             if (n > most) return -1;
+            if (simpleDecimal(p_, end_, x[n])) {
+                ++n;
+                continue;
+            }
             auto [next, ec] = std::from_chars(p_, end_, x[n]);
             if (ec != std::errc() || !endsToken(next, end_) || !std::isfinite(x[n])) return -1;
             p_ = next;

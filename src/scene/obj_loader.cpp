@@ -141,6 +141,7 @@ std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
                 std::lock_guard lock(spareMutex);
                 if (!spare.empty()) chunks[k] = std::move(spare.back()), spare.pop_back();
             }
+            file_.populate(spans[k].begin, spans[k].end);
             obj::parseChunk(text, spans[k], chunks[k]);
         },
         [&](std::size_t k) {

@@ -42,15 +42,11 @@ ObjectBuilder& ObjectSet::of(const std::string& material, int usemtlLine) {
     return it != objects_.end() ? *it : objects_.emplace_back(ObjectBuilder{material, usemtlLine, {}, {}, {}});
 }
 
-std::uint32_t ObjectSet::vertex(ObjectBuilder& object, const Corner& c, std::size_t positions) {
-    if (std::size_t(c.v) >= firstOf_.size()) firstOf_.resize(positions, First{});
-    First& first = firstOf_[std::size_t(c.v)];
-    std::uint32_t objectIndex = std::uint32_t(&object - objects_.data());
+std::uint32_t ObjectSet::firstOrSeam(ObjectBuilder& object, const Corner& c, First& first) {
     std::uint32_t next = std::uint32_t(object.cornerOf.size());
     if (first.object == First::kNone) {
-        first = {objectIndex, next};
+        first = {std::uint32_t(&object - objects_.data()), next};
     } else {
-        if (first.object == objectIndex && object.cornerOf[first.vertex] == c) return first.vertex;
         auto [it, added] = object.seamVertexOf.try_emplace(c, next);
         if (!added) return it->second;
     }

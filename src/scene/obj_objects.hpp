@@ -43,7 +43,13 @@ class ObjectSet {
 
     // The mesh vertex of corner `c` of `object` (made on its first use); `positions` is the
     // count of v read so far.
-    std::uint32_t vertex(ObjectBuilder& object, const Corner& c, std::size_t positions);
+    std::uint32_t vertex(ObjectBuilder& object, const Corner& c, std::size_t positions) {
+        if (std::size_t(c.v) >= firstOf_.size()) firstOf_.resize(positions, First{});
+        First& first = firstOf_[std::size_t(c.v)];
+        if (first.object == std::uint32_t(&object - objects_.data()) && object.cornerOf[first.vertex] == c)
+            return first.vertex; // the common case, inline: a corner met before
+        return firstOrSeam(object, c, first);
+    }
 
     // Every object's vertex arrays from the file's lists, each list freed once used (so that
     // the peak stays near the meshes' own size), then smooth normals where a vertex has no vn.
@@ -59,6 +65,7 @@ class ObjectSet {
         std::uint32_t object = kNone, vertex = 0;
     };
     std::vector<First> firstOf_;
+    std::uint32_t firstOrSeam(ObjectBuilder& object, const Corner& c, First& first);
 };
 
 } // namespace phong::obj

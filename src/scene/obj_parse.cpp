@@ -111,6 +111,14 @@ void FileText::release(std::size_t upTo) {
     released_ = end;
 }
 
+void FileText::populate(std::size_t begin, std::size_t end) const {
+#ifdef MADV_POPULATE_READ
+    const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
+    begin = begin / page * page;
+    if (map_ && begin < std::min(end, size_)) madvise(static_cast<char*>(map_) + begin, std::min(end, size_) - begin, MADV_POPULATE_READ);
+#endif
+}
+
 std::string_view FileText::text() const {
     return map_ ? std::string_view(static_cast<const char*>(map_), size_) : std::string_view(read_);
 }

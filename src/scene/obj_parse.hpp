@@ -42,6 +42,8 @@ class FileText {
     // Drops the mapped pages wholly before text()[upTo] from memory (they are read again from
     // the file if touched); nothing for read text.
     void release(std::size_t upTo);
+    // Maps text()[begin, end) in one call (fewer page faults than touching it page by page).
+    void populate(std::size_t begin, std::size_t end) const;
 
   private:
     void* map_ = nullptr;
