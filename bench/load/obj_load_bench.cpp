@@ -2,8 +2,10 @@
 // one run, on the same generated file. Each measurement runs in a fresh child process (fork),
 // so that its peak resident memory (wait4's ru_maxrss) is its own; the parent reports the
 // median of the runs, MB/s, triangles/s and memory against the size of the mesh phong built.
-//   phong_obj_load_bench [FILE] [--runs N]    (default FILE: a generated 1M-triangle v/vt/vn
-//                                              OBJ in /tmp, ~100 MB, made once)
+//   phong_obj_load_bench [FILE] [--runs N] [--threads T]
+//     FILE: default a generated 1M-triangle v/vt/vn OBJ in /tmp, ~100 MB, made once;
+//     T: phong's parsing threads (LoadOptions::threads; default 0 = all cores). tinyobjloader's
+//     LoadObj has no threads to give (Debian's 2.0 has no parallel loader).
 // tinyobjloader is only ever linked here, never into phong (DESIGN.md §5 says why).
 #include "scene/assets.hpp"
 
@@ -17,6 +19,7 @@
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <thread>
 #include <tiny_obj_loader.h>
 #include <unistd.h>
 #include <vector>
@@ -83,8 +86,10 @@ Run measure(const std::function<void(Run&)>& load) {
     return r;
 }
 
-void phongLoad(const std::string& path, Run& r) {
-    std::vector<phong::Object> objects = phong::loadObj(path);
+void phongLoad(const std::string& path, int threads, Run& r) {
+    phong::LoadOptions options;
+    options.threads = threads;
+    std::vector<phong::Object> objects = phong::loadObj(path, options);
     for (const phong::Object& o : objects) {
         const phong::Mesh& m = *o.mesh;
         r.triangles += double(m.triangleCount());
@@ -107,10 +112,12 @@ void tinyLoad(const std::string& path, Run& r) {
 
 int main(int argc, char** argv) {
     std::string path = "/tmp/phong-bench-1m.obj";
-    int runs = 5;
+    int runs = 5, threads = 0;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc)
             runs = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc)
+            threads = std::max(0, std::atoi(argv[++i]));
         else
             path = argv[i];
     }
@@ -123,7 +130,7 @@ int main(int argc, char** argv) {
     double mb = double(info.st_size) / 1e6;
     std::vector<Run> phongRuns, tinyRuns;
     for (int i = 0; i < runs; ++i) { // interleaved: both see the same machine load
-        phongRuns.push_back(measure([&](Run& r) { phongLoad(path, r); }));
+        phongRuns.push_back(measure([&](Run& r) { phongLoad(path, threads, r); }));
         tinyRuns.push_back(measure([&](Run& r) { tinyLoad(path, r); }));
     }
     auto median = [](std::vector<Run> v) {
@@ -131,7 +138,8 @@ int main(int argc, char** argv) {
         return v[v.size() / 2];
     };
     Run p = median(phongRuns), t = median(tinyRuns);
-    std::printf("%s: %.1f MB, %d runs each (median)\n", path.c_str(), mb, runs);
+    std::printf("%s: %.1f MB, %d runs each (median); phong with %d threads (%s)\n", path.c_str(), mb, runs,
+                threads ? threads : int(std::thread::hardware_concurrency()), threads ? "--threads" : "all cores");
     std::printf("%-16s %9s %9s %12s %12s\n", "loader", "seconds", "MB/s", "triangles/s", "peak RSS MB");
     std::printf("%-16s %9.3f %9.1f %12.3g %12.1f\n", "phong loadObj", p.seconds, mb / p.seconds,
                 p.triangles / p.seconds, p.maxRssKb / 1024.0);

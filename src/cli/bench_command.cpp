@@ -1,10 +1,12 @@
 // `phong bench [MESH] [render options] --frames N [--backends baseline,gl,soft] [--threads T] [--json]`
 // `phong bench --suite [NAME,NAME...]`
+// `phong bench --load FILE [--runs N] [--threads T] [--json]` (bench_load.hpp)
 // Times, per back end in this one process, frame start until the RGBA8 pixels are in host
 // memory (glReadPixels included for gl and the baseline), after warm-up frames, the back ends
 // taking turns frame by frame; prints medians side by side. With --suite, the repository's scenes (bench_suite.hpp)
 // instead of one (bench_report.hpp prints them).
 #include "cli/backend.hpp"
+#include "cli/bench_load.hpp"
 #include "cli/bench_measure.hpp"
 #include "cli/bench_report.hpp"
 #include "cli/commands.hpp"
@@ -61,9 +63,18 @@ BenchCommand::BenchCommand(CLI::App& app) {
                                     "each scene brings its mesh, lights and shading: only --size and --threads apply")
                        ->expected(0, 1);
     command_->add_flag("--json", json_, "print a JSON array instead of a table");
+    loadOption_ = command_->add_option("--load", load_,
+                                       "time loading FILE (any MESH format; --threads parse it) instead of frames: "
+                                       "median seconds, MB/s, triangles/s");
+    command_->add_option("--runs", runs_, "loads to time with --load [5]");
 }
 
 int BenchCommand::run() {
+    if (loadOption_->count() > 0) {
+        if (suiteOption_->count() > 0) throw usageError("--load and --suite: give one or the other");
+        if (scene_.threads < 0 || scene_.threads > 1024) throw usageError("--threads: expected 0 (all cores) to 1024");
+        return runLoadBench({load_, runs_, scene_.threads, json_});
+    }
     const bool suite = suiteOption_->count() > 0;
     if (suite && framesOption_->count() == 0) frames_ = 5;
     if (suite && warmupOption_->count() == 0) warmup_ = 1;

@@ -40,8 +40,10 @@ private:
     std::string backends_ = "gl,soft";
     std::string suite_; // --suite's scene names; empty: all
     bool json_ = false;
+    std::string load_; // --load FILE: time loading it instead of frames (bench_load.hpp)
+    int runs_ = 5;
     CLI::Option *framesOption_ = nullptr, *warmupOption_ = nullptr, *backendsOption_ = nullptr,
-                *suiteOption_ = nullptr;
+                *suiteOption_ = nullptr, *loadOption_ = nullptr;
 };
 
 class ViewCommand {

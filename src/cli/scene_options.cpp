@@ -264,7 +264,7 @@ Scene buildScene(const SceneOptions& o) {
     if (o.scene && o.meshGiven)
         throw usageError("MESH '" + o.mesh +
                          "' and --scene: the scene file names its own meshes; give one or the other");
-    LoadOptions load{o.allowAnyPath, o.strict, {}};
+    LoadOptions load{o.allowAnyPath, o.strict, {}, o.threads};
     Scene scene = o.scene ? sceneFromFile(o, load) : sceneFromMesh(o, load);
     if (scene.lights.size() > std::size_t(shading::kMaxLights)) {
         std::string what = "the scene has " + std::to_string(scene.lights.size()) + " lights; at most " +

@@ -3,6 +3,7 @@
 // on the chunk (plain = false), and the chunk is read again by the reference path.
 
 #include "scene/obj_chunks.hpp"
+
 #include "scene/polygon.hpp"
 
 #include <glm/geometric.hpp>
@@ -75,10 +76,10 @@ class ChunkParser {
         const char* k = p_;
         while (p_ < end_ && *p_ != '\n' && !isSpace(*p_)) ++p_;
         std::string_view keyword(k, std::size_t(p_ - k));
-        bool ok = keyword == "v" ? vertex(3, 4, 6, out_.positions)
-                  : keyword == "vt" ? uv()
-                  : keyword == "vn" ? vertex(3, 3, 3, out_.normals)
-                  : keyword == "f" ? face()
+        bool ok = keyword == "v"        ? vertex(3, 4, 6, out_.positions)
+                  : keyword == "vt"     ? uv()
+                  : keyword == "vn"     ? vertex(3, 3, 3, out_.normals)
+                  : keyword == "f"      ? face()
                   : keyword == "usemtl" ? useMaterial()
                                         : ignored(keyword);
         if (ok) skipSpaces(p_, end_);
@@ -150,8 +151,9 @@ class ChunkParser {
 
     // A corner of kind k (0 v, 1 vt, 2 vn), given the elements of that kind the chunk read so far.
     RawIndex raw(std::int64_t i, int k) {
-        std::int64_t before = std::int64_t(k == 0 ? out_.positions.size() : k == 1 ? out_.uvs.size()
-                                                                                   : out_.normals.size());
+        std::int64_t before = std::int64_t(k == 0   ? out_.positions.size()
+                                           : k == 1 ? out_.uvs.size()
+                                                    : out_.normals.size());
         std::int64_t& needed = out_.needed[std::size_t(k)];
         if (i > 0) {
             needed = std::max(needed, i - before);
@@ -210,7 +212,8 @@ class ChunkParser {
         const char* last = p_;
         while (last > name && isSpace(last[-1])) --last;
         if (last == name || (p_ < end_ && *p_ != '\n')) return false;
-        out_.materials.push_back({out_.faceEnds.size(), int(out_.lines), std::string_view(name, std::size_t(last - name))});
+        out_.materials.push_back(
+            {out_.faceEnds.size(), int(out_.lines), std::string_view(name, std::size_t(last - name))});
         return true;
     }
 

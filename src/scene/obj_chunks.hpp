@@ -45,8 +45,8 @@ inline std::size_t resolve(RawIndex raw, std::size_t before) {
 }
 
 struct ChunkParse {
-    bool plain = true;       // false: read it again with the statement reader
-    std::size_t lines = 0;   // '\n's in the chunk
+    bool plain = true;                         // false: read it again with the statement reader
+    std::size_t lines = 0;                     // '\n's in the chunk
     std::vector<glm::vec3> positions, normals; // normals unit length, or zero
     std::vector<glm::vec2> uvs;                // already (u, 1 − v)
     std::vector<RawIndex> corners;             // v, vt, vn per corner

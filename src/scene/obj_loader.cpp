@@ -116,12 +116,12 @@ class ObjReader {
     obj::ObjectSet objects_;
     std::string material_; // the current `usemtl`; empty = default
     int usemtlLine_ = 0;
-    ObjectBuilder* object_ = nullptr; // material_'s builder; null after usemtl (so before any emplace_back)
-    std::vector<float> numbers_;      // the current statement's, reused
-    std::size_t triangles_ = 0;       // in all objects, against kMaxTriangles
-    std::vector<Corner> corners_;                            // the current face's corners
-    std::vector<std::uint32_t> vertices_;                    // and mesh vertices
-    std::vector<glm::vec3> polygon_;                         // and positions, for triangulate
+    ObjectBuilder* object_ = nullptr;     // material_'s builder; null after usemtl (so before any emplace_back)
+    std::vector<float> numbers_;          // the current statement's, reused
+    std::size_t triangles_ = 0;           // in all objects, against kMaxTriangles
+    std::vector<Corner> corners_;         // the current face's corners
+    std::vector<std::uint32_t> vertices_; // and mesh vertices
+    std::vector<glm::vec3> polygon_;      // and positions, for triangulate
     std::vector<std::array<std::uint32_t, 3>> triangles_of_; // its triangles, as corner numbers
 };
 
@@ -170,7 +170,8 @@ std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
 // it; otherwise (and for every chunk that is not plain) statement by statement, as it always was.
 void ObjReader::consume(const obj::ChunkParse& chunk, obj::ChunkSpan span) {
     if (chunk.plain && fits(chunk)) {
-        const double left = double(file_.text().size() - span.end) / double(std::max<std::size_t>(span.end - span.begin, 1));
+        const double left =
+            double(file_.text().size() - span.end) / double(std::max<std::size_t>(span.end - span.begin, 1));
         applyPlain(chunk, left);
     } else {
         StatementReader reader(in_.path(), file_.text().substr(span.begin, span.end - span.begin), linesBefore_);

@@ -61,7 +61,8 @@ void ObjectSet::finish(std::vector<glm::vec3>& positions, std::vector<glm::vec2>
     for (ObjectBuilder& o : objects_) {
         freeVector(o.seamVertexOf);
         o.mesh.positions.resize(o.cornerOf.size());
-        for (std::size_t i = 0; i < o.cornerOf.size(); ++i) o.mesh.positions[i] = positions[std::size_t(o.cornerOf[i].v)];
+        for (std::size_t i = 0; i < o.cornerOf.size(); ++i)
+            o.mesh.positions[i] = positions[std::size_t(o.cornerOf[i].v)];
     }
     freeVector(positions);
     for (ObjectBuilder& o : objects_) {

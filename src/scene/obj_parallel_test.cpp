@@ -112,7 +112,8 @@ TEST(ObjParallel, PlainChunksGiveWhatTheStatementReaderGives) {
     const int n = 24;
     for (int i = 0; i <= n; ++i)
         for (int j = 0; j <= n; ++j) grid += "v " + std::to_string(i * 0.37) + " " + std::to_string(j / 3.0) + " 0\n";
-    for (int i = 0; i <= n; ++i) grid += "vt " + std::to_string(i / 7.0) + " 0.125\nvn 0 0." + std::to_string(i) + " 1\n";
+    for (int i = 0; i <= n; ++i)
+        grid += "vt " + std::to_string(i / 7.0) + " 0.125\nvn 0 0." + std::to_string(i) + " 1\n";
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             int a = i * (n + 1) + j + 1, b = a + 1, c = a + n + 1, t = i % (n + 1) + 1;
@@ -120,7 +121,8 @@ TEST(ObjParallel, PlainChunksGiveWhatTheStatementReaderGives) {
                     std::to_string(b) + "/1/1 " + std::to_string(c) + "/-1/-2\n";
             grid += "f " + std::to_string(b) + " " + std::to_string(c + 1) + " " + std::to_string(c) + "\n";
         }
-    std::filesystem::path dir = writeFiles("obj-parallel-plain", {{"plain.obj", grid}, {"ref.obj", "mtllib x.mtl\n" + grid}});
+    std::filesystem::path dir =
+        writeFiles("obj-parallel-plain", {{"plain.obj", grid}, {"ref.obj", "mtllib x.mtl\n" + grid}});
     Load reference = load((dir / "ref.obj").string(), 1, kWhole);
     ASSERT_EQ(reference.error, "");
     reference.warnings.clear(); // the missing x.mtl
@@ -173,8 +175,8 @@ TEST(ObjParallel, TheFirstErrorInFileOrderIsReportedForAnyThreadsAndChunks) {
 TEST(ObjParallel, NumbersAreExactlyWhatFromCharsReads) {
     std::mt19937 random(13);
     std::uniform_real_distribution<double> value(-3.0, 3.0);
-    std::vector<std::string> tokens = {"0", "-0", "-0.000000", "16777216", "16777217", "0.1", "123456789",
-                                       "1.00000001", "99999.9", "3e2", "-7.5E-3", "0.333333343"};
+    std::vector<std::string> tokens = {"0",         "-0",         "-0.000000", "16777216", "16777217", "0.1",
+                                       "123456789", "1.00000001", "99999.9",   "3e2",      "-7.5E-3",  "0.333333343"};
     char text[64];
     for (int i = 0; i < 3000; ++i) {
         double x = value(random) * std::pow(10.0, int(random() % 9) - 4);

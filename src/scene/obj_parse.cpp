@@ -115,7 +115,8 @@ void FileText::populate(std::size_t begin, std::size_t end) const {
 #ifdef MADV_POPULATE_READ
     const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
     begin = begin / page * page;
-    if (map_ && begin < std::min(end, size_)) madvise(static_cast<char*>(map_) + begin, std::min(end, size_) - begin, MADV_POPULATE_READ);
+    if (map_ && begin < std::min(end, size_))
+        madvise(static_cast<char*>(map_) + begin, std::min(end, size_) - begin, MADV_POPULATE_READ);
 #endif
 }
 
