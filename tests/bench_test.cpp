@@ -4,10 +4,14 @@
 // (rows and JSON keys, the soft renderer's counts on every row, the baseline's ratio to
 // itself, skipped rows with their reason). Times are only checked for sense (min ≤ median ≤
 // max, positive): tests never judge speed.
+#include "support/image_expect.hpp"
 #include "support/run_phong.hpp"
+#include "support/test_files.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <filesystem>
 
 namespace phong::testing {
 namespace {
@@ -109,6 +113,44 @@ TEST(Bench, BaselineColumnBesideGlAndSoftOnTheChaptersScene) {
     RunResult r = runPhong("bench --size 32x32 --frames 1 --warmup 0 --backends baseline,soft --shading vertex");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("baseline: skipped: "), std::string::npos) << r.out;
+}
+
+} // namespace
+} // namespace phong::testing
+
+namespace phong::testing {
+namespace {
+
+// `phong bench --load FILE`: N timed loads of one file; the JSON names the file's bytes, the
+// triangles loaded and the runs, and MB/s and triangles/s are those over the median.
+TEST(BenchLoad, JsonReportsBytesTrianglesRunsAndRatesOfTheMedian) {
+    std::filesystem::path dir = freshTempDir("bench-load");
+    std::string path = (dir / "quad.obj").string();
+    writeText(path, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 1 3 4\n");
+    RunResult r = runPhong("bench --load " + path + " --runs 3 --threads 2 --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json out = nlohmann::json::parse(r.out);
+    EXPECT_EQ(out["file"], path);
+    EXPECT_EQ(out["bytes"], double(std::filesystem::file_size(path)));
+    EXPECT_EQ(out["triangles"], 3);
+    EXPECT_EQ(out["runs"], 3);
+    const double lo = out["min_s"], mid = out["median_s"], hi = out["max_s"];
+    EXPECT_GT(lo, 0.0);
+    EXPECT_LE(lo, mid);
+    EXPECT_LE(mid, hi);
+    EXPECT_DOUBLE_EQ(out["mb_per_s"].get<double>(), out["bytes"].get<double>() / 1e6 / mid);
+    EXPECT_DOUBLE_EQ(out["triangles_per_s"].get<double>(), 3.0 / mid);
+}
+
+TEST(BenchLoad, BadFileIsExit3AndBadOptionsAreUsageErrors) {
+    std::string missing = (freshTempDir("bench-load-bad") / "none.obj").string();
+    RunResult r = runPhong("bench --load " + missing);
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.err.find(missing + ": cannot open"), std::string::npos) << r.err;
+    for (const char* bad : {"--runs 0", "--suite", "--threads -1"}) {
+        r = runPhong(std::string("bench --load builtin:cube ") + bad);
+        EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
+    }
 }
 
 } // namespace
