@@ -78,6 +78,7 @@ std::string formOf(const Corner& c) { return c.vt < 0 ? (c.vn < 0 ? "v" : "v//vn
 template <typename T> void reserveAhead(std::vector<T>& v, std::size_t extra, double chunksLeft) {
     if (v.size() + extra <= v.capacity()) return;
     v.reserve(v.size() + extra + std::size_t(1.25 * double(extra) * chunksLeft));
+    obj::hugePages(v);
 }
 
 class ObjReader {

@@ -4,6 +4,8 @@
 #include "scene/obj_objects.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <sys/mman.h>
 
 namespace phong::obj {
 namespace {
@@ -36,6 +38,13 @@ template <typename T> void freeVector(T& v) { T().swap(v); } // clear() keeps th
 
 } // namespace
 
+void hugePages(const void* data, std::size_t bytes) {
+    constexpr std::uintptr_t k2M = std::uintptr_t(2) << 20;
+    std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + k2M - 1) & ~(k2M - 1);
+    std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(k2M - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 ObjectBuilder& ObjectSet::of(const std::string& material, int usemtlLine) {
     auto it = std::find_if(objects_.begin(), objects_.end(),
                            [&](const ObjectBuilder& o) { return o.materialName == material; });
@@ -60,18 +69,24 @@ void ObjectSet::finish(std::vector<glm::vec3>& positions, std::vector<glm::vec2>
     std::size_t positionCount = positions.size();
     for (ObjectBuilder& o : objects_) {
         freeVector(o.seamVertexOf);
+        o.mesh.positions.reserve(o.cornerOf.size());
+        hugePages(o.mesh.positions);
         o.mesh.positions.resize(o.cornerOf.size());
         for (std::size_t i = 0; i < o.cornerOf.size(); ++i)
             o.mesh.positions[i] = positions[std::size_t(o.cornerOf[i].v)];
     }
     freeVector(positions);
     for (ObjectBuilder& o : objects_) {
+        o.mesh.uvs.reserve(o.cornerOf.size());
+        hugePages(o.mesh.uvs);
         o.mesh.uvs.resize(o.cornerOf.size());
         for (std::size_t i = 0; i < o.cornerOf.size(); ++i)
             o.mesh.uvs[i] = o.cornerOf[i].vt >= 0 ? uvs[std::size_t(o.cornerOf[i].vt)] : glm::vec2(0.0f);
     }
     freeVector(uvs);
     for (ObjectBuilder& o : objects_) { // normals are unit length or zero: zero = no usable vn
+        o.mesh.normals.reserve(o.cornerOf.size());
+        hugePages(o.mesh.normals);
         o.mesh.normals.resize(o.cornerOf.size());
         for (std::size_t i = 0; i < o.cornerOf.size(); ++i)
             o.mesh.normals[i] = o.cornerOf[i].vn >= 0 ? normals[std::size_t(o.cornerOf[i].vn)] : glm::vec3(0.0f);

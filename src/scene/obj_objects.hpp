@@ -12,6 +12,11 @@
 
 namespace phong::obj {
 
+// Asks for 2 MB pages under a large array's capacity (THP in "madvise" mode): one page fault
+// per 2 MB instead of per 4 KB, which in this VM cost more than the parsing. A hint only.
+void hugePages(const void* data, std::size_t bytes);
+template <typename T> void hugePages(const std::vector<T>& v) { hugePages(v.data(), v.capacity() * sizeof(T)); }
+
 // One corner of a face: 0-based indices into the file's v, vt and vn lists; −1 = absent.
 struct Corner {
     int v = -1, vt = -1, vn = -1;
