@@ -36,6 +36,24 @@ void smoothMissingNormals(ObjectBuilder& object, std::size_t positionCount) {
 
 template <typename T> void freeVector(T& v) { T().swap(v); } // clear() keeps the memory
 
+// One vertex array of every object from one of the file's lists (by each vertex's corner;
+// absent → zero), then the list freed: one array at a time keeps the peak low.
+template <typename T>
+void gather(std::vector<ObjectBuilder>& objects, std::vector<T> Mesh::*array, int Corner::*index,
+            std::vector<T>& list) {
+    for (ObjectBuilder& o : objects) {
+        std::vector<T>& out = o.mesh.*array;
+        out.reserve(o.cornerOf.size());
+        hugePages(out);
+        out.resize(o.cornerOf.size());
+        for (std::size_t i = 0; i < o.cornerOf.size(); ++i) {
+            int k = o.cornerOf[i].*index;
+            out[i] = k >= 0 ? list[std::size_t(k)] : T(0.0f);
+        }
+    }
+    freeVector(list);
+}
+
 } // namespace
 
 void hugePages(const void* data, std::size_t bytes) {
@@ -67,31 +85,10 @@ void ObjectSet::finish(std::vector<glm::vec3>& positions, std::vector<glm::vec2>
                        std::vector<glm::vec3>& normals) {
     freeVector(firstOf_);
     std::size_t positionCount = positions.size();
-    for (ObjectBuilder& o : objects_) {
-        freeVector(o.seamVertexOf);
-        o.mesh.positions.reserve(o.cornerOf.size());
-        hugePages(o.mesh.positions);
-        o.mesh.positions.resize(o.cornerOf.size());
-        for (std::size_t i = 0; i < o.cornerOf.size(); ++i)
-            o.mesh.positions[i] = positions[std::size_t(o.cornerOf[i].v)];
-    }
-    freeVector(positions);
-    for (ObjectBuilder& o : objects_) {
-        o.mesh.uvs.reserve(o.cornerOf.size());
-        hugePages(o.mesh.uvs);
-        o.mesh.uvs.resize(o.cornerOf.size());
-        for (std::size_t i = 0; i < o.cornerOf.size(); ++i)
-            o.mesh.uvs[i] = o.cornerOf[i].vt >= 0 ? uvs[std::size_t(o.cornerOf[i].vt)] : glm::vec2(0.0f);
-    }
-    freeVector(uvs);
-    for (ObjectBuilder& o : objects_) { // normals are unit length or zero: zero = no usable vn
-        o.mesh.normals.reserve(o.cornerOf.size());
-        hugePages(o.mesh.normals);
-        o.mesh.normals.resize(o.cornerOf.size());
-        for (std::size_t i = 0; i < o.cornerOf.size(); ++i)
-            o.mesh.normals[i] = o.cornerOf[i].vn >= 0 ? normals[std::size_t(o.cornerOf[i].vn)] : glm::vec3(0.0f);
-    }
-    freeVector(normals);
+    for (ObjectBuilder& o : objects_) freeVector(o.seamVertexOf);
+    gather(objects_, &Mesh::positions, &Corner::v, positions);
+    gather(objects_, &Mesh::uvs, &Corner::vt, uvs);
+    gather(objects_, &Mesh::normals, &Corner::vn, normals); // unit or zero: zero = no usable vn
     for (ObjectBuilder& o : objects_) {
         smoothMissingNormals(o, positionCount);
         freeVector(o.cornerOf);

@@ -112,11 +112,13 @@ void FileText::release(std::size_t upTo) {
 }
 
 void FileText::populate(std::size_t begin, std::size_t end) const {
-#ifdef MADV_POPULATE_READ
+#ifdef MADV_POPULATE_READ // Linux 5.14
     const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
     begin = begin / page * page;
-    if (map_ && begin < std::min(end, size_))
-        madvise(static_cast<char*>(map_) + begin, std::min(end, size_) - begin, MADV_POPULATE_READ);
+    end = std::min(end, size_);
+    if (map_ && begin < end) madvise(static_cast<char*>(map_) + begin, end - begin, MADV_POPULATE_READ);
+#else
+    (void)begin, (void)end;
 #endif
 }
 

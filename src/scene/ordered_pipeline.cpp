@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -84,10 +85,16 @@ void orderedPipeline(std::size_t count, int threads, std::size_t window,
                      const std::function<void(std::size_t)>& produce, const std::function<void(std::size_t)>& consume) {
     Pipeline pipeline(count, window, produce, consume);
     std::size_t helpers = std::min<std::size_t>(std::size_t(std::max(threads, 1)), count);
-    std::vector<std::jthread> workers;
-    for (std::size_t i = 1; i < helpers; ++i) workers.emplace_back([&] { pipeline.work(); });
+    std::vector<std::thread> workers; // (std::thread: emscripten's libc++ has no jthread)
+    for (std::size_t i = 1; i < helpers; ++i) {
+        try {
+            workers.emplace_back([&] { pipeline.work(); });
+        } catch (const std::system_error&) { // no thread to be had (a WebAssembly build): fewer do it all
+            break;
+        }
+    }
     pipeline.work();
-    workers.clear(); // joins
+    for (std::thread& worker : workers) worker.join();
     pipeline.rethrow();
 }
 
