@@ -25,10 +25,10 @@
 // - Normals: a vertex without vn (or whose vn is zero) gets the area-weighted smooth normal
 //   of computeSmoothNormals over *all* the object's triangles around its OBJ position index;
 //   vertices that have a vn keep it (normalized).
-// - Parallel (README "Loading speed"): chunks of the file are parsed on LoadOptions::threads
-//   threads (obj_chunks.hpp), and consumed in file order here: a plain chunk from its arrays,
-//   any other chunk statement by statement. So messages, lines, warnings and the meshes are
-//   the sequential reader's, byte for byte, for any thread count.
+// - Parallel (design notes, "Parallel OBJ loading"): chunks of the file are parsed on
+//   LoadOptions::threads threads (obj_chunks.hpp) and consumed in file order here: a plain
+//   chunk from its arrays, any other statement by statement. So messages, lines, warnings and
+//   meshes are the sequential reader's, byte for byte, for any thread count.
 // - Missing vt → uv (0, 0). OBJ's v runs up from the image's bottom: stored as (u, 1 − v).
 // - A material's map -s/-o (mtl_loader.hpp) are baked into its object's uvs, in OBJ's
 //   convention (u·su + ou, v·sv + ov) before the flip: one Object per material makes that exact.
@@ -71,15 +71,6 @@ using obj::ObjectBuilder;
 
 // "v", "v/vt", "v//vn" or "v/vt/vn", for messages.
 std::string formOf(const Corner& c) { return c.vt < 0 ? (c.vn < 0 ? "v" : "v//vn") : (c.vn < 0 ? "v/vt" : "v/vt/vn"); }
-
-// Room for `extra` more, and for the rest of the file at this chunk's rate (+ 25 %): one
-// reallocation per section of the file instead of a doubling's many copies of a growing array.
-// Reserved memory that is never touched is not resident.
-template <typename T> void reserveAhead(std::vector<T>& v, std::size_t extra, double chunksLeft) {
-    if (v.size() + extra <= v.capacity()) return;
-    v.reserve(v.size() + extra + std::size_t(1.25 * double(extra) * chunksLeft));
-    obj::hugePages(v);
-}
 
 class ObjReader {
   public:
@@ -193,11 +184,11 @@ bool ObjReader::fits(const obj::ChunkParse& chunk) const {
 
 void ObjReader::applyPlain(const obj::ChunkParse& chunk, double chunksLeft) {
     std::array<std::size_t, 3> before{positions_.size(), uvs_.size(), normals_.size()};
-    reserveAhead(positions_, chunk.positions.size(), chunksLeft);
-    reserveAhead(uvs_, chunk.uvs.size(), chunksLeft);
-    reserveAhead(normals_, chunk.normals.size(), chunksLeft);
+    obj::reserveAhead(positions_, chunk.positions.size(), chunksLeft);
+    obj::reserveAhead(uvs_, chunk.uvs.size(), chunksLeft);
+    obj::reserveAhead(normals_, chunk.normals.size(), chunksLeft);
     if (!chunk.faceEnds.empty() && (chunk.materials.empty() || chunk.materials[0].faces > 0))
-        reserveAhead(currentObject().mesh.indices, 3 * chunk.triangles, chunksLeft);
+        obj::reserveAhead(currentObject().mesh.indices, 3 * chunk.triangles, chunksLeft);
     positions_.insert(positions_.end(), chunk.positions.begin(), chunk.positions.end());
     uvs_.insert(uvs_.end(), chunk.uvs.begin(), chunk.uvs.end());
     normals_.insert(normals_.end(), chunk.normals.begin(), chunk.normals.end());

@@ -17,6 +17,15 @@ namespace phong::obj {
 void hugePages(const void* data, std::size_t bytes);
 template <typename T> void hugePages(const std::vector<T>& v) { hugePages(v.data(), v.capacity() * sizeof(T)); }
 
+// Room for `extra` more, and for the rest of the file at this chunk's rate (+ 25 %): one
+// reallocation per section of the file instead of a doubling's many copies of a growing array.
+// Reserved memory that is never touched is not resident.
+template <typename T> void reserveAhead(std::vector<T>& v, std::size_t extra, double chunksLeft) {
+    if (v.size() + extra <= v.capacity()) return;
+    v.reserve(v.size() + extra + std::size_t(1.25 * double(extra) * chunksLeft));
+    hugePages(v);
+}
+
 // One corner of a face: 0-based indices into the file's v, vt and vn lists; −1 = absent.
 struct Corner {
     int v = -1, vt = -1, vn = -1;
