@@ -28,7 +28,7 @@ std::size_t objectsBytes(const std::vector<Object>& objects) {
     for (const Object& o : objects) {
         if (o.mesh && seen.insert(o.mesh.get()).second)
             n += arrayBytes(o.mesh->positions) + arrayBytes(o.mesh->normals) + arrayBytes(o.mesh->uvs) +
-                 arrayBytes(o.mesh->indices);
+                 arrayBytes(o.mesh->colours) + arrayBytes(o.mesh->indices);
         texture(o.material.diffuseMap), texture(o.material.specularMap), texture(o.material.emissiveMap);
     }
     return n;
