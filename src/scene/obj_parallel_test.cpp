@@ -84,6 +84,7 @@ void expectSame(const Load& a, const Load& b) {
         EXPECT_TRUE(sameBits(ma.positions, mb.positions)) << ma.name;
         EXPECT_TRUE(sameBits(ma.normals, mb.normals)) << ma.name;
         EXPECT_TRUE(sameBits(ma.uvs, mb.uvs)) << ma.name;
+        EXPECT_TRUE(sameBits(ma.colours, mb.colours)) << ma.name;
         EXPECT_EQ(ma.indices, mb.indices) << ma.name;
         EXPECT_EQ(a.objects[i].material.diffuse, b.objects[i].material.diffuse) << ma.name;
     }
@@ -98,6 +99,8 @@ TEST(ObjParallel, EveryStatementKindGivesTheSameMeshesForAnyThreadsAndChunks) {
     EXPECT_EQ(reference.objects[1].mesh->triangleCount(), 2u + 3u + 1u);
     ASSERT_EQ(reference.warnings.size(), 4u); // BOM, trailing slash, free-form, unknown material
     EXPECT_EQ(reference.warnings[0], path + ":1: warning: UTF-8 byte-order mark ignored");
+    // v 3 had a colour: every mesh has colours, white but for the vertices made from v 3.
+    for (const Object& o : reference.objects) EXPECT_EQ(o.mesh->colours.size(), o.mesh->positions.size());
     for (int threads : {1, 2, 3})
         for (std::size_t chunk : kChunkSizes) {
             SCOPED_TRACE("threads " + std::to_string(threads) + ", chunks of " + std::to_string(chunk));
@@ -131,6 +134,37 @@ TEST(ObjParallel, PlainChunksGiveWhatTheStatementReaderGives) {
         for (std::size_t chunk : {std::size_t(1), std::size_t(100), std::size_t(4096), obj::kChunkBytes}) {
             SCOPED_TRACE("threads " + std::to_string(threads) + ", chunks of " + std::to_string(chunk));
             expectSame(load((dir / "plain.obj").string(), threads, chunk), reference);
+        }
+}
+
+// A vertex colour in the middle of a plain file: chunks before it are plain (no colour yet),
+// chunks after it plain again (white), the coloured v's chunk is read statement by statement.
+TEST(ObjParallel, AColouredVertexAmongPlainChunksColoursOnlyItsVertices) {
+    std::string text;
+    for (int i = 0; i < 60; ++i) {
+        text += "v " + std::to_string(i) + " 0 0" + (i == 31 ? " 0.25 0.5 1\n" : "\n");
+        text += "v " + std::to_string(i) + " 1 0\n";
+    }
+    for (int i = 0; i + 1 < 60; ++i)
+        text += "f " + std::to_string(2 * i + 1) + " " + std::to_string(2 * i + 3) + " " + std::to_string(2 * i + 2) +
+                "\n";
+    std::filesystem::path dir = writeFiles("obj-parallel-colour", {{"c.obj", text}});
+    std::string path = (dir / "c.obj").string();
+    Load reference = load(path, 1, kWhole);
+    ASSERT_EQ(reference.error, "");
+    const Mesh& mesh = *reference.objects.at(0).mesh;
+    ASSERT_EQ(mesh.colours.size(), mesh.positions.size());
+    int coloured = 0;
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        bool isIt = mesh.positions[i] == glm::vec3(31, 0, 0);
+        EXPECT_EQ(mesh.colours[i], isIt ? glm::vec3(0.25f, 0.5f, 1.0f) : glm::vec3(1.0f)) << i;
+        coloured += isIt;
+    }
+    EXPECT_EQ(coloured, 1);
+    for (int threads : {1, 2, 3})
+        for (std::size_t chunk : {std::size_t(1), std::size_t(64), std::size_t(300)}) {
+            SCOPED_TRACE("threads " + std::to_string(threads) + ", chunks of " + std::to_string(chunk));
+            expectSame(load(path, threads, chunk), reference);
         }
 }
 
