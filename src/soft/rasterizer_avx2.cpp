@@ -11,6 +11,7 @@
 // Rows outside the triangle's bounds are skipped, and a row stops costing anything past its
 // last covered group: a triangle 3 pixels across takes about 3 row steps, not a 4×4 block's
 // 4 rows × 3 edges plus a depth test per row.
+#include "soft/depth_test_avx2.hpp"
 #include "soft/rasterizer.hpp"
 
 #if !defined(__AVX2__)
@@ -34,8 +35,7 @@ void rasterizeSmallTriangleAvx2(const SetupTriangle& t, std::uint32_t id, int ti
     for (int i = 0; i < 3; ++i) {
         const std::int64_t e = t.edge[i].c - std::int64_t(t.edge[i].dcdx) * x0 + std::int64_t(t.edge[i].dcdy) * y0;
         const std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
-        edge[i] = _mm256_add_epi32(_mm256_set1_epi32(reducedEdge(e)),
-                                   _mm256_mullo_epi32(lane, _mm256_set1_epi32(sx)));
+        edge[i] = _mm256_add_epi32(_mm256_set1_epi32(reducedEdge(e)), _mm256_mullo_epi32(lane, _mm256_set1_epi32(sx)));
         stepGroup[i] = _mm256_set1_epi32(8 * sx);
         stepRow[i] = _mm256_set1_epi32(sy);
     }
@@ -47,7 +47,6 @@ void rasterizeSmallTriangleAvx2(const SetupTriangle& t, std::uint32_t id, int ti
         zx[g] = _mm256_add_ps(
             _mm256_set1_ps(t.z.a0),
             _mm256_mul_ps(_mm256_set1_ps(t.z.dadx), _mm256_add_ps(_mm256_set1_ps(float(x0 + 8 * g)), columns)));
-    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), unorm24 = _mm256_set1_ps(16777215.0f);
     const __m256i idv = _mm256_set1_epi32(std::int32_t(id));
 
     for (int y = y0; y <= y1; ++y) {
@@ -59,16 +58,8 @@ void rasterizeSmallTriangleAvx2(const SetupTriangle& t, std::uint32_t id, int ti
             const __m256i outside = _mm256_srai_epi32(_mm256_or_si256(_mm256_or_si256(e0, e1), e2), 31);
             if (_mm256_movemask_ps(_mm256_castsi256_ps(outside)) != 0xFF) {
                 b.rowCovered[ly >> 1] = 1;
-                __m256 z = _mm256_add_ps(zx[g], zy);
-                z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
-                const __m256i zq = _mm256_cvtps_epi32(_mm256_mul_ps(z, unorm24));
-                const std::size_t at = std::size_t(ly * kTileSize + (x0 + 8 * g - tileX));
-                __m256i* depth = reinterpret_cast<__m256i*>(&b.depth[at]);
-                __m256i* ids = reinterpret_cast<__m256i*>(&b.id[at]);
-                const __m256i d = _mm256_load_si256(depth);
-                const __m256i pass = _mm256_andnot_si256(outside, _mm256_cmpgt_epi32(d, zq)); // LESS
-                _mm256_store_si256(depth, _mm256_blendv_epi8(d, zq, pass));
-                _mm256_store_si256(ids, _mm256_blendv_epi8(_mm256_load_si256(ids), idv, pass));
+                depthTest8(b, std::size_t(ly * kTileSize + (x0 + 8 * g - tileX)), _mm256_add_ps(zx[g], zy), outside,
+                           idv);
             }
             e0 = _mm256_add_epi32(e0, stepGroup[0]);
             e1 = _mm256_add_epi32(e1, stepGroup[1]);

@@ -13,6 +13,7 @@
 //
 // A group of 8 pixels whose samples all lie outside costs one test: an edge that rejects the
 // sample where it is largest rejects all four.
+#include "soft/depth_test_avx2.hpp"
 #include "soft/rasterizer_msaa.hpp"
 
 #if !defined(__AVX2__)
@@ -48,7 +49,6 @@ void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, in
     const __m256 columns = _mm256_cvtepi32_ps(lane);
     for (int g = 0; g < groups; ++g)
         dzx[g] = _mm256_mul_ps(_mm256_set1_ps(t.z.dadx), _mm256_add_ps(_mm256_set1_ps(float(x0 + 8 * g)), columns));
-    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), unorm24 = _mm256_set1_ps(16777215.0f);
     const __m256i idv = _mm256_set1_epi32(std::int32_t(id));
 
     for (int y = y0; y <= y1; ++y) {
@@ -69,16 +69,8 @@ void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, in
                     if (_mm256_movemask_ps(_mm256_castsi256_ps(outside)) == 0xFF) continue;
                     TileBuffers& sb = b.sample[s];
                     sb.rowCovered[ly >> 1] = 1;
-                    __m256 z = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(se.a0[s]), dzx[g]), zy);
-                    z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
-                    const __m256i zq = _mm256_cvtps_epi32(_mm256_mul_ps(z, unorm24));
-                    const std::size_t at = std::size_t(ly * kTileSize + (x0 + 8 * g - tileX));
-                    __m256i* depth = reinterpret_cast<__m256i*>(&sb.depth[at]);
-                    __m256i* ids = reinterpret_cast<__m256i*>(&sb.id[at]);
-                    const __m256i d = _mm256_load_si256(depth);
-                    const __m256i pass = _mm256_andnot_si256(outside, _mm256_cmpgt_epi32(d, zq)); // LESS
-                    _mm256_store_si256(depth, _mm256_blendv_epi8(d, zq, pass));
-                    _mm256_store_si256(ids, _mm256_blendv_epi8(_mm256_load_si256(ids), idv, pass));
+                    const __m256 z = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(se.a0[s]), dzx[g]), zy);
+                    depthTest8(sb, std::size_t(ly * kTileSize + (x0 + 8 * g - tileX)), z, outside, idv);
                 }
             e0 = _mm256_add_epi32(e0, stepGroup[0]);
             e1 = _mm256_add_epi32(e1, stepGroup[1]);
