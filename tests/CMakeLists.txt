@@ -7,6 +7,8 @@ target_compile_definitions(phong_testing PUBLIC PHONG_GOLDEN_DIR="${CMAKE_CURREN
                                                 PHONG_BINARY="$<TARGET_FILE:phong>")
 # support/texture_files.cpp encodes WebP through libwebp where phong_image decodes it.
 target_compile_definitions(phong_testing PRIVATE PHONG_HAVE_WEBP=$<BOOL:${WEBP_FOUND}>)
+# freshTempDir's folders live in the build tree: two checkouts' suites never share one.
+target_compile_definitions(phong_testing PRIVATE PHONG_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
 
 # End-to-end tests: the CLI, golden images, soft vs gl.
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

@@ -15,7 +15,9 @@ std::filesystem::path outputDir() {
 }
 
 std::filesystem::path freshTempDir(const std::string& name) {
-    std::filesystem::path dir = std::filesystem::temp_directory_path() / ("phong-test-" + name);
+    // Under the build tree, not a fixed /tmp name: the suites of two checkouts run at once
+    // would wipe each other's files.
+    std::filesystem::path dir = std::filesystem::path(PHONG_TEST_TMP) / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
