@@ -4,16 +4,14 @@
 // whole 8×2 spans with AVX-512 (fragment_stage_avx512.cpp), where the CPU has them.
 #include "soft/fragment_stage.hpp"
 
-#include "soft/fragment_shader.hpp"
-#include "soft/setup.hpp"
-
 #include "shading/faces.hpp"
 #include "shading/phong.hpp"
+#include "soft/fragment_shader.hpp"
+#include "soft/setup.hpp"
 
 #include <phong/error.hpp>
 
 #include <atomic>
-#include <cstring>
 
 namespace phong::soft {
 
@@ -76,29 +74,49 @@ glm::vec3 flatNormalOf(const ObjectShading& o, std::uint32_t primitive) {
 // (One call per varying and triangle showed in profiles of dense meshes.)
 static_assert(sizeof(Plane) == 3 * sizeof(float));
 
+// The 4 varyings from `k` of a vertex (zero past `stride`), read where they lie: the last group
+// is loaded from stride − 4 (every stride is ≥ 11) and shifted down, so nothing past the
+// vertex is read. (A memcpy of each vertex into a padded array was a libc call per vertex.)
+__m128 varyingGroup(const float* a, int k, int stride) {
+    if (k + 4 <= stride) return _mm_loadu_ps(a + k);
+    const __m128i last = _mm_castps_si128(_mm_loadu_ps(a + stride - 4));
+    switch (stride - k) {
+    case 3:
+        return _mm_castsi128_ps(_mm_srli_si128(last, 4));
+    case 2:
+        return _mm_castsi128_ps(_mm_srli_si128(last, 8));
+    default:
+        return _mm_castsi128_ps(_mm_srli_si128(last, 12));
+    }
+}
+
+// Plane `i` from lanes 0–2 of `row`: 16-byte stores whose fourth lane the next plane's store
+// overwrites, except for the last plane.
+void storePlane(Plane* out, __m128 row, bool last) {
+    float* p = &out->a0;
+    if (!last) return _mm_storeu_ps(p, row);
+    _mm_storel_pi(reinterpret_cast<__m64*>(p), row);
+    _mm_store_ss(p + 2, _mm_movehl_ps(row, row));
+}
+
 void makeAttributePlanes(const PlaneSetup& s, const VertexRef v[3], int stride, Plane out[varying::max]) {
-    constexpr int kPadded = (varying::max + 3) / 4 * 4;
-    float a[3][kPadded] = {};
-    for (int i = 0; i < 3; ++i) std::memcpy(a[i], v[i].varyings, sizeof(float) * std::size_t(stride));
     const __m128 w[3] = {_mm_set1_ps(v[0].position->window.w), _mm_set1_ps(v[1].position->window.w),
                          _mm_set1_ps(v[2].position->window.w)};
     const __m128 dx01 = _mm_set1_ps(s.dx01), dy01 = _mm_set1_ps(s.dy01), dx20 = _mm_set1_ps(s.dx20),
                  dy20 = _mm_set1_ps(s.dy20), oneOverArea = _mm_set1_ps(s.oneOverArea), x0 = _mm_set1_ps(s.x0),
                  y0 = _mm_set1_ps(s.y0);
     for (int k = 0; k < stride; k += 4) {
-        const __m128 a0 = _mm_mul_ps(_mm_loadu_ps(&a[0][k]), w[0]);
-        const __m128 a1 = _mm_mul_ps(_mm_loadu_ps(&a[1][k]), w[1]);
-        const __m128 a2 = _mm_mul_ps(_mm_loadu_ps(&a[2][k]), w[2]);
+        const __m128 a0 = _mm_mul_ps(varyingGroup(v[0].varyings, k, stride), w[0]);
+        const __m128 a1 = _mm_mul_ps(varyingGroup(v[1].varyings, k, stride), w[1]);
+        const __m128 a2 = _mm_mul_ps(varyingGroup(v[2].varyings, k, stride), w[2]);
         const __m128 da01 = _mm_sub_ps(a0, a1), da20 = _mm_sub_ps(a2, a0);
         __m128 dadx = _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(da01, dy20), _mm_mul_ps(dy01, da20)), oneOverArea);
         __m128 dady = _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(da20, dx01), _mm_mul_ps(dx20, da01)), oneOverArea);
         __m128 a0Plane = _mm_sub_ps(a0, _mm_add_ps(_mm_mul_ps(dadx, x0), _mm_mul_ps(dady, y0)));
         __m128 unused = _mm_setzero_ps();
-        _MM_TRANSPOSE4_PS(a0Plane, dadx, dady, unused); // now plane k + i = lane 0..2 of the i-th
-        alignas(16) float planes[4][4];
-        _mm_store_ps(planes[0], a0Plane), _mm_store_ps(planes[1], dadx), _mm_store_ps(planes[2], dady);
-        _mm_store_ps(planes[3], unused);
-        for (int i = 0; i < 4 && k + i < stride; ++i) out[k + i] = {planes[i][0], planes[i][1], planes[i][2]};
+        _MM_TRANSPOSE4_PS(a0Plane, dadx, dady, unused); // now plane k + i = lanes 0..2 of the i-th
+        const __m128 rows[4] = {a0Plane, dadx, dady, unused};
+        for (int i = 0; i < 4 && k + i < stride; ++i) storePlane(&out[k + i], rows[i], k + i + 1 == stride);
     }
 }
 
@@ -197,14 +215,16 @@ std::uint32_t FragmentStage::spanId(const TileBuffers& buffers, int lx, int ly) 
     __m128i same = _mm_and_si128(_mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0)), v),
                                  _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + 4)), v));
     same = _mm_and_si128(same, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize)), v));
-    same = _mm_and_si128(same, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize + 4)), v));
+    same = _mm_and_si128(same,
+                         _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize + 4)), v));
     return _mm_movemask_epi8(same) == 0xFFFF ? id : 0;
 }
 
 // The quads of one tile row pair [ly, ly + 2): one job per triangle present in each quad, or
 // one span where a triangle covers 8×2 pixels whole.
 void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
-                                 const TileBuffers& buffers, int ly, int w, int tileX, int tileY, const Framebuffer& fb) {
+                                 const TileBuffers& buffers, int ly, int w, int tileX, int tileY,
+                                 const Framebuffer& fb) {
     const std::uint32_t* row0 = &buffers.id[ly * kTileSize];
     const std::uint32_t* row1 = row0 + kTileSize;
     // Spans only inside the image: both rows and all 8 columns (a 4×4 block may mark a row
@@ -239,8 +259,10 @@ void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTri
     if (!again) ready_.assign(triangles.size(), 0);
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     for (int ly = 0; ly < h; ly += 2) {
-        if (buffers.rowCovered[ly >> 1]) shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
-        else fillBackground(fb, tileX, tileY + ly, w, 2);
+        if (buffers.rowCovered[ly >> 1])
+            shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
+        else
+            fillBackground(fb, tileX, tileY + ly, w, 2);
     }
     flushPending(frame, fb);
 }

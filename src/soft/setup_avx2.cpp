@@ -24,10 +24,15 @@ namespace phong::soft {
 
 namespace {
 
-__m256 lane(const glm::vec4 (*window)[3], int vertex, int component) {
-    alignas(32) float v[8];
-    for (int t = 0; t < 8; ++t) v[t] = window[t][vertex][component];
-    return _mm256_load_ps(v);
+// x, y and z of one vertex of the 8 triangles, one triangle per lane: two 4×4 transposes of
+// the vec4s as they lie. (Gathering each lane through a stack array stalled: 8 scalar stores
+// then one vector load is a failed store forward, 9 per batch.)
+void lanes(const glm::vec4 (*window)[3], int vertex, __m256& x, __m256& y, __m256& z) {
+    __m128 r[8];
+    for (int t = 0; t < 8; ++t) r[t] = _mm_loadu_ps(&window[t][vertex].x);
+    _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]);
+    _MM_TRANSPOSE4_PS(r[4], r[5], r[6], r[7]);
+    x = _mm256_set_m128(r[4], r[0]), y = _mm256_set_m128(r[5], r[1]), z = _mm256_set_m128(r[6], r[2]);
 }
 
 __m256i select(__m256i mask, __m256i a, __m256i b) { return _mm256_blendv_epi8(b, a, mask); }
@@ -70,7 +75,7 @@ unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, 
                             int order[8][3]) {
     const __m256i allOnes = _mm256_set1_epi32(-1);
     __m256 fx[3], fy[3], fz[3];
-    for (int v = 0; v < 3; ++v) fx[v] = lane(window, v, 0), fy[v] = lane(window, v, 1), fz[v] = lane(window, v, 2);
+    for (int v = 0; v < 3; ++v) lanes(window, v, fx[v], fy[v], fz[v]);
 
     // Snap (setup.cpp: snap), NaN failing the range test.
     const __m256 lo = _mm256_set1_ps(kMinCoord), hi = _mm256_set1_ps(kMaxCoord);
