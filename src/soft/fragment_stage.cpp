@@ -4,10 +4,11 @@
 // whole 8×2 spans with AVX-512 (fragment_stage_avx512.cpp), where the CPU has them.
 #include "soft/fragment_stage.hpp"
 
-#include "shading/faces.hpp"
-#include "shading/phong.hpp"
 #include "soft/fragment_shader.hpp"
 #include "soft/setup.hpp"
+
+#include "shading/faces.hpp"
+#include "shading/phong.hpp"
 
 #include <phong/error.hpp>
 
