@@ -81,12 +81,14 @@ public:
     void shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
                    int tileX, int tileY, const Framebuffer& fb, bool again = false);
 
+    // The per-triangle fields first, beside 1/w: with the 11 planes of Shading::Fragment they
+    // fill 3 cache lines, not 4 (a tile of 1-pixel triangles holds some 4,000 of these).
     struct Interpolants {
         Plane oneOverW;
-        Plane attribute[varying::max]; // attribute / w
-        glm::vec3 flatNormal{0.0f};
         bool front = true;
         std::uint16_t object = 0;
+        glm::vec3 flatNormal{0.0f};
+        Plane attribute[varying::max]; // attribute / w
     };
 
     // One triangle's pixels in one quad.

@@ -194,25 +194,4 @@ bool setupTriangleMsaa(const glm::vec4 window[3], Cull cull, int width, int heig
     return setup<true>(window, cull, width, height, out, order);
 }
 
-PlaneSetup planeSetup(const glm::vec4& w0, const glm::vec4& w1, const glm::vec4& w2) {
-    PlaneSetup s;
-    s.x0 = w0.x - 0.5f;
-    s.y0 = w0.y - 0.5f;
-    s.dx01 = w0.x - w1.x;
-    s.dy01 = w0.y - w1.y;
-    s.dx20 = w2.x - w0.x;
-    s.dy20 = w2.y - w0.y;
-    s.oneOverArea = 1.0f / (s.dx01 * s.dy20 - s.dx20 * s.dy01);
-    return s;
-}
-
-Plane makePlane(const PlaneSetup& s, float a0, float a1, float a2) {
-    float da01 = a0 - a1, da20 = a2 - a0;
-    Plane p;
-    p.dadx = (da01 * s.dy20 - s.dy01 * da20) * s.oneOverArea;
-    p.dady = (da20 * s.dx01 - s.dx20 * da01) * s.oneOverArea;
-    p.a0 = a0 - (p.dadx * s.x0 + p.dady * s.y0);
-    return p;
-}
-
 } // namespace phong::soft

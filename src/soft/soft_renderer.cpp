@@ -108,6 +108,20 @@ struct TileScratch {
     std::unique_ptr<MsaaTile> msaa; // issue 17: --msaa 4's per-sample buffers and layers, on first use
 };
 
+// Pass 1 of a tile. A dense mesh's triangle records are scattered over its chunks and long out
+// of cache: each is fetched a few triangles ahead, which no hardware prefetcher can guess.
+void rasterizeTiles(std::span<const TileTriangle> triangles, int tileX, int tileY, TileBuffers& buffers, bool avx2,
+                    bool avx512) {
+    constexpr std::size_t kAhead = 8;
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        if (i + kAhead < triangles.size()) {
+            const char* next = reinterpret_cast<const char*>(triangles[i + kAhead].triangle);
+            __builtin_prefetch(next), __builtin_prefetch(next + sizeof(SetupTriangle) - 1);
+        }
+        rasterizeTriangle(*triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, buffers, avx2, avx512);
+    }
+}
+
 // [issue 17: MSAA] Pass 1 per sample, then shading by layers and the resolve (resolve.hpp).
 void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb, Image& scratch,
                  bool avx2, bool avx512) {
@@ -252,8 +266,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
         if (s.fresh) clearTile(*s.buffers);
         else clearCoveredRows(*s.buffers);
         s.fresh = false;
-        for (std::size_t i = 0; i < s.triangles.size(); ++i)
-            rasterizeTriangle(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, *s.buffers, avx2, avx512);
+        rasterizeTiles(s.triangles, tileX, tileY, *s.buffers, avx2, avx512);
         s.fragments.shadeTile(frame, s.triangles, *s.buffers, tileX, tileY, fb);
         s.fragmentsShaded += coveredPixels(*s.buffers);
     });
