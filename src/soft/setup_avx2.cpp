@@ -153,8 +153,15 @@ unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, 
             e[i] = rowStart[i] = reduced(corner);
             sx[i] = _mm256_sub_epi32(zero, dcdx[i]), sy[i] = dcdy[i];
         }
+        // Only as many steps as the largest tested bounds hold (1 to 4 pixels in a dense mesh):
+        // past a lane's own count its steps are masked off anyway.
+        const __m256i counts = _mm256_and_si256(tested, pixels);
+        __m128i most = _mm_max_epi32(_mm256_castsi256_si128(counts), _mm256_extracti128_si256(counts, 1));
+        most = _mm_max_epi32(most, _mm_shuffle_epi32(most, _MM_SHUFFLE(1, 0, 3, 2)));
+        most = _mm_max_epi32(most, _mm_shuffle_epi32(most, _MM_SHUFFLE(2, 3, 0, 1)));
+        const int steps = _mm_cvtsi128_si32(most);
         __m256i covered = zero, column = zero;
-        for (int k = 0; k < 16; ++k) {
+        for (int k = 0; k < steps; ++k) {
             const __m256i valid = _mm256_cmpgt_epi32(pixels, _mm256_set1_epi32(k));
             const __m256i inside = _mm256_cmpgt_epi32(_mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]), allOnes);
             covered = _mm256_or_si256(covered, _mm256_and_si256(valid, inside));
