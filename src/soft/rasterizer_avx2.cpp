@@ -54,13 +54,12 @@ void rasterizeSmallTriangleAvx2(const SetupTriangle& t, std::uint32_t id, int ti
         const int ly = y - tileY;
         const __m256 zy = _mm256_mul_ps(_mm256_set1_ps(t.z.dady), _mm256_set1_ps(float(y)));
         for (int g = 0; g < groups; ++g) {
-            // Outside where any edge value is negative: the sign of their OR.
+            // Outside where any edge value is negative: the sign of their OR. No branch on it:
+            // whether a row of a 1-pixel triangle covers anything is a coin toss, and a
+            // depth test of 8 lanes all outside changes nothing.
             const __m256i outside = _mm256_srai_epi32(_mm256_or_si256(_mm256_or_si256(e0, e1), e2), 31);
-            if (_mm256_movemask_ps(_mm256_castsi256_ps(outside)) != 0xFF) {
-                b.rowCovered[ly >> 1] = 1;
-                depthTest8(b, std::size_t(ly * kTileSize + (x0 + 8 * g - tileX)), _mm256_add_ps(zx[g], zy), outside,
-                           idv);
-            }
+            b.rowCovered[ly >> 1] |= std::uint8_t(_mm256_movemask_ps(_mm256_castsi256_ps(outside)) != 0xFF);
+            depthTest8(b, std::size_t(ly * kTileSize + (x0 + 8 * g - tileX)), _mm256_add_ps(zx[g], zy), outside, idv);
             e0 = _mm256_add_epi32(e0, stepGroup[0]);
             e1 = _mm256_add_epi32(e1, stepGroup[1]);
             e2 = _mm256_add_epi32(e2, stepGroup[2]);
