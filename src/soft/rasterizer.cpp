@@ -168,6 +168,7 @@ void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int 
 
 void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b, bool avx2,
                        bool avx512) {
+    if (t.small && avx512) return rasterizeSmallTriangleAvx512(t, id, tileX, tileY, b);
     if (t.small && avx2) return rasterizeSmallTriangleAvx2(t, id, tileX, tileY, b);
     if (t.small) {
         int x0 = std::max(tileX, t.minX & ~3), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));

@@ -43,6 +43,11 @@ void rasterizeTriangle(const SetupTriangle& tri, std::uint32_t id, int tileX, in
 // where avx2Available(). Bit-identical to the SSE2 path.
 void rasterizeSmallTriangleAvx2(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers);
 
+// The same with AVX-512, one row of the bounds per vector (rasterizer_avx512.cpp): call only
+// where avx512Available(). Bit-identical to the AVX2 path.
+void rasterizeSmallTriangleAvx512(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY,
+                                  TileBuffers& buffers);
+
 // The depth test of columns x0..x1 and rows y0..y1 of the 16×16 block at column x (x0 ≥ x,
 // x1 ≤ x + 15), all inside the triangle, with AVX-512 (rasterizer_avx512.cpp): call only where
 // avx512Available(). Bit-identical to the SSE2 4×4 blocks.

@@ -1,5 +1,6 @@
 // Rasterizer, AVX-512 part: the depth test of a block that a triangle covers whole (most of a
-// large triangle's pixels), one 16-pixel row per vector instead of four 4×4 SSE2 steps.
+// large triangle's pixels), one 16-pixel row per vector instead of four 4×4 SSE2 steps; and
+// small triangles one row of their bounds per vector.
 // Compiled alone with the AVX-512 flags and no FMA contraction; rasterizer.cpp calls it only
 // where avx512Available().
 //
@@ -14,6 +15,7 @@
 #error "rasterizer_avx512.cpp must be compiled with -mavx512f"
 #endif
 
+#include <algorithm>
 #include <immintrin.h>
 
 namespace phong::soft {
@@ -37,6 +39,45 @@ void depthTestCoveredBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x
         const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(columns, zq, d);
         _mm512_mask_store_epi32(&b.depth[at], pass, zq);
         _mm512_mask_store_epi32(&b.id[at], pass, idv);
+    }
+}
+
+// A small triangle (bounds within 16×16 pixels) one row per vector: the 16 columns from its
+// first, so that every row is one step, where the AVX2 rows of 8 aligned pixels take 2 or 3 for
+// most triangles wider than a few pixels. The same reduced edge integers (stepped from another
+// origin: the steps are exact), z as (a0 + dadx·x) + dady·y, and no pixel outside the bounds
+// (none of them can be inside the triangle, so the AVX2 path leaves them as they are too).
+void rasterizeSmallTriangleAvx512(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b) {
+    const int x0 = std::max(tileX, int(t.minX)), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
+    const int y0 = std::max(tileY, int(t.minY)), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
+    const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    const __mmask16 columns = __mmask16((1u << (x1 - x0 + 1)) - 1u); // x1 − x0 ≤ 15: small bounds
+    __m512i edge[3], stepRow[3];
+    for (int i = 0; i < 3; ++i) {
+        const std::int64_t e = t.edge[i].c - std::int64_t(t.edge[i].dcdx) * x0 + std::int64_t(t.edge[i].dcdy) * y0;
+        const std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
+        edge[i] = _mm512_add_epi32(_mm512_set1_epi32(reducedEdge(e)), _mm512_mullo_epi32(lane, _mm512_set1_epi32(sx)));
+        stepRow[i] = _mm512_set1_epi32(sy);
+    }
+    const __m512 xs = _mm512_add_ps(_mm512_set1_ps(float(x0)), _mm512_cvtepi32_ps(lane));
+    const __m512 zx = _mm512_add_ps(_mm512_set1_ps(t.z.a0), _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), xs));
+    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), unorm24 = _mm512_set1_ps(16777215.0f);
+    const __m512i idv = _mm512_set1_epi32(std::int32_t(id));
+    for (int y = y0; y <= y1; ++y) {
+        const int ly = y - tileY;
+        // Inside where no edge value is negative (the sign of their OR), within the bounds.
+        const __m512i any = _mm512_or_si512(_mm512_or_si512(edge[0], edge[1]), edge[2]);
+        const __mmask16 inside = _mm512_mask_cmpge_epi32_mask(columns, any, _mm512_setzero_si512());
+        b.rowCovered[ly >> 1] |= std::uint8_t(inside != 0);
+        __m512 z = _mm512_add_ps(zx, _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_set1_ps(float(y))));
+        z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
+        const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
+        const std::size_t at = std::size_t(ly * kTileSize + (x0 - tileX));
+        const __m512i d = _mm512_maskz_loadu_epi32(inside, &b.depth[at]); // nothing read past the row's end
+        const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(inside, zq, d);
+        _mm512_mask_storeu_epi32(&b.depth[at], pass, zq);
+        _mm512_mask_storeu_epi32(&b.id[at], pass, idv);
+        for (int i = 0; i < 3; ++i) edge[i] = _mm512_add_epi32(edge[i], stepRow[i]);
     }
 }
 

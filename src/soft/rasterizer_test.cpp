@@ -1,5 +1,5 @@
-// The rasterizer's two paths for small triangles — rows of 8 with AVX2, 4×4 blocks with SSE2
-// — must write the same depth, ids and covered rows, bit for bit.
+// The rasterizer's paths for small triangles — rows of 16 with AVX-512, rows of 8 with AVX2,
+// 4×4 blocks with SSE2 — must write the same depth, ids and covered rows, bit for bit.
 #include "soft/fragment_stage.hpp"
 #include "soft/rasterizer.hpp"
 #include "soft/setup.hpp"
@@ -35,8 +35,11 @@ std::vector<SetupTriangle> randomTriangles(std::mt19937& rng, float extent, int 
     return out;
 }
 
-TEST(Rasterizer, SmallTrianglesRasterizeAlikeWithAvx2AndSse2) {
-    if (!avx2Available()) GTEST_SKIP() << "this CPU has no AVX2: only the SSE2 path runs";
+using Rasterize = void (*)(const SetupTriangle&, std::uint32_t, int, int, TileBuffers&);
+
+// Draws random small triangles of 4 sizes into the 9 tiles with `a` and with `b`: the depth,
+// ids and covered rows must be equal byte for byte.
+void expectAlike(Rasterize a, Rasterize b) {
     std::mt19937 rng(5);
     for (float extent : {1.5f, 4.0f, 9.0f, 15.9f}) {
         const std::vector<SetupTriangle> tris = randomTriangles(rng, extent, 3000);
@@ -45,26 +48,48 @@ TEST(Rasterizer, SmallTrianglesRasterizeAlikeWithAvx2AndSse2) {
         ASSERT_GT(small, 1000) << "extent " << extent;
         for (int tile = 0; tile < 9; ++tile) {
             const int tileX = (tile % 3) * kTileSize, tileY = (tile / 3) * kTileSize;
-            auto avx2 = std::make_unique<TileBuffers>(), sse2 = std::make_unique<TileBuffers>();
-            clearTile(*avx2);
-            clearTile(*sse2);
+            auto first = std::make_unique<TileBuffers>(), second = std::make_unique<TileBuffers>();
+            clearTile(*first);
+            clearTile(*second);
             for (std::size_t i = 0; i < tris.size(); ++i) {
                 const SetupTriangle& t = tris[i];
                 if (t.maxX < tileX || t.minX >= tileX + kTileSize || t.maxY < tileY || t.minY >= tileY + kTileSize)
                     continue;
-                rasterizeTriangle(t, std::uint32_t(i + 1), tileX, tileY, *avx2);
-                ForceSse2 force;
-                rasterizeTriangle(t, std::uint32_t(i + 1), tileX, tileY, *sse2);
+                a(t, std::uint32_t(i + 1), tileX, tileY, *first);
+                b(t, std::uint32_t(i + 1), tileX, tileY, *second);
             }
             int drawn = 0;
-            for (std::uint32_t id : avx2->id) drawn += id != 0;
+            for (std::uint32_t id : first->id) drawn += id != 0;
             EXPECT_GT(drawn, 100) << "extent " << extent << " tile " << tile;
-            EXPECT_EQ(std::memcmp(avx2->depth, sse2->depth, sizeof avx2->depth), 0)
+            EXPECT_EQ(std::memcmp(first->depth, second->depth, sizeof first->depth), 0)
                 << "extent " << extent << " tile " << tile;
-            EXPECT_EQ(std::memcmp(avx2->id, sse2->id, sizeof avx2->id), 0) << "extent " << extent << " tile " << tile;
-            EXPECT_EQ(std::memcmp(avx2->rowCovered, sse2->rowCovered, sizeof avx2->rowCovered), 0) << "tile " << tile;
+            EXPECT_EQ(std::memcmp(first->id, second->id, sizeof first->id), 0)
+                << "extent " << extent << " tile " << tile;
+            EXPECT_EQ(std::memcmp(first->rowCovered, second->rowCovered, sizeof first->rowCovered), 0)
+                << "tile " << tile;
         }
     }
+}
+
+TEST(Rasterizer, SmallTrianglesRasterizeAlikeWithAvx2AndSse2) {
+    if (!avx2Available()) GTEST_SKIP() << "this CPU has no AVX2: only the SSE2 path runs";
+    expectAlike(
+        [](const SetupTriangle& t, std::uint32_t id, int x, int y, TileBuffers& b) {
+            rasterizeTriangle(t, id, x, y, b); // AVX2
+        },
+        [](const SetupTriangle& t, std::uint32_t id, int x, int y, TileBuffers& b) {
+            ForceSse2 force;
+            rasterizeTriangle(t, id, x, y, b);
+        });
+}
+
+TEST(Rasterizer, SmallTrianglesRasterizeAlikeWithAvx512AndAvx2) {
+    if (!avx512Available()) GTEST_SKIP() << "this CPU has no AVX-512";
+    expectAlike([](const SetupTriangle& t, std::uint32_t id, int x, int y,
+                   TileBuffers& b) { rasterizeTriangle(t, id, x, y, b, true, false); },
+                [](const SetupTriangle& t, std::uint32_t id, int x, int y, TileBuffers& b) {
+                    rasterizeTriangle(t, id, x, y, b, true, true);
+                });
 }
 
 } // namespace
