@@ -163,9 +163,10 @@ void forceAvx2ForTesting(bool force) { forcedAvx2 = force; }
 
 const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShading& frame, const TileTriangle& t,
                                                                std::uint32_t index) {
-    Interpolants& in = cache_[index];
-    if (ready_[index]) return in;
-    ready_[index] = 1;
+    std::uint32_t& slot = slot_[index];
+    if (slot) return cache_[slot - 1];
+    slot = ++slots_;
+    Interpolants& in = cache_[slot - 1];
     const SetupTriangle& tri = *t.triangle;
     const ObjectShading& o = frame.objects[tri.object];
     VertexRef v[3];
@@ -257,7 +258,7 @@ void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTri
     int w = std::min(kTileSize, img.width - tileX), h = std::min(kTileSize, img.height - tileY);
     if (triangles.empty()) return fillBackground(fb, tileX, tileY, w, h);
     cache_.resize(std::max(cache_.size(), triangles.size()));
-    if (!again) ready_.assign(triangles.size(), 0);
+    if (!again) slot_.assign(triangles.size(), 0), slots_ = 0;
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     for (int ly = 0; ly < h; ly += 2) {
         if (buffers.rowCovered[ly >> 1])

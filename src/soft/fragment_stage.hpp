@@ -107,8 +107,12 @@ private:
                       int ly, int w, int tileX, int tileY, const Framebuffer& fb);
     const Interpolants& interpolants(const FrameShading& frame, const TileTriangle& t, std::uint32_t index);
 
+    // Slots in the order triangles are first seen, not by id: the visible triangles' planes lie
+    // together (a dense mesh's ids are half hidden back faces, or more), so a tile's writes stay
+    // within fewer cache lines and stream, instead of spreading over 300 bytes × every id.
     std::vector<Interpolants> cache_;
-    std::vector<std::uint8_t> ready_;
+    std::vector<std::uint32_t> slot_; // per triangle of the tile: 1 + its slot in cache_, 0 until seen
+    std::uint32_t slots_ = 0;
     QuadJob pending_[4]; // quads of one object waiting for a full batch
     int pendingCount_ = 0;
     int batch_ = 1;      // quads per shader call: 1, 2 or 4
