@@ -195,6 +195,10 @@ void shadeQuadPairAvx2(const FrameShading& frame, const FragmentStage::Interpola
 // same float → unorm8 conversion). Call only where avx512Available().
 void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
                            const Framebuffer& fb);
+// The same colours returned instead of stored (issue 17, MSAA's quad list): rgba[4q + i] =
+// pixel i of quad q (storeQuad's lane order), RGBA8 with alpha 255, all 4 pixels of each quad.
+void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
+                      std::uint32_t rgba[16]);
 // The 8×2 pixels from (x, y) (x, y even), all of them covered by `in`'s triangle: shaded as
 // 4 quads by shadeStoreQuadsAvx512's code and stored straight into the framebuffer.
 void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,

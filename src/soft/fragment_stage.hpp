@@ -81,6 +81,17 @@ public:
     void shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
                    int tileX, int tileY, const Framebuffer& fb, bool again = false);
 
+    // Issue 17, --msaa 4 (fragment_stage_msaa.cpp): a triangle present in a quad, the quad at
+    // (x, y) (GL window coordinates, even) and its triangle triangles[id − 1].
+    struct MsaaQuad {
+        std::uint32_t id;
+        int x, y;
+    };
+    // Shades all 4 pixels of each MsaaQuad (the helper pixels too) into rgba[4j + i], pixel i in
+    // storeQuad's lane order, as RGBA8 with the framebuffer's conversion.
+    void shadeQuadList(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                       std::span<const MsaaQuad> quads, std::uint32_t* rgba);
+
     struct Interpolants {
         Plane oneOverW;
         Plane attribute[varying::max]; // attribute / w
@@ -99,6 +110,7 @@ public:
 private:
     void shade(const FrameShading& frame, const Framebuffer& fb, const QuadJob& job);
     void flushPending(const FrameShading& frame, const Framebuffer& fb);
+    void flushList(const FrameShading& frame, std::uint32_t* rgba); // shadeQuadList's batches
     // The id of the triangle that covers all 8×2 pixels from tile-local (lx, ly), else 0.
     static std::uint32_t spanId(const TileBuffers& buffers, int lx, int ly);
     void shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,

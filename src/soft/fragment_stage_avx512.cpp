@@ -29,20 +29,27 @@ __m512i shadeRgba8(const FrameShading& frame, const fragment::QuadBatch<simd::F1
     return _mm512_or_si512(rgba, _mm512_set1_epi32(std::int32_t(0xFF000000u)));
 }
 
-} // namespace
-
-void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
-                           const Framebuffer& fb) {
+// The first `count` jobs as one batch, a short one filled with copies of its first quad.
+fragment::QuadBatch<simd::F16> batchOf(const FragmentStage::QuadJob jobs[4], int count) {
     const FragmentStage::QuadJob& j0 = jobs[0];
     const FragmentStage::QuadJob& j1 = jobs[count > 1 ? 1 : 0];
     const FragmentStage::QuadJob& j2 = jobs[count > 2 ? 2 : 0];
     const FragmentStage::QuadJob& j3 = jobs[count > 3 ? 3 : 0];
-    fragment::QuadBatch<simd::F16> batch{{j0.in, j1.in, j2.in, j3.in},
-                                         _mm_setr_epi32(j0.x, j1.x, j2.x, j3.x),
-                                         _mm_setr_epi32(j0.y, j1.y, j2.y, j3.y),
-                                         j1.in == j0.in && j2.in == j0.in && j3.in == j0.in};
+    return {{j0.in, j1.in, j2.in, j3.in}, _mm_setr_epi32(j0.x, j1.x, j2.x, j3.x), _mm_setr_epi32(j0.y, j1.y, j2.y, j3.y),
+            j1.in == j0.in && j2.in == j0.in && j3.in == j0.in};
+}
+
+} // namespace
+
+void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
+                      std::uint32_t rgba[16]) {
+    _mm512_storeu_si512(rgba, shadeRgba8(frame, batchOf(jobs, count)));
+}
+
+void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
+                           const Framebuffer& fb) {
     alignas(64) std::uint32_t rgba[16];
-    _mm512_store_si512(rgba, shadeRgba8(frame, batch));
+    _mm512_store_si512(rgba, shadeRgba8(frame, batchOf(jobs, count)));
     Image& img = *fb.image;
     for (int q = 0; q < count; ++q) {
         // Masked stores write only the quad's lanes (and nothing past an odd-sized image's

@@ -8,64 +8,53 @@
 // u · float(1/255)), adds them in sample order to 0, multiplies by 1/4 and is written like any
 // fragment (clamp, · 255, round to nearest even).
 //
-// The fragment stage is reused as it is, on layers of id buffers: in each 2×2 quad the
-// triangles its 16 samples hold are taken in order of first appearance, and each goes to the
-// first layer where none of the quad's pixels it holds a sample of is taken — so each (quad,
-// triangle) pair is shaded exactly once, as in a GPU's quad. Layer 0 is shaded straight into
-// the image, the others into one scratch image. A pixel whose 4 samples hold its layer-0
-// triangle (or none) keeps that colour, which is exactly its resolve (4 · u/255 · ¼ rounds
-// back to u); only the others ("edge pixels") are resolved from the samples' colours.
+// In each 2×2 quad the distinct triangles its 16 samples hold make one (quad, triangle) pair
+// each — shaded once, as in a GPU's quad, by the fragment stage's list (shadeQuadList) into a
+// colour per pair and pixel. The resolve then gives each sample the colour of its pair (or the
+// background) and averages them. A quad whose 16 samples hold one triangle takes its colours
+// as they are, which is exactly their resolve (4 · u/255 · ¼ rounds back to u for every u).
 #pragma once
 
 #include "soft/fragment_stage.hpp"
 #include "soft/rasterizer_msaa.hpp"
 
-#include <memory>
+#include <emmintrin.h>
 #include <vector>
 
 namespace phong::soft {
 
 // llvmpipe's resolve of one channel's 4 unorm8 samples.
 std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]);
-// The same for the 4 channels of 4 RGBA8 samples at once: the resolved RGBA8 pixel.
-std::uint32_t resolvePixel(const std::uint8_t rgba[kMsaaSamples][4]);
-
-// At most one layer per sample of a quad.
-constexpr int kMaxLayers = 4 * kMsaaSamples;
+// The same for the 4 channels of a quad's 4 pixels at once: bySample[s] holds sample s of each
+// pixel (RGBA8, a 32-bit lane per pixel); the result, the resolved pixels in the same lanes.
+__m128i resolveQuad(const __m128i bySample[kMsaaSamples]);
 
 // Per-thread scratch of the 4× tile pass.
 class MsaaTile {
   public:
     MsaaTileBuffers samples;
 
-    // Shades the tile's layers and resolves its edge pixels into `fb`; `scratch` (the size of
-    // fb's image) receives the layers after the first.
+    // Shades the tile's (quad, triangle) pairs and resolves its pixels into `fb`.
     void shadeAndResolve(FragmentStage& fragments, const FrameShading& frame, std::span<const TileTriangle> triangles,
-                         int tileX, int tileY, const Framebuffer& fb, Image& scratch);
+                         int tileX, int tileY, const Framebuffer& fb);
 
   private:
-    // A pixel whose samples need the resolve: where it is in the image (y · width + x, top row
-    // first), each sample's layer (kNone: the background) and colour.
-    struct EdgePixel {
-        std::uint32_t pixel;
-        std::uint8_t layer[kMsaaSamples];
-        std::uint8_t rgba[kMsaaSamples][4];
+    // A quad some sample of which is covered: tile-local position, its pairs' range in pairs_,
+    // and whether one triangle holds all 16 samples.
+    struct Quad {
+        std::uint8_t lx, ly;
+        bool whole;
+        std::uint8_t count;
+        std::uint32_t first;
     };
-    static constexpr std::uint8_t kNone = 0xFF;
 
-    void buildLayers();
-    void buildQuad(int pair, int lx);
-    void useLayers(int n, int pair);
-    void capture(int layer, const Image& from);
+    void listQuad(int lx, int ly, const Framebuffer& fb);
+    void resolve(const Quad& q, const Framebuffer& fb) const;
 
-    std::vector<std::unique_ptr<TileBuffers>> layers_; // id and rowCovered only
-    int used_ = 0;                                     // layers holding a pixel in this tile
-    std::uint8_t held_[kTileSize / 2] = {};            // per row pair: layers 0.. that hold it
-    std::vector<EdgePixel> edges_;
-    std::vector<std::uint16_t> byLayer_[kMaxLayers]; // the edge pixels a sample of layer k covers
-    // This tile's origin and the image's size (for EdgePixel::pixel), and the background.
-    int tileX_ = 0, tileY_ = 0, width_ = 0, height_ = 0;
-    std::uint8_t background_[4] = {};
+    std::vector<Quad> quads_;
+    std::vector<FragmentStage::MsaaQuad> pairs_;
+    std::vector<std::uint32_t> colours_; // pair j's pixel i: colours_[4j + i]
+    int tileX_ = 0, tileY_ = 0;
 };
 
 } // namespace phong::soft

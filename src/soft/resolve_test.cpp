@@ -30,19 +30,24 @@ TEST(Resolve, AveragesLikeTheBlitShader) {
     EXPECT_EQ(resolveSamples(d), 198);
 }
 
-// The 4-channel resolve is the per-channel one, lane by lane, for every kind of mix.
-TEST(Resolve, FourChannelsAtOnceMatchOneAtATime) {
+// The 4-channel, 4-pixel resolve is the per-channel one, lane by lane, for every kind of mix.
+TEST(Resolve, FourPixelsAtOnceMatchOneChannelAtATime) {
     std::mt19937 rng(4);
-    for (int n = 0; n < 20000; ++n) {
-        std::uint8_t rgba[kMsaaSamples][4];
+    for (int n = 0; n < 5000; ++n) {
+        alignas(16) std::uint8_t rgba[kMsaaSamples][4][4]; // sample, pixel, channel
         for (auto& sample : rgba)
-            for (std::uint8_t& c : sample)
-                c = std::uint8_t(n < 256 ? (n * 37 + (&c - &rgba[0][0]) * 11) & 0xFF : rng());
-        const std::uint32_t got = resolvePixel(rgba);
-        for (int c = 0; c < 4; ++c) {
-            const std::uint8_t v[kMsaaSamples] = {rgba[0][c], rgba[1][c], rgba[2][c], rgba[3][c]};
-            ASSERT_EQ((got >> (8 * c)) & 0xFF, resolveSamples(v)) << "channel " << c << " of case " << n;
-        }
+            for (auto& pixel : sample)
+                for (std::uint8_t& c : pixel)
+                    c = std::uint8_t(n < 64 ? (n * 37 + (&c - &rgba[0][0][0]) * 11) & 0xFF : rng());
+        __m128i bySample[kMsaaSamples];
+        for (int s = 0; s < kMsaaSamples; ++s) bySample[s] = _mm_load_si128(reinterpret_cast<const __m128i*>(rgba[s]));
+        alignas(16) std::uint8_t got[4][4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(got), resolveQuad(bySample));
+        for (int p = 0; p < 4; ++p)
+            for (int c = 0; c < 4; ++c) {
+                const std::uint8_t v[kMsaaSamples] = {rgba[0][p][c], rgba[1][p][c], rgba[2][p][c], rgba[3][p][c]};
+                ASSERT_EQ(got[p][c], resolveSamples(v)) << "pixel " << p << ", channel " << c << " of case " << n;
+            }
     }
 }
 

@@ -109,8 +109,8 @@ struct TileScratch {
 };
 
 // [issue 17: MSAA] Pass 1 per sample, then shading by layers and the resolve (resolve.hpp).
-void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb, Image& scratch,
-                 bool avx2, bool avx512) {
+void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb, bool avx2,
+                 bool avx512) {
     if (!s.msaa) {
         s.msaa = std::make_unique<MsaaTile>();
         for (TileBuffers& b : s.msaa->samples.sample) clearTile(b);
@@ -120,7 +120,7 @@ void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY
     for (std::size_t i = 0; i < s.triangles.size(); ++i)
         rasterizeTriangleMsaa(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, s.msaa->samples, avx2,
                               avx512);
-    s.msaa->shadeAndResolve(s.fragments, frame, s.triangles, tileX, tileY, fb, scratch);
+    s.msaa->shadeAndResolve(s.fragments, frame, s.triangles, tileX, tileY, fb);
 }
 
 // Each frame returns a new Image (8 MB at 1920×1080). glibc serves an allocation that size
@@ -165,7 +165,6 @@ private:
     std::vector<TriangleChunk> chunks_;
     std::vector<std::uint32_t> tileCount_;
     RenderStats stats_;
-    Image msaaLayers_;                  // --msaa 4: the fragment stage's layers after the first (resolve.hpp)
     std::vector<ShadowMap> shadowMaps_; // per light, this frame's (shadow_map.hpp)
 };
 
@@ -248,7 +247,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
         for (const TriangleChunk& chunk : chunks) // chunks in submission order: draw order
             for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k)
                 s.triangles.push_back({&chunk.triangles[chunk.binTriangles[k]], &chunk});
-        if (samples > 1) return runMsaaTile(s, frame, tileX, tileY, fb, msaaLayers_, avx2, avx512);
+        if (samples > 1) return runMsaaTile(s, frame, tileX, tileY, fb, avx2, avx512);
         if (s.fresh) clearTile(*s.buffers);
         else clearCoveredRows(*s.buffers);
         s.fresh = false;
@@ -277,7 +276,6 @@ void SoftRenderer::render(const Scene& scene, const RenderOptions& options, Imag
         for (std::size_t i = 0; i < frame.lights.size(); ++i)
             if (shadowMaps_[i].size) frame.lights[i].shadow = &shadowMaps_[i];
     }
-    if (options.msaa > 1) msaaLayers_.resize(options.width, options.height);
 
     for (TileScratch& s : scratch_) s.fragmentsShaded = 0;
     runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background), options.msaa);
