@@ -56,10 +56,14 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
         maxDelta[i] = _mm512_set1_epi32(se.maxDelta[i]);
     }
 
-    __m512 dzx[kMaxGroups];
+    // a0_s + dadx·x along each group's 8 columns, per sample (the first sum of z's order).
+    __m512 zx[kMaxGroups][kMsaaSamples];
     const __m512 columns = _mm512_cvtepi32_ps(column);
-    for (int g = 0; g < groups; ++g)
-        dzx[g] = _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), _mm512_add_ps(_mm512_set1_ps(float(x0 + 8 * g)), columns));
+    for (int g = 0; g < groups; ++g) {
+        const __m512 dzx =
+            _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), _mm512_add_ps(_mm512_set1_ps(float(x0 + 8 * g)), columns));
+        for (int s = 0; s < kMsaaSamples; ++s) zx[g][s] = _mm512_add_ps(_mm512_set1_ps(se.a0[s]), dzx);
+    }
     const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), unorm24 = _mm512_set1_ps(16777215.0f);
     const __m512i idv = _mm512_set1_epi32(std::int32_t(id)), none = _mm512_setzero_si512();
 
@@ -67,31 +71,35 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
         __m512i e0 = edge[0], e1 = edge[1], e2 = edge[2];
         const int ly = y - tileY;
         const __mmask16 rows = y + 1 <= y1 ? __mmask16(0xFFFF) : __mmask16(0x00FF);
+        // The row pairs of rows y and y + 1 (the second only read where `rows` has it).
+        const int pair0 = ly >> 1, pair1 = std::min((ly + 1) >> 1, kTileSize / 2 - 1);
         const __m512 zy =
             _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(y), row)));
         for (int g = 0; g < groups; ++g) {
             const __m512i reach =
                 _mm512_or_si512(_mm512_or_si512(_mm512_add_epi32(e0, maxDelta[0]), _mm512_add_epi32(e1, maxDelta[1])),
                                 _mm512_add_epi32(e2, maxDelta[2]));
-            if (_mm512_mask_cmpge_epi32_mask(rows, reach, none))
+            // No branch per sample (its outcome is as good as random on small triangles): a
+            // sample that covers nothing here stores nothing.
+            if (_mm512_mask_cmpge_epi32_mask(rows, reach, none)) {
+                const std::size_t at = std::size_t(ly * kTileSize + (x0 + 8 * g - tileX));
                 for (int s = 0; s < kMsaaSamples; ++s) {
                     const __m512i all = _mm512_or_si512(
                         _mm512_or_si512(_mm512_add_epi32(e0, delta[0][s]), _mm512_add_epi32(e1, delta[1][s])),
                         _mm512_add_epi32(e2, delta[2][s]));
                     const __mmask16 inside = _mm512_mask_cmpge_epi32_mask(rows, all, none);
-                    if (!inside) continue;
                     TileBuffers& sb = b.sample[s];
-                    if (inside & 0x00FF) sb.rowCovered[ly >> 1] = 1;
-                    if (inside & 0xFF00) sb.rowCovered[(ly + 1) >> 1] = 1;
-                    __m512 z = _mm512_add_ps(_mm512_add_ps(_mm512_set1_ps(se.a0[s]), dzx[g]), zy);
+                    sb.rowCovered[pair0] |= std::uint8_t((inside & 0x00FF) != 0);
+                    sb.rowCovered[pair1] |= std::uint8_t((inside & 0xFF00) != 0);
+                    __m512 z = _mm512_add_ps(zx[g][s], zy);
                     z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
                     const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
-                    const std::size_t at = std::size_t(ly * kTileSize + (x0 + 8 * g - tileX));
                     const __mmask16 pass =
                         _mm512_mask_cmplt_epi32_mask(inside, zq, loadRows(&sb.depth[at], rows)); // LESS
                     storeRows(&sb.depth[at], pass, zq);
                     storeRows(&sb.id[at], pass, idv);
                 }
+            }
             e0 = _mm512_add_epi32(e0, stepGroup[0]);
             e1 = _mm512_add_epi32(e1, stepGroup[1]);
             e2 = _mm512_add_epi32(e2, stepGroup[2]);
