@@ -44,11 +44,14 @@ void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, in
         maxDelta[i] = _mm256_set1_epi32(se.maxDelta[i]);
     }
 
-    // dadx·x along each group's 8 columns; sample s adds its own a0 first.
-    __m256 dzx[kMaxGroups];
+    // a0_s + dadx·x along each group's 8 columns, per sample (the first sum of z's order).
+    __m256 zx[kMaxGroups][kMsaaSamples];
     const __m256 columns = _mm256_cvtepi32_ps(lane);
-    for (int g = 0; g < groups; ++g)
-        dzx[g] = _mm256_mul_ps(_mm256_set1_ps(t.z.dadx), _mm256_add_ps(_mm256_set1_ps(float(x0 + 8 * g)), columns));
+    for (int g = 0; g < groups; ++g) {
+        const __m256 dzx =
+            _mm256_mul_ps(_mm256_set1_ps(t.z.dadx), _mm256_add_ps(_mm256_set1_ps(float(x0 + 8 * g)), columns));
+        for (int s = 0; s < kMsaaSamples; ++s) zx[g][s] = _mm256_add_ps(_mm256_set1_ps(se.a0[s]), dzx);
+    }
     const __m256i idv = _mm256_set1_epi32(std::int32_t(id));
 
     for (int y = y0; y <= y1; ++y) {
@@ -59,6 +62,8 @@ void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, in
             const __m256i reach =
                 _mm256_or_si256(_mm256_or_si256(_mm256_add_epi32(e0, maxDelta[0]), _mm256_add_epi32(e1, maxDelta[1])),
                                 _mm256_add_epi32(e2, maxDelta[2]));
+            // No branch per sample (its outcome is as good as random on small triangles): a
+            // sample that covers nothing here changes nothing.
             if (_mm256_movemask_ps(_mm256_castsi256_ps(reach)) != 0xFF)
                 for (int s = 0; s < kMsaaSamples; ++s) {
                     const __m256i outside =
@@ -66,10 +71,9 @@ void rasterizeSmallTriangleMsaaAvx2(const SetupTriangle& t, std::uint32_t id, in
                                                                           _mm256_add_epi32(e1, delta[1][s])),
                                                           _mm256_add_epi32(e2, delta[2][s])),
                                           31);
-                    if (_mm256_movemask_ps(_mm256_castsi256_ps(outside)) == 0xFF) continue;
                     TileBuffers& sb = b.sample[s];
-                    sb.rowCovered[ly >> 1] = 1;
-                    const __m256 z = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(se.a0[s]), dzx[g]), zy);
+                    sb.rowCovered[ly >> 1] |= std::uint8_t(_mm256_movemask_ps(_mm256_castsi256_ps(outside)) != 0xFF);
+                    const __m256 z = _mm256_add_ps(zx[g][s], zy);
                     depthTest8(sb, std::size_t(ly * kTileSize + (x0 + 8 * g - tileX)), z, outside, idv);
                 }
             e0 = _mm256_add_epi32(e0, stepGroup[0]);
