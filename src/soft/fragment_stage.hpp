@@ -88,7 +88,8 @@ public:
         int x, y;
     };
     // Shades all 4 pixels of each MsaaQuad (the helper pixels too) into rgba[4j + i], pixel i in
-    // storeQuad's lane order, as RGBA8 with the framebuffer's conversion.
+    // storeQuad's lane order, as RGBA8 with the framebuffer's conversion. `rgba` has room for
+    // 4 · (quads.size() + 3) values: a short last batch writes 4 quads' worth.
     void shadeQuadList(const FrameShading& frame, std::span<const TileTriangle> triangles,
                        std::span<const MsaaQuad> quads, std::uint32_t* rgba);
 

@@ -28,9 +28,7 @@ void packQuadColour(const QuadColour& c, std::uint32_t rgba[4]) {
 void FragmentStage::flushList(const FrameShading& frame, std::uint32_t* rgba) {
     if (pendingCount_ == 0) return;
     if (batch_ == 4) {
-        std::uint32_t batch[16]; // all 4 quads' colours, of which the first pendingCount_ are wanted
-        shadeQuadsAvx512(frame, pending_, pendingCount_, batch);
-        std::memcpy(rgba, batch, sizeof(std::uint32_t) * 4 * std::size_t(pendingCount_));
+        shadeQuadsAvx512(frame, pending_, pendingCount_, rgba); // a short batch writes 4 quads too
     } else if (batch_ == 2) {
         const QuadJob& second = pending_[pendingCount_ > 1 ? 1 : 0];
         const Interpolants* in[2] = {pending_[0].in, second.in};

@@ -7,13 +7,25 @@
 
 namespace phong::soft {
 
-SetupTriangle atSample(const SetupTriangle& t, int s) {
+namespace {
+
+// Sample s's offset of edge e's constant (dcdx, dcdy are scaled by 256; the offsets are in 1/256 px).
+std::int64_t edgeOffset(const EdgeFunction& e, int s) {
     const SampleOffset o = kSampleOffsets[s];
+    return -std::int64_t(e.dcdx >> kFixedOrder) * o.x + std::int64_t(e.dcdy >> kFixedOrder) * o.y;
+}
+
+float sampleA0(const Plane& z, int s) {
+    const SampleOffset o = kSampleOffsets[s];
+    return z.a0 + (z.dadx * (float(o.x) / float(kFixedOne)) + z.dady * (float(o.y) / float(kFixedOne)));
+}
+
+} // namespace
+
+SetupTriangle atSample(const SetupTriangle& t, int s) {
     SetupTriangle at = t;
-    for (int i = 0; i < 3; ++i) // dcdx, dcdy are scaled by 256; the offsets are in 1/256 px
-        at.edge[i].c +=
-            -std::int64_t(t.edge[i].dcdx >> kFixedOrder) * o.x + std::int64_t(t.edge[i].dcdy >> kFixedOrder) * o.y;
-    at.z.a0 = t.z.a0 + (t.z.dadx * (float(o.x) / float(kFixedOne)) + t.z.dady * (float(o.y) / float(kFixedOne)));
+    for (int i = 0; i < 3; ++i) at.edge[i].c += edgeOffset(t.edge[i], s);
+    at.z.a0 = sampleA0(t.z, s);
     return at;
 }
 
@@ -24,19 +36,19 @@ bool onePassFits(const SetupTriangle& t) {
     return true;
 }
 
+// atSample's values without a copy of the triangle per sample (integer sums: the same in any order).
 SampleEdges sampleEdges(const SetupTriangle& t, int x0, int y0) {
     SampleEdges out;
-    for (int s = 0; s < kMsaaSamples; ++s) {
-        const SetupTriangle at = atSample(t, s);
-        out.a0[s] = at.z.a0;
-        for (int i = 0; i < 3; ++i) {
-            const EdgeFunction& f = at.edge[i];
-            const std::int32_t e = reducedEdge(f.c - std::int64_t(f.dcdx) * x0 + std::int64_t(f.dcdy) * y0);
-            if (s == 0) out.base[i] = e;
-            out.delta[i][s] = std::int32_t(std::uint32_t(e) - std::uint32_t(out.base[i])); // wraps as the steps do
-        }
+    for (int s = 0; s < kMsaaSamples; ++s) out.a0[s] = sampleA0(t.z, s);
+    for (int i = 0; i < 3; ++i) {
+        const EdgeFunction& f = t.edge[i];
+        const std::int64_t atPixel = f.c - std::int64_t(f.dcdx) * x0 + std::int64_t(f.dcdy) * y0;
+        out.base[i] = reducedEdge(atPixel + edgeOffset(f, 0));
+        for (int s = 0; s < kMsaaSamples; ++s) // wraps as the steps do
+            out.delta[i][s] =
+                std::int32_t(std::uint32_t(reducedEdge(atPixel + edgeOffset(f, s))) - std::uint32_t(out.base[i]));
+        out.maxDelta[i] = *std::max_element(std::begin(out.delta[i]), std::end(out.delta[i]));
     }
-    for (int i = 0; i < 3; ++i) out.maxDelta[i] = *std::max_element(std::begin(out.delta[i]), std::end(out.delta[i]));
     return out;
 }
 

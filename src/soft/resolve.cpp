@@ -145,7 +145,7 @@ void MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameShading& fra
         }
         for (int lx = 0; lx < w; lx += 2) listQuad(lx, ly, fb);
     }
-    colours_.resize(4 * pairs_.size());
+    colours_.resize(4 * (pairs_.size() + 3)); // shadeQuadList's room for a short last batch
     fragments.shadeQuadList(frame, triangles, pairs_, colours_.data());
     for (const Quad& q : quads_) resolve(q, fb);
 }
