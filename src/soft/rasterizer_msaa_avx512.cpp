@@ -71,7 +71,8 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
         __m512i e0 = edge[0], e1 = edge[1], e2 = edge[2];
         const int ly = y - tileY;
         const __mmask16 rows = y + 1 <= y1 ? __mmask16(0xFFFF) : __mmask16(0x00FF);
-        // The row pairs of rows y and y + 1 (the second only read where `rows` has it).
+        // The row pairs of rows y and y + 1 (where `rows` lacks y + 1, which may lie past the
+        // tile, the second is only OR-ed with 0).
         const int pair0 = ly >> 1, pair1 = std::min((ly + 1) >> 1, kTileSize / 2 - 1);
         const __m512 zy =
             _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(y), row)));

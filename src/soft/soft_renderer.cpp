@@ -108,7 +108,8 @@ struct TileScratch {
     std::unique_ptr<MsaaTile> msaa; // issue 17: --msaa 4's per-sample buffers and layers, on first use
 };
 
-// [issue 17: MSAA] Pass 1 per sample, then shading by layers and the resolve (resolve.hpp).
+// [issue 17: MSAA] Pass 1 per sample, then shading by (quad, triangle) pairs and the resolve
+// (resolve.hpp).
 void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb, bool avx2,
                  bool avx512) {
     if (!s.msaa) {
