@@ -2,10 +2,11 @@
 // one run, on the same generated file. Each measurement runs in a fresh child process (fork),
 // so that its peak resident memory (wait4's ru_maxrss) is its own; the parent reports the
 // median of the runs, MB/s, triangles/s and memory against the size of the mesh phong built.
-//   phong_obj_load_bench [FILE] [--runs N] [--threads T]
+//   phong_obj_load_bench [FILE] [--runs N] [--threads T] [--phong-only]
 //     FILE: default a generated 1M-triangle v/vt/vn OBJ in /tmp, ~100 MB, made once;
 //     T: phong's parsing threads (LoadOptions::threads; default 0 = all cores). tinyobjloader's
 //     LoadObj has no threads to give (Debian's 2.0 has no parallel loader).
+//     --phong-only: phong's loads alone (for a profiler), no ratio.
 // tinyobjloader is only ever linked here, never into phong (DESIGN.md §5 says why).
 #include "scene/assets.hpp"
 
@@ -113,11 +114,14 @@ void tinyLoad(const std::string& path, Run& r) {
 int main(int argc, char** argv) {
     std::string path = "/tmp/phong-bench-1m.obj";
     int runs = 5, threads = 0;
+    bool phongOnly = false;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc)
             runs = std::max(1, std::atoi(argv[++i]));
         else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc)
             threads = std::max(0, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--phong-only") == 0)
+            phongOnly = true;
         else
             path = argv[i];
     }
@@ -131,18 +135,19 @@ int main(int argc, char** argv) {
     std::vector<Run> phongRuns, tinyRuns;
     for (int i = 0; i < runs; ++i) { // interleaved: both see the same machine load
         phongRuns.push_back(measure([&](Run& r) { phongLoad(path, threads, r); }));
-        tinyRuns.push_back(measure([&](Run& r) { tinyLoad(path, r); }));
+        if (!phongOnly) tinyRuns.push_back(measure([&](Run& r) { tinyLoad(path, r); }));
     }
     auto median = [](std::vector<Run> v) {
         std::sort(v.begin(), v.end(), [](const Run& a, const Run& b) { return a.seconds < b.seconds; });
         return v[v.size() / 2];
     };
-    Run p = median(phongRuns), t = median(tinyRuns);
+    Run p = median(phongRuns), t = phongOnly ? Run{} : median(tinyRuns);
     std::printf("%s: %.1f MB, %d runs each (median); phong with %d threads (%s)\n", path.c_str(), mb, runs,
                 threads ? threads : int(std::thread::hardware_concurrency()), threads ? "--threads" : "all cores");
     std::printf("%-16s %9s %9s %12s %12s\n", "loader", "seconds", "MB/s", "triangles/s", "peak RSS MB");
     std::printf("%-16s %9.3f %9.1f %12.3g %12.1f\n", "phong loadObj", p.seconds, mb / p.seconds,
                 p.triangles / p.seconds, p.maxRssKb / 1024.0);
+    if (phongOnly) return 0;
     std::printf("%-16s %9.3f %9.1f %12.3g %12.1f\n", "tinyobj LoadObj", t.seconds, mb / t.seconds,
                 t.triangles / t.seconds, t.maxRssKb / 1024.0);
     std::printf("phong / tinyobjloader speed: %.2fx; phong's peak RSS / its mesh (%.1f MB): %.2fx\n",

@@ -257,7 +257,7 @@ std::vector<ChunkSpan> splitChunks(std::string_view text, std::size_t begin, std
     return spans;
 }
 
-void parseChunk(std::string_view text, ChunkSpan span, ChunkParse& out) {
+void parseChunk(ChunkParse& out) {
     out.plain = true;
     out.lines = out.triangles = 0;
     out.needed = {0, 0, 0};
@@ -266,10 +266,8 @@ void parseChunk(std::string_view text, ChunkSpan span, ChunkParse& out) {
     out.corners.clear();
     out.faceEnds.clear();
     out.materials.clear();
-    ChunkParser(text.data() + span.begin, text.data() + span.end, out).run();
-    if (!out.plain) // only its line count is of use
-        out.lines = std::size_t(
-            std::count(text.begin() + std::ptrdiff_t(span.begin), text.begin() + std::ptrdiff_t(span.end), '\n'));
+    ChunkParser(out.text.data(), out.text.data() + out.text.size(), out).run();
+    if (!out.plain) out.lines = std::size_t(std::count(out.text.begin(), out.text.end(), '\n')); // all that is of use
 }
 
 } // namespace phong::obj

@@ -45,6 +45,8 @@ inline std::size_t resolve(RawIndex raw, std::size_t before) {
 }
 
 struct ChunkParse {
+    std::vector<char> bytes;                   // the chunk's text when read from a file (FileText::read)
+    std::string_view text;                     // the chunk's text (in bytes, or a view of the file's)
     bool plain = true;                         // false: read it again with the statement reader
     std::size_t lines = 0;                     // '\n's in the chunk
     std::vector<glm::vec3> positions, normals; // normals unit length, or zero
@@ -55,15 +57,15 @@ struct ChunkParse {
     // The smallest count of v, vt, vn before the chunk for which every index is in range.
     std::array<std::int64_t, 3> needed{0, 0, 0};
     struct UseMaterial {
-        std::size_t faces; // faces of the chunk before it
-        int line;          // 0-based, within the chunk
-        std::string_view name;
+        std::size_t faces;     // faces of the chunk before it
+        int line;              // 0-based, within the chunk
+        std::string_view name; // in text
     };
     std::vector<UseMaterial> materials;
 };
 
-// Parses `span` into `out`, which it clears first (its arrays keep their memory).
-void parseChunk(std::string_view text, ChunkSpan span, ChunkParse& out);
+// Parses out.text into `out`'s arrays, which it clears first (they keep their memory).
+void parseChunk(ChunkParse& out);
 
 // loadObj with chunks of `chunkBytes` (tests split small files into many chunks).
 std::vector<Object> loadObjChunked(const std::string& path, const LoadOptions& options, std::size_t chunkBytes);

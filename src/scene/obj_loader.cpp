@@ -126,6 +126,7 @@ std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
     if (in_.hadByteOrderMark()) warnings_.warn(in_.path(), 1, "BOM", "UTF-8 byte-order mark ignored");
     std::string_view text = file_.text();
     std::vector<obj::ChunkSpan> spans = obj::splitChunks(text, in_.hadByteOrderMark() ? 3 : 0, chunkBytes);
+    file_.release(text.size()); // the pages splitChunks touched: chunks are read, not mapped
     std::vector<obj::ChunkParse> chunks(spans.size());
     // Consumed chunks' arrays are parsed into again: their memory is already there.
     std::vector<obj::ChunkParse> spare;
@@ -138,12 +139,13 @@ std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
                 std::lock_guard lock(spareMutex);
                 if (!spare.empty()) chunks[k] = std::move(spare.back()), spare.pop_back();
             }
-            file_.populate(spans[k].begin, spans[k].end);
-            obj::parseChunk(text, spans[k], chunks[k]);
+            std::string reason;
+            if (!file_.read(spans[k].begin, spans[k].end, chunks[k].bytes, chunks[k].text, reason))
+                throw inputError(in_.path(), 0, "cannot read: " + reason);
+            obj::parseChunk(chunks[k]);
         },
         [&](std::size_t k) {
             consume(chunks[k], spans[k]);
-            file_.release(spans[k].end);
             std::lock_guard lock(spareMutex);
             spare.push_back(std::move(chunks[k]));
         });
@@ -171,7 +173,7 @@ void ObjReader::consume(const obj::ChunkParse& chunk, obj::ChunkSpan span) {
             double(file_.text().size() - span.end) / double(std::max<std::size_t>(span.end - span.begin, 1));
         applyPlain(chunk, left);
     } else {
-        StatementReader reader(in_.path(), file_.text().substr(span.begin, span.end - span.begin), linesBefore_);
+        StatementReader reader(in_.path(), chunk.text, linesBefore_);
         Statement s;
         while (reader.next(s)) statement(s);
     }

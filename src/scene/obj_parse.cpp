@@ -88,6 +88,7 @@ StatementReader::StatementReader(std::string path, std::string_view text, int li
 
 FileText::~FileText() {
     if (map_) munmap(map_, size_);
+    if (fd_ >= 0) ::close(fd_);
 }
 
 bool FileText::open(const std::string& path, std::string& reason) {
@@ -97,7 +98,7 @@ bool FileText::open(const std::string& path, std::string& reason) {
                    std::uint64_t(info.st_size) <= kMaxFileBytes;
     if (regular) {
         void* map = mmap(nullptr, std::size_t(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
-        if (map != MAP_FAILED) map_ = map, size_ = std::size_t(info.st_size);
+        if (map != MAP_FAILED) map_ = map, size_ = std::size_t(info.st_size), fd_ = fd, fd = -1;
     }
     if (fd >= 0) ::close(fd);
     return map_ ? true : readWholeFile(path, read_, reason); // and its messages for every other case
@@ -111,15 +112,24 @@ void FileText::release(std::size_t upTo) {
     released_ = end;
 }
 
-void FileText::populate(std::size_t begin, std::size_t end) const {
-#ifdef MADV_POPULATE_READ // Linux 5.14
-    const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
-    begin = begin / page * page;
-    end = std::min(end, size_);
-    if (map_ && begin < end) madvise(static_cast<char*>(map_) + begin, end - begin, MADV_POPULATE_READ);
-#else
-    (void)begin, (void)end;
-#endif
+bool FileText::read(std::size_t begin, std::size_t end, std::vector<char>& buffer, std::string_view& out,
+                    std::string& reason) const {
+    if (!map_) {
+        out = std::string_view(read_).substr(begin, end - begin);
+        return true;
+    }
+    if (buffer.size() < end - begin) buffer.resize(end - begin); // (never shrunk: no refill when reused)
+    for (std::size_t done = 0; done < end - begin;) {
+        ssize_t got = ::pread(fd_, buffer.data() + done, end - begin - done, off_t(begin + done));
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0) {
+            reason = got < 0 ? std::strerror(errno) : "the file was truncated while being read";
+            return false;
+        }
+        done += std::size_t(got);
+    }
+    out = std::string_view(buffer.data(), end - begin);
+    return true;
 }
 
 std::string_view FileText::text() const {

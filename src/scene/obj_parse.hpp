@@ -26,11 +26,11 @@ struct Statement {
 // Reads the whole file into `text`; on failure returns false and says why (strerror).
 bool readWholeFile(const std::string& path, std::string& text, std::string& reason);
 
-// A file's bytes for parsing, within kMaxFileBytes: a regular file is mapped read-only (no
-// copy: reading a 100 MB OBJ into a string spent half of the load in memmove and the page
-// faults of fresh memory); anything else (a pipe, a device) is read as readWholeFile reads.
-// The map is not populated up front: the OBJ reader touches it chunk by chunk and hands back
-// (release) what it has read, so that a 100 MB file never is 100 MB of resident memory.
+// A file's bytes for parsing, within kMaxFileBytes: a regular file is mapped read-only for
+// finding chunk boundaries (text()), and each chunk's bytes are read (pread) into a buffer of
+// the chunk's that is reused: no page of the 100 MB file stays resident, and no page fault,
+// populate or unmap (with its TLB flush on every core) per chunk — those were 12 % of a load.
+// Anything else (a pipe, a device) is read whole as readWholeFile reads, and chunks are views.
 class FileText {
   public:
     FileText() = default;
@@ -42,11 +42,14 @@ class FileText {
     // Drops the mapped pages wholly before text()[upTo] from memory (they are read again from
     // the file if touched); nothing for read text.
     void release(std::size_t upTo);
-    // Maps text()[begin, end) in one call (fewer page faults than touching it page by page).
-    void populate(std::size_t begin, std::size_t end) const;
+    // text()[begin, end) into `out`: read into `buffer` (grown as needed) for a mapped file, a
+    // view of the text otherwise. false (and `reason`) when the file can no longer be read.
+    bool read(std::size_t begin, std::size_t end, std::vector<char>& buffer, std::string_view& out,
+              std::string& reason) const;
 
   private:
     void* map_ = nullptr;
+    int fd_ = -1; // kept open while mapped, for read
     std::size_t size_ = 0;
     std::size_t released_ = 0;
     std::string read_;
