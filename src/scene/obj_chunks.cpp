@@ -149,12 +149,10 @@ class ChunkParser {
         return true;
     }
 
-    // A corner of kind k (0 v, 1 vt, 2 vn), given the elements of that kind the chunk read so far.
-    RawIndex raw(std::int64_t i, int k) {
-        std::int64_t before = std::int64_t(k == 0   ? out_.positions.size()
-                                           : k == 1 ? out_.uvs.size()
-                                                    : out_.normals.size());
-        std::int64_t& needed = out_.needed[std::size_t(k)];
+    // A corner's index of kind k (0 v, 1 vt, 2 vn), given the `before` elements of that kind
+    // the chunk read before the face.
+    RawIndex raw(std::int64_t i, std::int64_t before, std::size_t k) {
+        std::int64_t& needed = out_.needed[k];
         if (i > 0) {
             needed = std::max(needed, i - before);
             return i - 1;
@@ -163,42 +161,48 @@ class ChunkParser {
         return kRelative + before + i;
     }
 
-    // v, v/vt, v//vn or v/vt/vn (a trailing '/' warns: the reference path's business).
-    bool corner() {
-        std::int64_t v = 0, vt = 0, vn = 0;
-        if (!index(v)) return false;
+    // v, v/vt, v//vn or v/vt/vn into c (0: absent; a trailing '/' warns: the reference
+    // path's business); `form` says which indices are there (bit 0 vt, bit 1 vn).
+    bool corner(std::int64_t (&c)[3], int& form) {
+        c[1] = c[2] = 0;
+        if (!index(c[0])) return false;
         if (p_ < end_ && *p_ == '/') {
             ++p_;
             bool noVt = p_ < end_ && *p_ == '/';
-            if (!noVt && !index(vt)) return false;
+            if (!noVt && !index(c[1])) return false;
             if (p_ < end_ && *p_ == '/') {
                 ++p_;
-                if (!index(vn)) return false;
+                if (!index(c[2])) return false;
             } else if (noVt) {
                 return false;
             }
         }
-        if (!endsToken(p_, end_)) return false;
-        out_.corners.push_back(raw(v, 0));
-        out_.corners.push_back(vt ? raw(vt, 1) : kAbsent);
-        out_.corners.push_back(vn ? raw(vn, 2) : kAbsent);
-        return true;
+        form = (c[1] ? 1 : 0) | (c[2] ? 2 : 0);
+        return endsToken(p_, end_);
     }
 
+    // The face's corners go to a local array first, then to out_.corners at once: reading back
+    // what push_back had just stored (for the mixed-form check) stalled the parser.
     bool face() {
-        std::size_t first = out_.corners.size();
+        const std::int64_t before[3] = {std::int64_t(out_.positions.size()), std::int64_t(out_.uvs.size()),
+                                        std::int64_t(out_.normals.size())};
+        RawIndex corners[3 * kMaxEarClippedCorners];
+        std::size_t n = 0;
+        int firstForm = -1;
         for (;;) {
             skipSpaces(p_, end_);
             if (p_ == end_ || *p_ == '\n') break;
-            if (!corner()) return false;
-            std::size_t last = out_.corners.size() - 3;
-            if ((out_.corners[last + 1] == kAbsent) != (out_.corners[first + 1] == kAbsent) ||
-                (out_.corners[last + 2] == kAbsent) != (out_.corners[first + 2] == kAbsent))
-                return false; // mixed forms: an error
+            std::int64_t c[3];
+            int form = 0;
+            // Over kMaxEarClippedCorners a concave polygon warns (with its line): the reference path's.
+            if (n == kMaxEarClippedCorners || !corner(c, form)) return false;
+            if (firstForm >= 0 && form != firstForm) return false; // mixed forms: an error
+            firstForm = form;
+            for (std::size_t k = 0; k < 3; ++k) corners[3 * n + k] = c[k] ? raw(c[k], before[k], k) : kAbsent;
+            ++n;
         }
-        std::size_t n = (out_.corners.size() - first) / 3;
-        // Over kMaxEarClippedCorners a concave polygon warns (with its line): the reference path's.
-        if (n < 3 || n > kMaxEarClippedCorners || out_.corners.size() / 3 > UINT32_MAX) return false;
+        if (n < 3 || out_.corners.size() / 3 + n > UINT32_MAX) return false;
+        out_.corners.insert(out_.corners.end(), corners, corners + 3 * n);
         out_.faceEnds.push_back(std::uint32_t(out_.corners.size() / 3));
         out_.triangles += n - 2;
         return true;
