@@ -181,12 +181,11 @@ class ChunkParser {
         return endsToken(p_, end_);
     }
 
-    // The face's corners go to a local array first, then to out_.corners at once: reading back
-    // what push_back had just stored (for the mixed-form check) stalled the parser.
+    // The mixed-form check compares flags: reading back what push_back had just stored stalled
+    // the parser (and a memcpy of the face's corners compiles to a slow `rep movs`).
     bool face() {
         const std::int64_t before[3] = {std::int64_t(out_.positions.size()), std::int64_t(out_.uvs.size()),
                                         std::int64_t(out_.normals.size())};
-        RawIndex corners[3 * kMaxEarClippedCorners];
         std::size_t n = 0;
         int firstForm = -1;
         for (;;) {
@@ -198,11 +197,10 @@ class ChunkParser {
             if (n == kMaxEarClippedCorners || !corner(c, form)) return false;
             if (firstForm >= 0 && form != firstForm) return false; // mixed forms: an error
             firstForm = form;
-            for (std::size_t k = 0; k < 3; ++k) corners[3 * n + k] = c[k] ? raw(c[k], before[k], k) : kAbsent;
+            for (std::size_t k = 0; k < 3; ++k) out_.corners.push_back(c[k] ? raw(c[k], before[k], k) : kAbsent);
             ++n;
         }
-        if (n < 3 || out_.corners.size() / 3 + n > UINT32_MAX) return false;
-        out_.corners.insert(out_.corners.end(), corners, corners + 3 * n);
+        if (n < 3 || out_.corners.size() / 3 > UINT32_MAX) return false;
         out_.faceEnds.push_back(std::uint32_t(out_.corners.size() / 3));
         out_.triangles += n - 2;
         return true;
