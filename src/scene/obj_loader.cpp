@@ -194,8 +194,12 @@ void ObjReader::applyPlain(const obj::ChunkParse& chunk, double chunksLeft) {
     obj::reserveAhead(positions_, chunk.positions.size(), chunksLeft);
     obj::reserveAhead(uvs_, chunk.uvs.size(), chunksLeft);
     obj::reserveAhead(normals_, chunk.normals.size(), chunksLeft);
-    if (!chunk.faceEnds.empty() && (chunk.materials.empty() || chunk.materials[0].faces > 0))
-        obj::reserveAhead(currentObject().mesh.indices, 3 * chunk.triangles, chunksLeft);
+    if (!chunk.faceEnds.empty() && (chunk.materials.empty() || chunk.materials[0].faces > 0)) {
+        ObjectBuilder& object = currentObject();
+        obj::reserveAhead(object.mesh.indices, 3 * chunk.triangles, chunksLeft);
+        // New vertices: one per triangle is more than a closed mesh makes (about one per two).
+        obj::reserveAhead(object.cornerOf, chunk.triangles, chunksLeft);
+    }
     positions_.insert(positions_.end(), chunk.positions.begin(), chunk.positions.end());
     uvs_.insert(uvs_.end(), chunk.uvs.begin(), chunk.uvs.end());
     normals_.insert(normals_.end(), chunk.normals.begin(), chunk.normals.end());

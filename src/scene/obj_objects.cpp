@@ -81,8 +81,16 @@ std::uint32_t ObjectSet::firstOrSeam(ObjectBuilder& object, const Corner& c, Fir
     return next;
 }
 
-void ObjectSet::finish(std::vector<glm::vec3>& positions, std::vector<glm::vec3>& colours,
-                       std::vector<glm::vec2>& uvs, std::vector<glm::vec3>& normals) {
+void ObjectSet::growFirstOf(std::size_t positions) {
+    if (positions > firstOf_.capacity()) { // 2 MB pages for the table (a fault per 4 KB page cost more than filling it)
+        firstOf_.reserve(std::max(positions, 2 * firstOf_.capacity()));
+        hugePages(firstOf_);
+    }
+    firstOf_.resize(positions, First{});
+}
+
+void ObjectSet::finish(std::vector<glm::vec3>& positions, std::vector<glm::vec3>& colours, std::vector<glm::vec2>& uvs,
+                       std::vector<glm::vec3>& normals) {
     freeVector(firstOf_);
     std::size_t positionCount = positions.size();
     for (ObjectBuilder& o : objects_) freeVector(o.seamVertexOf);

@@ -58,7 +58,7 @@ class ObjectSet {
     // The mesh vertex of corner `c` of `object` (made on its first use); `positions` is the
     // count of v read so far.
     std::uint32_t vertex(ObjectBuilder& object, const Corner& c, std::size_t positions) {
-        if (std::size_t(c.v) >= firstOf_.size()) firstOf_.resize(positions, First{});
+        if (std::size_t(c.v) >= firstOf_.size()) growFirstOf(positions);
         First& first = firstOf_[std::size_t(c.v)];
         if (first.object == std::uint32_t(&object - objects_.data()) && object.cornerOf[first.vertex] == c)
             return first.vertex; // the common case, inline: a corner met before
@@ -83,6 +83,7 @@ class ObjectSet {
     };
     std::vector<First> firstOf_;
     std::uint32_t firstOrSeam(ObjectBuilder& object, const Corner& c, First& first);
+    void growFirstOf(std::size_t positions);
 };
 
 } // namespace phong::obj
