@@ -6,6 +6,8 @@
 
 #include "scene/polygon.hpp"
 
+#include <phong/limits.hpp>
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -150,15 +152,17 @@ class ChunkParser {
     }
 
     // A corner's index of kind k (0 v, 1 vt, 2 vn), given the `before` elements of that kind
-    // the chunk read before the face.
+    // the chunk read before the face. A relative one stays negative and above kAbsent: |i| <
+    // 10^9 and `before` < the file's bytes / 2 (a statement has 2 bytes at least) ≤ 2^29.
+    static_assert(kMaxFileBytes / 2 <= (std::uint64_t(1) << 29) && -kRelative - (1 << 29) > 0);
     RawIndex raw(std::int64_t i, std::int64_t before, std::size_t k) {
         std::int64_t& needed = out_.needed[k];
         if (i > 0) {
             needed = std::max(needed, i - before);
-            return i - 1;
+            return RawIndex(i - 1);
         }
         needed = std::max(needed, -(before + i));
-        return kRelative + before + i;
+        return RawIndex(kRelative + before + i);
     }
 
     // v, v/vt, v//vn or v/vt/vn into c (0: absent; a trailing '/' warns: the reference

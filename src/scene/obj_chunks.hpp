@@ -34,10 +34,11 @@ struct ChunkSpan {
 std::vector<ChunkSpan> splitChunks(std::string_view text, std::size_t begin, std::size_t chunkBytes);
 
 // One face corner as read: an index into the file's v, vt or vn list, absolute (≥ 0), or
-// relative to the chunk's first element (kRelative + offset), or kAbsent.
-using RawIndex = std::int64_t;
-inline constexpr RawIndex kAbsent = INT64_MIN;
-inline constexpr RawIndex kRelative = -(RawIndex(1) << 40);
+// relative to the chunk's first element (kRelative + offset), or kAbsent. 32 bits are enough
+// (a plain index has at most 9 digits: |offset| < 10^9 < 2^30) and halve the chunks' corners.
+using RawIndex = std::int32_t;
+inline constexpr RawIndex kAbsent = INT32_MIN;
+inline constexpr RawIndex kRelative = -(RawIndex(1) << 30);
 
 // Absolute index of `raw` given how many elements the chunks before this one defined.
 inline std::size_t resolve(RawIndex raw, std::size_t before) {

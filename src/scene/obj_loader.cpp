@@ -82,6 +82,7 @@ class ObjReader {
     std::vector<Object> read(std::size_t chunkBytes, int threads);
 
   private:
+    void readChunks(const std::vector<obj::ChunkSpan>& spans, int threads);
     void consume(const obj::ChunkParse& chunk, obj::ChunkSpan span);
     bool fits(const obj::ChunkParse& chunk) const;
     void applyPlain(const obj::ChunkParse& chunk, double chunksLeft);
@@ -126,12 +127,30 @@ std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
     if (in_.hadByteOrderMark()) warnings_.warn(in_.path(), 1, "BOM", "UTF-8 byte-order mark ignored");
     std::string_view text = file_.text();
     std::vector<obj::ChunkSpan> spans = obj::splitChunks(text, in_.hadByteOrderMark() ? 3 : 0, chunkBytes);
-    file_.release(text.size()); // the pages splitChunks touched: chunks are read, not mapped
+    file_.release(text.size());                // the pages splitChunks touched: chunks are read, not mapped
+    readChunks(spans, loaderThreads(threads)); // (its chunks' arrays freed before finish: a lower peak)
+    std::vector<ObjectBuilder>& objects = objects_.objects();
+    if (objects.empty()) throw inputError(in_.path(), 0, "contains no faces");
+    objects_.finish(positions_, colours_, uvs_, normals_);
+    obj::TextureCache textures;
+    std::vector<Object> result;
+    for (ObjectBuilder& object : objects) {
+        Object o;
+        o.material = material(object, textures);
+        object.mesh.name =
+            object.materialName.empty() ? std::filesystem::path(in_.path()).stem().string() : object.materialName;
+        o.mesh = std::make_shared<const Mesh>(std::move(object.mesh));
+        result.push_back(std::move(o));
+    }
+    return result;
+}
+
+// Parses the chunks on `threads` threads and consumes them in file order.
+void ObjReader::readChunks(const std::vector<obj::ChunkSpan>& spans, int threads) {
     std::vector<obj::ChunkParse> chunks(spans.size());
     // Consumed chunks' arrays are parsed into again: their memory is already there.
     std::vector<obj::ChunkParse> spare;
     std::mutex spareMutex;
-    threads = loaderThreads(threads);
     orderedPipeline(
         spans.size(), threads, 2 * std::size_t(threads) + 2,
         [&](std::size_t k) {
@@ -149,20 +168,6 @@ std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
             std::lock_guard lock(spareMutex);
             spare.push_back(std::move(chunks[k]));
         });
-    std::vector<ObjectBuilder>& objects = objects_.objects();
-    if (objects.empty()) throw inputError(in_.path(), 0, "contains no faces");
-    objects_.finish(positions_, colours_, uvs_, normals_);
-    obj::TextureCache textures;
-    std::vector<Object> result;
-    for (ObjectBuilder& object : objects) {
-        Object o;
-        o.material = material(object, textures);
-        object.mesh.name =
-            object.materialName.empty() ? std::filesystem::path(in_.path()).stem().string() : object.materialName;
-        o.mesh = std::make_shared<const Mesh>(std::move(object.mesh));
-        result.push_back(std::move(o));
-    }
-    return result;
 }
 
 // In file order: a plain chunk from its arrays when the counts and limits so far allow all of
