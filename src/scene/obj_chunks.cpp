@@ -243,22 +243,58 @@ glm::vec3 unitOrZero(glm::vec3 normal) {
     return length > 0.0f ? normal / length : glm::vec3(0.0f);
 }
 
-std::vector<ChunkSpan> splitChunks(std::string_view text, std::size_t begin, std::size_t chunkBytes) {
+namespace {
+
+// The end of the chunk that starts at b, seeking the '\n' that ends a statement at or after nl
+// (after a line that does not continue with `\`) in text[size].
+std::size_t chunkEnd(std::string_view text, std::size_t b, std::size_t nl) {
+    for (;;) {
+        nl = nl < text.size() ? text.find('\n', nl) : std::string_view::npos;
+        if (nl == std::string_view::npos) return text.size();
+        std::size_t start = text.rfind('\n', nl == 0 ? 0 : nl - 1);
+        start = start == std::string_view::npos || start < b || start == nl ? b : start + 1;
+        if (!continues(text.substr(start, nl - start))) return nl + 1;
+        ++nl;
+    }
+}
+
+// chunkEnd from a window w = text[lo, lo + w.size()) of a text of `size` bytes (lo ≥ b, lo ≤
+// nl): false when the answer needs bytes outside the window.
+bool chunkEndIn(std::string_view w, std::size_t lo, std::size_t size, std::size_t b, std::size_t nl, std::size_t& end) {
+    for (;;) {
+        if (nl >= size) return end = size, true;
+        if (nl - lo >= w.size()) return false;
+        std::size_t at = w.find('\n', nl - lo);
+        if (at == std::string_view::npos) return lo + w.size() == size ? (end = size, true) : false;
+        nl = lo + at;
+        std::size_t newline = w.substr(0, at).rfind('\n');             // the last '\n' in [lo, nl)
+        if (newline == std::string_view::npos && lo > b) return false; // the line starts before the window
+        std::size_t start = newline == std::string_view::npos ? b : lo + newline + 1;
+        if (!continues(w.substr(start - lo, nl - start))) return end = nl + 1, true;
+        ++nl;
+    }
+}
+
+} // namespace
+
+std::vector<ChunkSpan> splitChunks(const FileText& file, std::size_t begin, std::size_t chunkBytes) {
+    // Each boundary is sought in a few KB read around it (touching the map there cost a page
+    // fault per chunk, 3 % of a load); a line longer than that is sought in the map.
+    constexpr std::size_t kWindow = 4096;
+    std::string_view text = file.text();
     std::vector<ChunkSpan> spans;
-    std::size_t b = begin;
-    while (b < text.size()) {
+    std::vector<char> buffer;
+    std::string reason;
+    for (std::size_t b = begin, e = 0; b < text.size(); b = e) {
         std::size_t nl = b + std::max<std::size_t>(chunkBytes, 1) - 1;
-        for (;;) { // the '\n' that ends a statement, at or after b + chunkBytes − 1
-            nl = nl < text.size() ? text.find('\n', nl) : std::string_view::npos;
-            if (nl == std::string_view::npos) break;
-            std::size_t start = text.rfind('\n', nl == 0 ? 0 : nl - 1);
-            start = start == std::string_view::npos || start < b || start == nl ? b : start + 1;
-            if (!continues(text.substr(start, nl - start))) break;
-            ++nl;
-        }
-        std::size_t e = nl == std::string_view::npos ? text.size() : nl + 1;
+        std::size_t lo = nl > b + kWindow ? nl - kWindow : b;
+        std::string_view w;
+        if (nl >= text.size())
+            e = text.size();
+        else if (!file.read(lo, std::min(text.size(), nl + kWindow), buffer, w, reason) ||
+                 !chunkEndIn(w, lo, text.size(), b, nl, e))
+            e = chunkEnd(text, b, nl);
         spans.push_back({b, e});
-        b = e;
     }
     return spans;
 }

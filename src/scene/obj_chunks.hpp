@@ -11,6 +11,7 @@
 #pragma once
 
 #include "scene/assets.hpp"
+#include "scene/obj_parse.hpp"
 
 #include <glm/glm.hpp>
 
@@ -29,9 +30,9 @@ struct ChunkSpan {
     std::size_t begin = 0, end = 0; // [begin, end) of the file's text; end is after a '\n' or the file's end
 };
 
-// Splits text[begin, size) into spans of about `chunkBytes`, each ending where a statement ends
-// (after a line that does not continue with `\`).
-std::vector<ChunkSpan> splitChunks(std::string_view text, std::size_t begin, std::size_t chunkBytes);
+// Splits file.text()[begin, size) into spans of about `chunkBytes`, each ending where a
+// statement ends (after a line that does not continue with `\`).
+std::vector<ChunkSpan> splitChunks(const FileText& file, std::size_t begin, std::size_t chunkBytes);
 
 // One face corner as read: an index into the file's v, vt or vn list, absolute (≥ 0), or
 // relative to the chunk's first element (kRelative + offset), or kAbsent. 32 bits are enough

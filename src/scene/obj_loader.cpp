@@ -125,9 +125,8 @@ class ObjReader {
 
 std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
     if (in_.hadByteOrderMark()) warnings_.warn(in_.path(), 1, "BOM", "UTF-8 byte-order mark ignored");
-    std::string_view text = file_.text();
-    std::vector<obj::ChunkSpan> spans = obj::splitChunks(text, in_.hadByteOrderMark() ? 3 : 0, chunkBytes);
-    file_.release(text.size());                // the pages splitChunks touched: chunks are read, not mapped
+    std::vector<obj::ChunkSpan> spans = obj::splitChunks(file_, in_.hadByteOrderMark() ? 3 : 0, chunkBytes);
+    file_.release(file_.text().size());        // pages touched (BOM, long lines): chunks are read, not mapped
     readChunks(spans, loaderThreads(threads)); // (its chunks' arrays freed before finish: a lower peak)
     std::vector<ObjectBuilder>& objects = objects_.objects();
     if (objects.empty()) throw inputError(in_.path(), 0, "contains no faces");

@@ -146,8 +146,8 @@ TEST(ObjParallel, AColouredVertexAmongPlainChunksColoursOnlyItsVertices) {
         text += "v " + std::to_string(i) + " 1 0\n";
     }
     for (int i = 0; i + 1 < 60; ++i)
-        text += "f " + std::to_string(2 * i + 1) + " " + std::to_string(2 * i + 3) + " " + std::to_string(2 * i + 2) +
-                "\n";
+        text +=
+            "f " + std::to_string(2 * i + 1) + " " + std::to_string(2 * i + 3) + " " + std::to_string(2 * i + 2) + "\n";
     std::filesystem::path dir = writeFiles("obj-parallel-colour", {{"c.obj", text}});
     std::string path = (dir / "c.obj").string();
     Load reference = load(path, 1, kWhole);
@@ -163,6 +163,31 @@ TEST(ObjParallel, AColouredVertexAmongPlainChunksColoursOnlyItsVertices) {
     EXPECT_EQ(coloured, 1);
     for (int threads : {1, 2, 3})
         for (std::size_t chunk : {std::size_t(1), std::size_t(64), std::size_t(300)}) {
+            SCOPED_TRACE("threads " + std::to_string(threads) + ", chunks of " + std::to_string(chunk));
+            expectSame(load(path, threads, chunk), reference);
+        }
+}
+
+// Chunk boundaries are sought in a few KB read around them; lines longer than that (a long
+// comment, a long continued `g`, a long material name) make the search fall back to the whole
+// text, and must split the file where the in-window search would.
+TEST(ObjParallel, LinesLongerThanTheBoundaryWindowSplitTheSame) {
+    std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1 2 3\n";
+    text += "# " + std::string(9000, 'c') + "\n";
+    text += "g " + std::string(5000, 'g') + " \\\n " + std::string(5000, 'h') + "\n";
+    text += "usemtl " + std::string(6000, 'm') + "\n";
+    for (int i = 0; i < 300; ++i) text += "v " + std::to_string(i) + " 1 0\nf 1 2 -1\n";
+    text += "usemtl short\nf 1/1 2/1 3/1\n";
+    std::filesystem::path dir = writeFiles("obj-parallel-long", {{"l.obj", text}});
+    std::string path = (dir / "l.obj").string();
+    Load reference = load(path, 1, kWhole);
+    ASSERT_EQ(reference.error, "");
+    ASSERT_EQ(reference.objects.size(), 3u);
+    EXPECT_EQ(reference.objects[1].mesh->triangleCount(), 300u);
+    EXPECT_EQ(reference.warnings.size(), 1u); // materials in no library (one warning of that kind)
+    for (int threads : {1, 2})
+        for (std::size_t chunk : {std::size_t(1), std::size_t(64), std::size_t(4000), std::size_t(4097),
+                                  std::size_t(9000), std::size_t(15000)}) {
             SCOPED_TRACE("threads " + std::to_string(threads) + ", chunks of " + std::to_string(chunk));
             expectSame(load(path, threads, chunk), reference);
         }
