@@ -203,6 +203,9 @@ TEST(ObjParallel, TheFirstErrorInFileOrderIsReportedForAnyThreadsAndChunks) {
     const std::pair<const char*, const char*> kCases[] = {
         {"f 1 2 60", "position index 60 out of range (3 defined so far)"},
         {"f -4 1 2", "position index -4 out of range (3 defined so far)"},
+        // The largest indices the chunk parser reads (9 digits, 32-bit raw indices).
+        {"f 1 2 999999999", "position index 999999999 out of range (3 defined so far)"},
+        {"f 1/1 2/-999999999 3/1", "texture coordinate index -999999999 out of range (1 defined so far)"},
         {"v 1 2 3x", "bad number '3x'"},
         {"f 1/2 2/1 3/1", "texture coordinate index 2 out of range (1 defined so far)"},
         {"f 1/1 2 3", "face mixes vertex forms 'v/vt' and 'v'"},
