@@ -246,7 +246,7 @@ glm::vec3 unitOrZero(glm::vec3 normal) {
 namespace {
 
 // The end of the chunk that starts at b, seeking the '\n' that ends a statement at or after nl
-// (after a line that does not continue with `\`) in text[size].
+// (after a line that does not continue with `\`) in the whole text.
 std::size_t chunkEnd(std::string_view text, std::size_t b, std::size_t nl) {
     for (;;) {
         nl = nl < text.size() ? text.find('\n', nl) : std::string_view::npos;
@@ -278,8 +278,8 @@ bool chunkEndIn(std::string_view w, std::size_t lo, std::size_t size, std::size_
 } // namespace
 
 std::vector<ChunkSpan> splitChunks(const FileText& file, std::size_t begin, std::size_t chunkBytes) {
-    // Each boundary is sought in a few KB read around it (touching the map there cost a page
-    // fault per chunk, 3 % of a load); a line longer than that is sought in the map.
+    // Each boundary is sought in the 8 KB read around it (touching the map there cost a page
+    // fault per chunk, 3 % of a load); only a line longer than that is sought in the map.
     constexpr std::size_t kWindow = 4096;
     std::string_view text = file.text();
     std::vector<ChunkSpan> spans;
