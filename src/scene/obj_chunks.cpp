@@ -6,6 +6,8 @@
 
 #include "scene/polygon.hpp"
 
+#include <phong/limits.hpp>
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -149,56 +151,60 @@ class ChunkParser {
         return true;
     }
 
-    // A corner of kind k (0 v, 1 vt, 2 vn), given the elements of that kind the chunk read so far.
-    RawIndex raw(std::int64_t i, int k) {
-        std::int64_t before = std::int64_t(k == 0   ? out_.positions.size()
-                                           : k == 1 ? out_.uvs.size()
-                                                    : out_.normals.size());
-        std::int64_t& needed = out_.needed[std::size_t(k)];
+    // A corner's index of kind k (0 v, 1 vt, 2 vn), given the `before` elements of that kind
+    // the chunk read before the face. A relative one stays negative and above kAbsent: |i| <
+    // 10^9 and `before` < the file's bytes / 2 (a statement has 2 bytes at least) ≤ 2^29.
+    static_assert(kMaxFileBytes / 2 <= (std::uint64_t(1) << 29) && -kRelative - (1 << 29) > 0);
+    RawIndex raw(std::int64_t i, std::int64_t before, std::size_t k) {
+        std::int64_t& needed = out_.needed[k];
         if (i > 0) {
             needed = std::max(needed, i - before);
-            return i - 1;
+            return RawIndex(i - 1);
         }
         needed = std::max(needed, -(before + i));
-        return kRelative + before + i;
+        return RawIndex(kRelative + before + i);
     }
 
-    // v, v/vt, v//vn or v/vt/vn (a trailing '/' warns: the reference path's business).
-    bool corner() {
-        std::int64_t v = 0, vt = 0, vn = 0;
-        if (!index(v)) return false;
+    // v, v/vt, v//vn or v/vt/vn into c (0: absent; a trailing '/' warns: the reference
+    // path's business); `form` says which indices are there (bit 0 vt, bit 1 vn).
+    bool corner(std::int64_t (&c)[3], int& form) {
+        c[1] = c[2] = 0;
+        if (!index(c[0])) return false;
         if (p_ < end_ && *p_ == '/') {
             ++p_;
             bool noVt = p_ < end_ && *p_ == '/';
-            if (!noVt && !index(vt)) return false;
+            if (!noVt && !index(c[1])) return false;
             if (p_ < end_ && *p_ == '/') {
                 ++p_;
-                if (!index(vn)) return false;
+                if (!index(c[2])) return false;
             } else if (noVt) {
                 return false;
             }
         }
-        if (!endsToken(p_, end_)) return false;
-        out_.corners.push_back(raw(v, 0));
-        out_.corners.push_back(vt ? raw(vt, 1) : kAbsent);
-        out_.corners.push_back(vn ? raw(vn, 2) : kAbsent);
-        return true;
+        form = (c[1] ? 1 : 0) | (c[2] ? 2 : 0);
+        return endsToken(p_, end_);
     }
 
+    // The mixed-form check compares flags: reading back what push_back had just stored stalled
+    // the parser (and a memcpy of the face's corners compiles to a slow `rep movs`).
     bool face() {
-        std::size_t first = out_.corners.size();
+        const std::int64_t before[3] = {std::int64_t(out_.positions.size()), std::int64_t(out_.uvs.size()),
+                                        std::int64_t(out_.normals.size())};
+        std::size_t n = 0;
+        int firstForm = -1;
         for (;;) {
             skipSpaces(p_, end_);
             if (p_ == end_ || *p_ == '\n') break;
-            if (!corner()) return false;
-            std::size_t last = out_.corners.size() - 3;
-            if ((out_.corners[last + 1] == kAbsent) != (out_.corners[first + 1] == kAbsent) ||
-                (out_.corners[last + 2] == kAbsent) != (out_.corners[first + 2] == kAbsent))
-                return false; // mixed forms: an error
+            std::int64_t c[3];
+            int form = 0;
+            // Over kMaxEarClippedCorners a concave polygon warns (with its line): the reference path's.
+            if (n == kMaxEarClippedCorners || !corner(c, form)) return false;
+            if (firstForm >= 0 && form != firstForm) return false; // mixed forms: an error
+            firstForm = form;
+            for (std::size_t k = 0; k < 3; ++k) out_.corners.push_back(c[k] ? raw(c[k], before[k], k) : kAbsent);
+            ++n;
         }
-        std::size_t n = (out_.corners.size() - first) / 3;
-        // Over kMaxEarClippedCorners a concave polygon warns (with its line): the reference path's.
-        if (n < 3 || n > kMaxEarClippedCorners || out_.corners.size() / 3 > UINT32_MAX) return false;
+        if (n < 3 || out_.corners.size() / 3 > UINT32_MAX) return false;
         out_.faceEnds.push_back(std::uint32_t(out_.corners.size() / 3));
         out_.triangles += n - 2;
         return true;
@@ -237,27 +243,63 @@ glm::vec3 unitOrZero(glm::vec3 normal) {
     return length > 0.0f ? normal / length : glm::vec3(0.0f);
 }
 
-std::vector<ChunkSpan> splitChunks(std::string_view text, std::size_t begin, std::size_t chunkBytes) {
+namespace {
+
+// The end of the chunk that starts at b, seeking the '\n' that ends a statement at or after nl
+// (after a line that does not continue with `\`) in the whole text.
+std::size_t chunkEnd(std::string_view text, std::size_t b, std::size_t nl) {
+    for (;;) {
+        nl = nl < text.size() ? text.find('\n', nl) : std::string_view::npos;
+        if (nl == std::string_view::npos) return text.size();
+        std::size_t start = text.rfind('\n', nl == 0 ? 0 : nl - 1);
+        start = start == std::string_view::npos || start < b || start == nl ? b : start + 1;
+        if (!continues(text.substr(start, nl - start))) return nl + 1;
+        ++nl;
+    }
+}
+
+// chunkEnd from a window w = text[lo, lo + w.size()) of a text of `size` bytes (lo ≥ b, lo ≤
+// nl): false when the answer needs bytes outside the window.
+bool chunkEndIn(std::string_view w, std::size_t lo, std::size_t size, std::size_t b, std::size_t nl, std::size_t& end) {
+    for (;;) {
+        if (nl >= size) return end = size, true;
+        if (nl - lo >= w.size()) return false;
+        std::size_t at = w.find('\n', nl - lo);
+        if (at == std::string_view::npos) return lo + w.size() == size ? (end = size, true) : false;
+        nl = lo + at;
+        std::size_t newline = w.substr(0, at).rfind('\n');             // the last '\n' in [lo, nl)
+        if (newline == std::string_view::npos && lo > b) return false; // the line starts before the window
+        std::size_t start = newline == std::string_view::npos ? b : lo + newline + 1;
+        if (!continues(w.substr(start - lo, nl - start))) return end = nl + 1, true;
+        ++nl;
+    }
+}
+
+} // namespace
+
+std::vector<ChunkSpan> splitChunks(const FileText& file, std::size_t begin, std::size_t chunkBytes) {
+    // Each boundary is sought in the 8 KB read around it (touching the map there cost a page
+    // fault per chunk, 3 % of a load); only a line longer than that is sought in the map.
+    constexpr std::size_t kWindow = 4096;
+    std::string_view text = file.text();
     std::vector<ChunkSpan> spans;
-    std::size_t b = begin;
-    while (b < text.size()) {
+    std::vector<char> buffer;
+    std::string reason;
+    for (std::size_t b = begin, e = 0; b < text.size(); b = e) {
         std::size_t nl = b + std::max<std::size_t>(chunkBytes, 1) - 1;
-        for (;;) { // the '\n' that ends a statement, at or after b + chunkBytes − 1
-            nl = nl < text.size() ? text.find('\n', nl) : std::string_view::npos;
-            if (nl == std::string_view::npos) break;
-            std::size_t start = text.rfind('\n', nl == 0 ? 0 : nl - 1);
-            start = start == std::string_view::npos || start < b || start == nl ? b : start + 1;
-            if (!continues(text.substr(start, nl - start))) break;
-            ++nl;
-        }
-        std::size_t e = nl == std::string_view::npos ? text.size() : nl + 1;
+        std::size_t lo = nl > b + kWindow ? nl - kWindow : b;
+        std::string_view w;
+        if (nl >= text.size())
+            e = text.size();
+        else if (!file.read(lo, std::min(text.size(), nl + kWindow), buffer, w, reason) ||
+                 !chunkEndIn(w, lo, text.size(), b, nl, e))
+            e = chunkEnd(text, b, nl);
         spans.push_back({b, e});
-        b = e;
     }
     return spans;
 }
 
-void parseChunk(std::string_view text, ChunkSpan span, ChunkParse& out) {
+void parseChunk(ChunkParse& out) {
     out.plain = true;
     out.lines = out.triangles = 0;
     out.needed = {0, 0, 0};
@@ -266,10 +308,8 @@ void parseChunk(std::string_view text, ChunkSpan span, ChunkParse& out) {
     out.corners.clear();
     out.faceEnds.clear();
     out.materials.clear();
-    ChunkParser(text.data() + span.begin, text.data() + span.end, out).run();
-    if (!out.plain) // only its line count is of use
-        out.lines = std::size_t(
-            std::count(text.begin() + std::ptrdiff_t(span.begin), text.begin() + std::ptrdiff_t(span.end), '\n'));
+    ChunkParser(out.text.data(), out.text.data() + out.text.size(), out).run();
+    if (!out.plain) out.lines = std::size_t(std::count(out.text.begin(), out.text.end(), '\n')); // all that is of use
 }
 
 } // namespace phong::obj

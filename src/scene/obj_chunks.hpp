@@ -11,6 +11,7 @@
 #pragma once
 
 #include "scene/assets.hpp"
+#include "scene/obj_parse.hpp"
 
 #include <glm/glm.hpp>
 
@@ -29,15 +30,16 @@ struct ChunkSpan {
     std::size_t begin = 0, end = 0; // [begin, end) of the file's text; end is after a '\n' or the file's end
 };
 
-// Splits text[begin, size) into spans of about `chunkBytes`, each ending where a statement ends
-// (after a line that does not continue with `\`).
-std::vector<ChunkSpan> splitChunks(std::string_view text, std::size_t begin, std::size_t chunkBytes);
+// Splits file.text()[begin, size) into spans of about `chunkBytes`, each ending where a
+// statement ends (after a line that does not continue with `\`).
+std::vector<ChunkSpan> splitChunks(const FileText& file, std::size_t begin, std::size_t chunkBytes);
 
 // One face corner as read: an index into the file's v, vt or vn list, absolute (≥ 0), or
-// relative to the chunk's first element (kRelative + offset), or kAbsent.
-using RawIndex = std::int64_t;
-inline constexpr RawIndex kAbsent = INT64_MIN;
-inline constexpr RawIndex kRelative = -(RawIndex(1) << 40);
+// relative to the chunk's first element (kRelative + offset), or kAbsent. 32 bits are enough
+// (a plain index has at most 9 digits: |offset| < 10^9 < 2^30) and halve the chunks' corners.
+using RawIndex = std::int32_t;
+inline constexpr RawIndex kAbsent = INT32_MIN;
+inline constexpr RawIndex kRelative = -(RawIndex(1) << 30);
 
 // Absolute index of `raw` given how many elements the chunks before this one defined.
 inline std::size_t resolve(RawIndex raw, std::size_t before) {
@@ -45,6 +47,8 @@ inline std::size_t resolve(RawIndex raw, std::size_t before) {
 }
 
 struct ChunkParse {
+    std::vector<char> bytes;                   // the chunk's text when read from a file (FileText::read)
+    std::string_view text;                     // the chunk's text (in bytes, or a view of the file's)
     bool plain = true;                         // false: read it again with the statement reader
     std::size_t lines = 0;                     // '\n's in the chunk
     std::vector<glm::vec3> positions, normals; // normals unit length, or zero
@@ -55,15 +59,15 @@ struct ChunkParse {
     // The smallest count of v, vt, vn before the chunk for which every index is in range.
     std::array<std::int64_t, 3> needed{0, 0, 0};
     struct UseMaterial {
-        std::size_t faces; // faces of the chunk before it
-        int line;          // 0-based, within the chunk
-        std::string_view name;
+        std::size_t faces;     // faces of the chunk before it
+        int line;              // 0-based, within the chunk
+        std::string_view name; // in text
     };
     std::vector<UseMaterial> materials;
 };
 
-// Parses `span` into `out`, which it clears first (its arrays keep their memory).
-void parseChunk(std::string_view text, ChunkSpan span, ChunkParse& out);
+// Parses out.text into `out`'s arrays, which it clears first (they keep their memory).
+void parseChunk(ChunkParse& out);
 
 // loadObj with chunks of `chunkBytes` (tests split small files into many chunks).
 std::vector<Object> loadObjChunked(const std::string& path, const LoadOptions& options, std::size_t chunkBytes);
