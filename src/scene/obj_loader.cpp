@@ -82,6 +82,7 @@ class ObjReader {
     std::vector<Object> read(std::size_t chunkBytes, int threads);
 
   private:
+    void readChunks(const std::vector<obj::ChunkSpan>& spans, int threads);
     void consume(const obj::ChunkParse& chunk, obj::ChunkSpan span);
     bool fits(const obj::ChunkParse& chunk) const;
     void applyPlain(const obj::ChunkParse& chunk, double chunksLeft);
@@ -124,29 +125,9 @@ class ObjReader {
 
 std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
     if (in_.hadByteOrderMark()) warnings_.warn(in_.path(), 1, "BOM", "UTF-8 byte-order mark ignored");
-    std::string_view text = file_.text();
-    std::vector<obj::ChunkSpan> spans = obj::splitChunks(text, in_.hadByteOrderMark() ? 3 : 0, chunkBytes);
-    std::vector<obj::ChunkParse> chunks(spans.size());
-    // Consumed chunks' arrays are parsed into again: their memory is already there.
-    std::vector<obj::ChunkParse> spare;
-    std::mutex spareMutex;
-    threads = loaderThreads(threads);
-    orderedPipeline(
-        spans.size(), threads, 2 * std::size_t(threads) + 2,
-        [&](std::size_t k) {
-            {
-                std::lock_guard lock(spareMutex);
-                if (!spare.empty()) chunks[k] = std::move(spare.back()), spare.pop_back();
-            }
-            file_.populate(spans[k].begin, spans[k].end);
-            obj::parseChunk(text, spans[k], chunks[k]);
-        },
-        [&](std::size_t k) {
-            consume(chunks[k], spans[k]);
-            file_.release(spans[k].end);
-            std::lock_guard lock(spareMutex);
-            spare.push_back(std::move(chunks[k]));
-        });
+    std::vector<obj::ChunkSpan> spans = obj::splitChunks(file_, in_.hadByteOrderMark() ? 3 : 0, chunkBytes);
+    file_.release(file_.text().size());        // pages touched (BOM, long lines): chunks are read, not mapped
+    readChunks(spans, loaderThreads(threads)); // (its chunks' arrays freed before finish: a lower peak)
     std::vector<ObjectBuilder>& objects = objects_.objects();
     if (objects.empty()) throw inputError(in_.path(), 0, "contains no faces");
     objects_.finish(positions_, colours_, uvs_, normals_);
@@ -163,6 +144,31 @@ std::vector<Object> ObjReader::read(std::size_t chunkBytes, int threads) {
     return result;
 }
 
+// Parses the chunks on `threads` threads and consumes them in file order.
+void ObjReader::readChunks(const std::vector<obj::ChunkSpan>& spans, int threads) {
+    std::vector<obj::ChunkParse> chunks(spans.size());
+    // Consumed chunks' arrays are parsed into again: their memory is already there.
+    std::vector<obj::ChunkParse> spare;
+    std::mutex spareMutex;
+    orderedPipeline(
+        spans.size(), threads, 2 * std::size_t(threads) + 2,
+        [&](std::size_t k) {
+            {
+                std::lock_guard lock(spareMutex);
+                if (!spare.empty()) chunks[k] = std::move(spare.back()), spare.pop_back();
+            }
+            std::string reason;
+            if (!file_.read(spans[k].begin, spans[k].end, chunks[k].bytes, chunks[k].text, reason))
+                throw inputError(in_.path(), 0, "cannot read: " + reason);
+            obj::parseChunk(chunks[k]);
+        },
+        [&](std::size_t k) {
+            consume(chunks[k], spans[k]);
+            std::lock_guard lock(spareMutex);
+            spare.push_back(std::move(chunks[k]));
+        });
+}
+
 // In file order: a plain chunk from its arrays when the counts and limits so far allow all of
 // it; otherwise (and for every chunk that is not plain) statement by statement, as it always was.
 void ObjReader::consume(const obj::ChunkParse& chunk, obj::ChunkSpan span) {
@@ -171,7 +177,7 @@ void ObjReader::consume(const obj::ChunkParse& chunk, obj::ChunkSpan span) {
             double(file_.text().size() - span.end) / double(std::max<std::size_t>(span.end - span.begin, 1));
         applyPlain(chunk, left);
     } else {
-        StatementReader reader(in_.path(), file_.text().substr(span.begin, span.end - span.begin), linesBefore_);
+        StatementReader reader(in_.path(), chunk.text, linesBefore_);
         Statement s;
         while (reader.next(s)) statement(s);
     }
@@ -192,8 +198,12 @@ void ObjReader::applyPlain(const obj::ChunkParse& chunk, double chunksLeft) {
     obj::reserveAhead(positions_, chunk.positions.size(), chunksLeft);
     obj::reserveAhead(uvs_, chunk.uvs.size(), chunksLeft);
     obj::reserveAhead(normals_, chunk.normals.size(), chunksLeft);
-    if (!chunk.faceEnds.empty() && (chunk.materials.empty() || chunk.materials[0].faces > 0))
-        obj::reserveAhead(currentObject().mesh.indices, 3 * chunk.triangles, chunksLeft);
+    if (!chunk.faceEnds.empty() && (chunk.materials.empty() || chunk.materials[0].faces > 0)) {
+        ObjectBuilder& object = currentObject();
+        obj::reserveAhead(object.mesh.indices, 3 * chunk.triangles, chunksLeft);
+        // New vertices: one per triangle is more than a closed mesh makes (about one per two).
+        obj::reserveAhead(object.cornerOf, chunk.triangles, chunksLeft);
+    }
     positions_.insert(positions_.end(), chunk.positions.begin(), chunk.positions.end());
     uvs_.insert(uvs_.end(), chunk.uvs.begin(), chunk.uvs.end());
     normals_.insert(normals_.end(), chunk.normals.begin(), chunk.normals.end());
