@@ -1,7 +1,7 @@
 // Rasterizer: block descent with 64-bit trivial accept/reject per block and 32-bit SIMD edge
 // evaluation inside partially covered 4×4 blocks; small triangles by rows of 8 pixels with
 // AVX2 where the CPU has it (rasterizer_avx2.cpp), by 4×4 blocks with SSE2 elsewhere; fully
-// covered 16×16 blocks by rows of 16 with AVX-512 (rasterizer_avx512.cpp).
+// covered and partly covered 16×16 blocks by rows of 16 with AVX-512 (rasterizer_avx512.cpp).
 #include "soft/rasterizer.hpp"
 
 #include "soft/fragment_stage.hpp" // avx2Available
@@ -112,6 +112,10 @@ void block16(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, 
     if (c == Cover::Full && avx512)
         return depthTestCoveredBlockAvx512(t, id, x, std::max(x, int(t.minX)), std::min(x + 15, int(t.maxX)),
                                            std::max(y, int(t.minY)), std::min(y + 15, int(t.maxY)), tileX, tileY, b);
+    if (avx512) {
+        const std::int64_t e0[3] = {at[0].e0, at[1].e0, at[2].e0};
+        return rasterizePartialBlockAvx512(t, id, x, y, e0, partial, tileX, tileY, b);
+    }
     int x0 = std::max(x, t.minX & ~3), x1 = std::min(x + 15, int(t.maxX));
     int y0 = std::max(y, t.minY & ~3), y1 = std::min(y + 15, int(t.maxY));
     for (int by = y0; by <= y1; by += 4)

@@ -48,6 +48,12 @@ void rasterizeSmallTriangleAvx2(const SetupTriangle& tri, std::uint32_t id, int 
 void rasterizeSmallTriangleAvx512(const SetupTriangle& tri, std::uint32_t id, int tileX, int tileY,
                                   TileBuffers& buffers);
 
+// The 16×16 block at (x, y) that the edges in `partial` (a bit per edge) cross, E at its first
+// pixel in e0, with AVX-512 (rasterizer_avx512.cpp): call only where avx512Available().
+// Bit-identical to the SSE2 4×4 blocks.
+void rasterizePartialBlockAvx512(const SetupTriangle& tri, std::uint32_t id, int x, int y, const std::int64_t e0[3],
+                                 unsigned partial, int tileX, int tileY, TileBuffers& buffers);
+
 // The depth test of columns x0..x1 and rows y0..y1 of the 16×16 block at column x (x0 ≥ x,
 // x1 ≤ x + 15), all inside the triangle, with AVX-512 (rasterizer_avx512.cpp): call only where
 // avx512Available(). Bit-identical to the SSE2 4×4 blocks.

@@ -42,6 +42,47 @@ void depthTestCoveredBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x
     }
 }
 
+// A 16×16 block that edges cross (`partial`: a bit per edge), one row of 16 per vector: the
+// crossing edges' reduced values from the block's first pixel, where the SSE2 path classifies
+// and evaluates each 4×4 block. Exact in 32 bits: an edge that crosses the block is within
+// 2 × 15 steps of 0 on it. The edges that accept the whole block are not evaluated, as there.
+void rasterizePartialBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x, int y, const std::int64_t e0[3],
+                                 unsigned partial, int tileX, int tileY, TileBuffers& b) {
+    const int x0 = std::max(x, int(t.minX)), x1 = std::min(x + 15, int(t.maxX));
+    const int y0 = std::max(y, int(t.minY)), y1 = std::min(y + 15, int(t.maxY));
+    const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    const __mmask16 columns = __mmask16(((1u << (x1 - x0 + 1)) - 1) << (x0 - x));
+    __m512i edge[3], stepRow[3];
+    int n = 0;
+    for (int i = 0; i < 3; ++i) {
+        if (!(partial & (1u << i))) continue;
+        const std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
+        edge[n] = _mm512_add_epi32(_mm512_set1_epi32(reducedEdge(e0[i]) + sy * (y0 - y)),
+                                   _mm512_mullo_epi32(lane, _mm512_set1_epi32(sx)));
+        stepRow[n++] = _mm512_set1_epi32(sy);
+    }
+    const __m512 xs = _mm512_add_ps(_mm512_set1_ps(float(x)), _mm512_cvtepi32_ps(lane));
+    const __m512 zx = _mm512_add_ps(_mm512_set1_ps(t.z.a0), _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), xs));
+    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), unorm24 = _mm512_set1_ps(16777215.0f);
+    const __m512i idv = _mm512_set1_epi32(std::int32_t(id));
+    for (int yy = y0; yy <= y1; ++yy) {
+        const int ly = yy - tileY;
+        __m512i any = edge[0];
+        for (int i = 1; i < n; ++i) any = _mm512_or_si512(any, edge[i]);
+        const __mmask16 inside = _mm512_mask_cmpge_epi32_mask(columns, any, _mm512_setzero_si512());
+        b.rowCovered[ly >> 1] |= std::uint8_t(inside != 0);
+        __m512 z = _mm512_add_ps(zx, _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_set1_ps(float(yy))));
+        z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
+        const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
+        const std::size_t at = std::size_t(ly * kTileSize + (x - tileX));
+        const __m512i d = _mm512_load_si512(&b.depth[at]);
+        const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(inside, zq, d);
+        _mm512_mask_store_epi32(&b.depth[at], pass, zq);
+        _mm512_mask_store_epi32(&b.id[at], pass, idv);
+        for (int i = 0; i < n; ++i) edge[i] = _mm512_add_epi32(edge[i], stepRow[i]);
+    }
+}
+
 // A small triangle (bounds within 16×16 pixels) one row per vector: the 16 columns from its
 // first, so that every row is one step, where the AVX2 rows of 8 aligned pixels take 2 or 3 for
 // most triangles wider than a few pixels. The same reduced edge integers (stepped from another

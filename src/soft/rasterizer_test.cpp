@@ -37,15 +37,20 @@ std::vector<SetupTriangle> randomTriangles(std::mt19937& rng, float extent, int 
 
 using Rasterize = void (*)(const SetupTriangle&, std::uint32_t, int, int, TileBuffers&);
 
-// Draws random small triangles of 4 sizes into the 9 tiles with `a` and with `b`: the depth,
-// ids and covered rows must be equal byte for byte.
-void expectAlike(Rasterize a, Rasterize b) {
+// Draws random triangles of each size into the 9 tiles with `a` and with `b`: the depth, ids
+// and covered rows must be equal byte for byte. `small`: more than a third of them must be
+// small, else fewer than two thirds.
+void expectAlike(Rasterize a, Rasterize b, std::initializer_list<float> extents = {1.5f, 4.0f, 9.0f, 15.9f},
+                 bool small = true) {
     std::mt19937 rng(5);
-    for (float extent : {1.5f, 4.0f, 9.0f, 15.9f}) {
-        const std::vector<SetupTriangle> tris = randomTriangles(rng, extent, 3000);
-        int small = 0;
-        for (const SetupTriangle& t : tris) small += t.small;
-        ASSERT_GT(small, 1000) << "extent " << extent;
+    for (float extent : extents) {
+        const std::vector<SetupTriangle> tris = randomTriangles(rng, extent, small ? 3000 : 300);
+        int smallOnes = 0;
+        for (const SetupTriangle& t : tris) smallOnes += t.small;
+        if (small)
+            ASSERT_GT(smallOnes, 1000) << "extent " << extent;
+        else
+            ASSERT_LT(smallOnes, 150) << "extent " << extent;
         for (int tile = 0; tile < 9; ++tile) {
             const int tileX = (tile % 3) * kTileSize, tileY = (tile / 3) * kTileSize;
             auto first = std::make_unique<TileBuffers>(), second = std::make_unique<TileBuffers>();
@@ -90,6 +95,18 @@ TEST(Rasterizer, SmallTrianglesRasterizeAlikeWithAvx512AndAvx2) {
                 [](const SetupTriangle& t, std::uint32_t id, int x, int y, TileBuffers& b) {
                     rasterizeTriangle(t, id, x, y, b, true, true);
                 });
+}
+
+// Larger triangles: AVX-512 rows through the partially covered 16×16 blocks against the SSE2
+// 4×4 blocks (AVX-512 off).
+TEST(Rasterizer, PartialBlocksRasterizeAlikeWithAvx512AndSse2Blocks) {
+    if (!avx512Available()) GTEST_SKIP() << "this CPU has no AVX-512";
+    expectAlike([](const SetupTriangle& t, std::uint32_t id, int x, int y,
+                   TileBuffers& b) { rasterizeTriangle(t, id, x, y, b, true, false); },
+                [](const SetupTriangle& t, std::uint32_t id, int x, int y, TileBuffers& b) {
+                    rasterizeTriangle(t, id, x, y, b, true, true);
+                },
+                {40.0f, 80.0f, 150.0f}, false);
 }
 
 } // namespace
