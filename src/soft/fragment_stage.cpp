@@ -217,16 +217,14 @@ std::uint32_t FragmentStage::spanId(const TileBuffers& buffers, int lx, int ly) 
     __m128i same = _mm_and_si128(_mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0)), v),
                                  _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + 4)), v));
     same = _mm_and_si128(same, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize)), v));
-    same = _mm_and_si128(same,
-                         _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize + 4)), v));
+    same = _mm_and_si128(same, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize + 4)), v));
     return _mm_movemask_epi8(same) == 0xFFFF ? id : 0;
 }
 
 // The quads of one tile row pair [ly, ly + 2): one job per triangle present in each quad, or
 // one span where a triangle covers 8×2 pixels whole.
 void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
-                                 const TileBuffers& buffers, int ly, int w, int tileX, int tileY,
-                                 const Framebuffer& fb) {
+                                 const TileBuffers& buffers, int ly, int w, int tileX, int tileY, const Framebuffer& fb) {
     const std::uint32_t* row0 = &buffers.id[ly * kTileSize];
     const std::uint32_t* row1 = row0 + kTileSize;
     // Spans only inside the image: both rows and all 8 columns (a 4×4 block may mark a row
@@ -261,10 +259,8 @@ void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTri
     if (!again) slot_.assign(triangles.size(), 0), slots_ = 0;
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     for (int ly = 0; ly < h; ly += 2) {
-        if (buffers.rowCovered[ly >> 1])
-            shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
-        else
-            fillBackground(fb, tileX, tileY + ly, w, 2);
+        if (buffers.rowCovered[ly >> 1]) shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
+        else fillBackground(fb, tileX, tileY + ly, w, 2);
     }
     flushPending(frame, fb);
 }
