@@ -20,25 +20,41 @@
 
 namespace phong::soft {
 
+namespace {
+
+// 0, 1, … 15 (a function, not a global: a static initializer would run AVX-512 code on any CPU).
+__m512i lanes16() { return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15); }
+
+// a0 + dadx·x of z at the 16 columns from x.
+__m512 zAlongRow(const SetupTriangle& t, int x) {
+    const __m512 xs = _mm512_add_ps(_mm512_set1_ps(float(x)), _mm512_cvtepi32_ps(lanes16()));
+    return _mm512_add_ps(_mm512_set1_ps(t.z.a0), _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), xs));
+}
+
+// GL_LESS on 24-bit unorm depth for the `lanes` of the 16 pixels from `at` (row y): z =
+// zx + dady·y, clamped, × (2^24 − 1), rounded to nearest even; the id stored where it wins.
+// Masked loads and stores: nothing outside `lanes` is read or written.
+void depthTest16(TileBuffers& b, std::size_t at, __m512 zx, float dady, int y, __mmask16 lanes, __m512i id) {
+    __m512 z = _mm512_add_ps(zx, _mm512_mul_ps(_mm512_set1_ps(dady), _mm512_set1_ps(float(y))));
+    z = _mm512_min_ps(_mm512_max_ps(z, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+    const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, _mm512_set1_ps(16777215.0f)));
+    const __m512i d = _mm512_maskz_loadu_epi32(lanes, &b.depth[at]);
+    const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(lanes, zq, d);
+    _mm512_mask_storeu_epi32(&b.depth[at], pass, zq);
+    _mm512_mask_storeu_epi32(&b.id[at], pass, id);
+}
+
+} // namespace
+
 void depthTestCoveredBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x, int x0, int x1, int y0, int y1,
                                  int tileX, int tileY, TileBuffers& b) {
-    const __m512 xs =
-        _mm512_add_ps(_mm512_set1_ps(float(x)), _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
-    const __m512 zx = _mm512_add_ps(_mm512_set1_ps(t.z.a0), _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), xs));
+    const __m512 zx = zAlongRow(t, x);
     const __mmask16 columns = __mmask16(((1u << (x1 - x0 + 1)) - 1) << (x0 - x));
-    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), unorm24 = _mm512_set1_ps(16777215.0f);
     const __m512i idv = _mm512_set1_epi32(std::int32_t(id));
     for (int y = y0; y <= y1; ++y) {
         const int ly = y - tileY;
         b.rowCovered[ly >> 1] = 1;
-        __m512 z = _mm512_add_ps(zx, _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_set1_ps(float(y))));
-        z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
-        const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
-        const std::size_t at = std::size_t(ly * kTileSize + (x - tileX));
-        const __m512i d = _mm512_load_si512(&b.depth[at]);
-        const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(columns, zq, d);
-        _mm512_mask_store_epi32(&b.depth[at], pass, zq);
-        _mm512_mask_store_epi32(&b.id[at], pass, idv);
+        depthTest16(b, std::size_t(ly * kTileSize + (x - tileX)), zx, t.z.dady, y, columns, idv);
     }
 }
 
@@ -50,7 +66,6 @@ void rasterizePartialBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x
                                  unsigned partial, int tileX, int tileY, TileBuffers& b) {
     const int x0 = std::max(x, int(t.minX)), x1 = std::min(x + 15, int(t.maxX));
     const int y0 = std::max(y, int(t.minY)), y1 = std::min(y + 15, int(t.maxY));
-    const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     const __mmask16 columns = __mmask16(((1u << (x1 - x0 + 1)) - 1) << (x0 - x));
     __m512i edge[3], stepRow[3];
     int n = 0;
@@ -58,12 +73,10 @@ void rasterizePartialBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x
         if (!(partial & (1u << i))) continue;
         const std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
         edge[n] = _mm512_add_epi32(_mm512_set1_epi32(reducedEdge(e0[i]) + sy * (y0 - y)),
-                                   _mm512_mullo_epi32(lane, _mm512_set1_epi32(sx)));
+                                   _mm512_mullo_epi32(lanes16(), _mm512_set1_epi32(sx)));
         stepRow[n++] = _mm512_set1_epi32(sy);
     }
-    const __m512 xs = _mm512_add_ps(_mm512_set1_ps(float(x)), _mm512_cvtepi32_ps(lane));
-    const __m512 zx = _mm512_add_ps(_mm512_set1_ps(t.z.a0), _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), xs));
-    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), unorm24 = _mm512_set1_ps(16777215.0f);
+    const __m512 zx = zAlongRow(t, x);
     const __m512i idv = _mm512_set1_epi32(std::int32_t(id));
     for (int yy = y0; yy <= y1; ++yy) {
         const int ly = yy - tileY;
@@ -71,14 +84,7 @@ void rasterizePartialBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x
         for (int i = 1; i < n; ++i) any = _mm512_or_si512(any, edge[i]);
         const __mmask16 inside = _mm512_mask_cmpge_epi32_mask(columns, any, _mm512_setzero_si512());
         b.rowCovered[ly >> 1] |= std::uint8_t(inside != 0);
-        __m512 z = _mm512_add_ps(zx, _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_set1_ps(float(yy))));
-        z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
-        const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
-        const std::size_t at = std::size_t(ly * kTileSize + (x - tileX));
-        const __m512i d = _mm512_load_si512(&b.depth[at]);
-        const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(inside, zq, d);
-        _mm512_mask_store_epi32(&b.depth[at], pass, zq);
-        _mm512_mask_store_epi32(&b.id[at], pass, idv);
+        depthTest16(b, std::size_t(ly * kTileSize + (x - tileX)), zx, t.z.dady, yy, inside, idv);
         for (int i = 0; i < n; ++i) edge[i] = _mm512_add_epi32(edge[i], stepRow[i]);
     }
 }
@@ -91,18 +97,16 @@ void rasterizePartialBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x
 void rasterizeSmallTriangleAvx512(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b) {
     const int x0 = std::max(tileX, int(t.minX)), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
     const int y0 = std::max(tileY, int(t.minY)), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
-    const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     const __mmask16 columns = __mmask16((1u << (x1 - x0 + 1)) - 1u); // x1 − x0 ≤ 15: small bounds
     __m512i edge[3], stepRow[3];
     for (int i = 0; i < 3; ++i) {
         const std::int64_t e = t.edge[i].c - std::int64_t(t.edge[i].dcdx) * x0 + std::int64_t(t.edge[i].dcdy) * y0;
         const std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
-        edge[i] = _mm512_add_epi32(_mm512_set1_epi32(reducedEdge(e)), _mm512_mullo_epi32(lane, _mm512_set1_epi32(sx)));
+        edge[i] =
+            _mm512_add_epi32(_mm512_set1_epi32(reducedEdge(e)), _mm512_mullo_epi32(lanes16(), _mm512_set1_epi32(sx)));
         stepRow[i] = _mm512_set1_epi32(sy);
     }
-    const __m512 xs = _mm512_add_ps(_mm512_set1_ps(float(x0)), _mm512_cvtepi32_ps(lane));
-    const __m512 zx = _mm512_add_ps(_mm512_set1_ps(t.z.a0), _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), xs));
-    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), unorm24 = _mm512_set1_ps(16777215.0f);
+    const __m512 zx = zAlongRow(t, x0);
     const __m512i idv = _mm512_set1_epi32(std::int32_t(id));
     for (int y = y0; y <= y1; ++y) {
         const int ly = y - tileY;
@@ -110,14 +114,7 @@ void rasterizeSmallTriangleAvx512(const SetupTriangle& t, std::uint32_t id, int 
         const __m512i any = _mm512_or_si512(_mm512_or_si512(edge[0], edge[1]), edge[2]);
         const __mmask16 inside = _mm512_mask_cmpge_epi32_mask(columns, any, _mm512_setzero_si512());
         b.rowCovered[ly >> 1] |= std::uint8_t(inside != 0);
-        __m512 z = _mm512_add_ps(zx, _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_set1_ps(float(y))));
-        z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
-        const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
-        const std::size_t at = std::size_t(ly * kTileSize + (x0 - tileX));
-        const __m512i d = _mm512_maskz_loadu_epi32(inside, &b.depth[at]); // nothing read past the row's end
-        const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(inside, zq, d);
-        _mm512_mask_storeu_epi32(&b.depth[at], pass, zq);
-        _mm512_mask_storeu_epi32(&b.id[at], pass, idv);
+        depthTest16(b, std::size_t(ly * kTileSize + (x0 - tileX)), zx, t.z.dady, y, inside, idv);
         for (int i = 0; i < 3; ++i) edge[i] = _mm512_add_epi32(edge[i], stepRow[i]);
     }
 }
