@@ -141,34 +141,82 @@ template <class F> inline Vec3<F> flatNormalOf(const QuadBatch<F>& b) {
             perQuadOf(b, [](const Interpolants& in) { return in.flatNormal.z; })};
 }
 
-// phong.frag's main() for the batch's quads: the colour of every lane.
-template <class F> inline Vec3<F> shadeColour(const FrameShading& frame, const QuadBatch<F>& b) {
-    const ObjectShading& o = frame.objects[b.in[0]->object];
-    const Material& mat = o.material;
-    const Pixels<F> p = pixelsOf(b);
-    const F uvS = varyingAt(b, p, varying::uv), uvT = varyingAt(b, p, varying::uv + 1);
-    Vec3<F> md = texel(o.colourMap, uvS, uvT) * lanes3<F>(mat.diffuse);
+// md: texture(colourMap, v_texCoord).rgb × diffuse (× v_colour).
+template <class F>
+PHONG_ALWAYS_INLINE Vec3<F> diffuseColour(const ObjectShading& o, const QuadBatch<F>& b, const Pixels<F>& p, F uvS,
+                                          F uvT) {
+    Vec3<F> md = texel(o.colourMap, uvS, uvT) * lanes3<F>(o.material.diffuse);
     if (o.vertexColours) md = md * vec3At(b, p, varying::colour); // phong.frag: × v_colour
-    Vec3<F> colour = md;
-    if (frame.shading == Shading::Vertex) {
-        Vec3<F> d = sideVec3At(b, p, o.twoSided, varying::d, varying::dBack);
-        Vec3<F> s = sideVec3At(b, p, o.twoSided, varying::s, varying::sBack);
-#if defined(PHONG_SIMD_AVX512) // GCC fuses d·md + s here as it does in the AVX2 build only when told
-        colour = {_mm512_fmadd_ps(d.x, md.x, s.x), _mm512_fmadd_ps(d.y, md.y, s.y), _mm512_fmadd_ps(d.z, md.z, s.z)};
-#else
-        colour = d * md + s; // vertexLitColour
-#endif
-    } else if (frame.shading != Shading::None) {
-        Vec3<F> n = frame.shading == Shading::Flat ? flatNormalOf(b) : normalize(vec3At(b, p, varying::normal));
-        n = normalSign(b, o.twoSided) * n;
-        Vec3<F> v = normalize(vec3At(b, p, varying::view));
-        // The specular and emissive maps are read here only: vertex lighting ignores them.
-        Vec3<F> ms = texel(o.specularMap, uvS, uvT).x * lanes3<F>(mat.specular);
-        Vec3<F> me = texel(o.emissiveMap, uvS, uvT) * lanes3<F>(mat.emissive);
-        quad::SurfaceColours<F> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
-        colour = quad::phongTerms(n, v, vec3At(b, p, varying::worldPos), m, frame.lights).colour();
+    return md;
+}
+
+// Fragment and Flat shading of N batches of one object, phase by phase: the lights' factors
+// that need no map first (the first light's, lightFactors, before any texel), for every batch,
+// then the maps and the sums. Their chains of dependent operations (normalize, pow) are then
+// side by side in the core's window, each overlapping the others' and the sampler's work,
+// instead of one batch's waiting on the next one's sampler. What crosses into the lighting
+// model goes through opaque(), as it went through memory when phongTerms was a call of its
+// own: no a·b + c contracts across that boundary, and the images stay byte-identical.
+template <class F, int N>
+PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShading& o, const QuadBatch<F> (&b)[N],
+                                    const Pixels<F> (&p)[N], const F (&uvS)[N], const F (&uvT)[N], Vec3<F> (&out)[N]) {
+    const Material& mat = o.material;
+    const bool any = !frame.lights.empty();
+    Vec3<F> n[N], v[N], worldPos[N];
+    quad::LightFactors<F> first[N];
+    for (int k = 0; k < N; ++k) {
+        n[k] = frame.shading == Shading::Flat ? flatNormalOf(b[k]) : normalize(vec3At(b[k], p[k], varying::normal));
+        n[k] = opaque(normalSign(b[k], o.twoSided) * n[k]);
+        v[k] = opaque(normalize(vec3At(b[k], p[k], varying::view)));
+        worldPos[k] = opaque(vec3At(b[k], p[k], varying::worldPos));
+        if (any) first[k] = quad::lightFactors(frame.lights[0], n[k], v[k], worldPos[k], mat.shininess, frame.blinn);
     }
-    return colour;
+    for (int k = 0; k < N; ++k) {
+        const Vec3<F> md = opaque(diffuseColour(o, b[k], p[k], uvS[k], uvT[k]));
+        // The specular and emissive maps are read here only: vertex lighting ignores them.
+        const Vec3<F> ms = opaque(texel(o.specularMap, uvS[k], uvT[k]).x * lanes3<F>(mat.specular));
+        const Vec3<F> me = opaque(texel(o.emissiveMap, uvS[k], uvT[k]) * lanes3<F>(mat.emissive));
+        quad::SurfaceColours<F> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
+        quad::Terms<F> t = quad::sumTerms(any ? &first[k] : nullptr, n[k], v[k], worldPos[k], m, frame.lights);
+        out[k] = opaque(t.diffuse) + opaque(t.specular) + lanes3<F>(t.ambient) + opaque(t.emissive); // Terms::colour
+    }
+}
+
+// Vertex and None shading of one batch.
+template <class F>
+PHONG_ALWAYS_INLINE Vec3<F> unlitColour(const FrameShading& frame, const ObjectShading& o, const QuadBatch<F>& b,
+                                        const Pixels<F>& p, F uvS, F uvT) {
+    const Vec3<F> md = diffuseColour(o, b, p, uvS, uvT);
+    if (frame.shading == Shading::None) return md;
+    Vec3<F> d = sideVec3At(b, p, o.twoSided, varying::d, varying::dBack);
+    Vec3<F> s = sideVec3At(b, p, o.twoSided, varying::s, varying::sBack);
+#if defined(PHONG_SIMD_AVX512) // GCC fuses d·md + s here as it does in the AVX2 build only when told
+    return {_mm512_fmadd_ps(d.x, md.x, s.x), _mm512_fmadd_ps(d.y, md.y, s.y), _mm512_fmadd_ps(d.z, md.z, s.z)};
+#else
+    return d * md + s; // vertexLitColour
+#endif
+}
+
+// phong.frag's main() for N batches of quads of one object: the colour of every lane.
+template <class F, int N>
+PHONG_ALWAYS_INLINE void shadeColours(const FrameShading& frame, const QuadBatch<F> (&b)[N], Vec3<F> (&out)[N]) {
+    const ObjectShading& o = frame.objects[b[0].in[0]->object];
+    Pixels<F> p[N];
+    F uvS[N], uvT[N];
+    for (int k = 0; k < N; ++k) {
+        p[k] = pixelsOf(b[k]);
+        uvS[k] = varyingAt(b[k], p[k], varying::uv), uvT[k] = varyingAt(b[k], p[k], varying::uv + 1);
+    }
+    if (frame.shading == Shading::Fragment || frame.shading == Shading::Flat)
+        return litColours(frame, o, b, p, uvS, uvT, out);
+    for (int k = 0; k < N; ++k) out[k] = unlitColour(frame, o, b[k], p[k], uvS[k], uvT[k]);
+}
+
+template <class F> inline Vec3<F> shadeColour(const FrameShading& frame, const QuadBatch<F>& b) {
+    const QuadBatch<F> one[1] = {b};
+    Vec3<F> out[1];
+    shadeColours(frame, one, out);
+    return out[0];
 }
 
 // The same, per quad.
@@ -199,5 +247,9 @@ void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJ
 // 4 quads by shadeStoreQuadsAvx512's code and stored straight into the framebuffer.
 void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
                      const Framebuffer& fb);
+// The same for the 16×2 pixels from (x, y): two spans side by side, shaded together
+// (shadeColours), bit for bit as two shadeSpanAvx512 calls.
+void shadeSpanPairAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
+                         const Framebuffer& fb);
 
 } // namespace phong::soft

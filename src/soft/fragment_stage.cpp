@@ -213,7 +213,13 @@ void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const Tile
     for (int lx = 0; lx < w; lx += 2) {
         if (spans && lx + 8 <= w)
             if (std::uint32_t id = spanId(buffers, lx, ly)) {
-                shadeSpanAvx512(frame, interpolants(frame, triangles[id - 1], id - 1), tileX + lx, tileY + ly, fb);
+                const Interpolants& in = interpolants(frame, triangles[id - 1], id - 1);
+                if (lx + 16 <= w && spanId(buffers, lx + 8, ly) == id) { // two spans shade faster together
+                    shadeSpanPairAvx512(frame, in, tileX + lx, tileY + ly, fb);
+                    lx += 14;
+                    continue;
+                }
+                shadeSpanAvx512(frame, in, tileX + lx, tileY + ly, fb);
                 lx += 6;
                 continue;
             }

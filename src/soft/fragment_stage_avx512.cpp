@@ -21,9 +21,8 @@ namespace {
 
 __m512i unorm8(simd::F16 c) { return _mm512_cvtps_epi32(simd::clamp(c, 0.0f, 1.0f) * simd::lanes<simd::F16>(255.0f)); }
 
-// The batch's colours as RGBA8, alpha 255: lane 4q + i = pixel i of quad q.
-__m512i shadeRgba8(const FrameShading& frame, const fragment::QuadBatch<simd::F16>& batch) {
-    const simd::Vec3<simd::F16> c = fragment::shadeColour(frame, batch);
+// Colours as RGBA8, alpha 255: lane 4q + i = pixel i of quad q.
+__m512i rgba8(const simd::Vec3<simd::F16>& c) {
     __m512i rgba = _mm512_or_si512(unorm8(c.x), _mm512_slli_epi32(unorm8(c.y), 8));
     rgba = _mm512_or_si512(rgba, _mm512_slli_epi32(unorm8(c.z), 16));
     return _mm512_or_si512(rgba, _mm512_set1_epi32(std::int32_t(0xFF000000u)));
@@ -42,7 +41,7 @@ void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJ
                                          _mm_setr_epi32(j0.y, j1.y, j2.y, j3.y),
                                          j1.in == j0.in && j2.in == j0.in && j3.in == j0.in};
     alignas(64) std::uint32_t rgba[16];
-    _mm512_store_si512(rgba, shadeRgba8(frame, batch));
+    _mm512_store_si512(rgba, rgba8(fragment::shadeColour(frame, batch)));
     Image& img = *fb.image;
     for (int q = 0; q < count; ++q) {
         // Masked stores write only the quad's lanes (and nothing past an odd-sized image's
@@ -59,16 +58,36 @@ void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJ
     }
 }
 
-void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
-                     const Framebuffer& fb) {
-    const fragment::QuadBatch<simd::F16> batch{
-        {&in, &in, &in, &in}, _mm_setr_epi32(x, x + 2, x + 4, x + 6), _mm_set1_epi32(y), true};
-    __m512i rgba = shadeRgba8(frame, batch);
+namespace {
+
+fragment::QuadBatch<simd::F16> spanBatch(const FragmentStage::Interpolants& in, int x, int y) {
+    return {{&in, &in, &in, &in}, _mm_setr_epi32(x, x + 2, x + 4, x + 6), _mm_set1_epi32(y), true};
+}
+
+// The span's 16 colours into its 8×2 pixels from (x, y).
+void storeSpan(const simd::Vec3<simd::F16>& c, int x, int y, const Framebuffer& fb) {
+    __m512i rgba = rgba8(c);
     // Lanes are quad pixels (x, y), (x+1, y), (x, y+1), (x+1, y+1) of 4 quads: rows apart.
     rgba = _mm512_permutexvar_epi32(_mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15), rgba);
     Image& img = *fb.image;
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(img.at(x, img.height - 1 - y)), _mm512_castsi512_si256(rgba));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(img.at(x, img.height - 2 - y)), _mm512_extracti64x4_epi64(rgba, 1));
+}
+
+} // namespace
+
+void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
+                     const Framebuffer& fb) {
+    storeSpan(fragment::shadeColour(frame, spanBatch(in, x, y)), x, y, fb);
+}
+
+void shadeSpanPairAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
+                         const Framebuffer& fb) {
+    const fragment::QuadBatch<simd::F16> batch[2] = {spanBatch(in, x, y), spanBatch(in, x + 8, y)};
+    simd::Vec3<simd::F16> c[2];
+    fragment::shadeColours(frame, batch, c);
+    storeSpan(c[0], x, y, fb);
+    storeSpan(c[1], x + 8, y, fb);
 }
 
 } // namespace phong::soft

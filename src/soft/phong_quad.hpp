@@ -76,29 +76,59 @@ template <class F> inline F shadowFactor(const ShadowMap& map, Vec3<F> p) {
     return load(out, F{});
 }
 
+// One light's factors that md and ms multiply last: attenuation · max(n·l, 0) · light.diffuse
+// and attenuation · spec · light.specular. They need neither map, so the fragment shader
+// starts this long chain of dependent operations (normalize, pow) before it samples the maps,
+// and the core runs the sampler's work in its latency.
+template <class F> struct LightFactors {
+    Vec3<F> diffuse, specular;
+};
+
 template <class F>
-inline Terms<F> phongTerms(Vec3<F> n, Vec3<F> v, Vec3<F> worldPos, const SurfaceColours<F>& m,
-                           std::span<const ShadingLight> lights) {
+PHONG_ALWAYS_INLINE LightFactors<F> lightFactors(const ShadingLight& s, Vec3<F> n, Vec3<F> v, Vec3<F> worldPos, float sh,
+                                    bool blinn) {
+    Incidence<F> in = incidence(s, worldPos);
+    F spec = blinn ? blinnFactor(n, in.l, v, sh) : specularFactor(n, in.l, v, sh);
+    return {in.attenuation * max(dot(n, in.l), lanes<F>(0.0f)) * lanes3<F>(s.light.diffuse),
+            in.attenuation * spec * lanes3<F>(s.light.specular)};
+}
+
+// sum += the light's terms, in phong.hpp's order: diffuse, specular (both shadowed where the
+// light casts), ambient.
+template <class F>
+PHONG_ALWAYS_INLINE void addLight(Terms<F>& sum, const ShadingLight& s, const LightFactors<F>& f, const SurfaceColours<F>& m,
+                     Vec3<F> worldPos) {
+    if (!s.shadow) {
+        sum.diffuse += f.diffuse * m.md;
+        sum.specular += f.specular * m.ms;
+    } else { // issue 17: phong_lighting.glsl's PHONG_SHADOWS, on diffuse and specular only
+        const F shadow = shadowFactor(*s.shadow, worldPos);
+        Vec3<F> diffuse = f.diffuse * m.md;
+        Vec3<F> specular = f.specular * m.ms;
+        sum.diffuse += shadow * diffuse;
+        sum.specular += shadow * specular;
+    }
+    sum.ambient += s.light.ambient * m.ma;
+}
+
+// The terms of every light, `first` being lights[0]'s factors (lightFactors) where there is one.
+template <class F>
+PHONG_ALWAYS_INLINE Terms<F> sumTerms(const LightFactors<F>* first, Vec3<F> n, Vec3<F> v, Vec3<F> worldPos,
+                         const SurfaceColours<F>& m, std::span<const ShadingLight> lights) {
     Terms<F> sum;
     sum.diffuse = lanes3<F>(glm::vec3(0.0f));
     sum.specular = lanes3<F>(glm::vec3(0.0f));
-    for (const ShadingLight& s : lights) {
-        Incidence<F> in = incidence(s, worldPos);
-        F spec = m.blinn ? blinnFactor(n, in.l, v, m.sh) : specularFactor(n, in.l, v, m.sh);
-        if (!s.shadow) {
-            sum.diffuse += in.attenuation * max(dot(n, in.l), lanes<F>(0.0f)) * lanes3<F>(s.light.diffuse) * m.md;
-            sum.specular += in.attenuation * spec * lanes3<F>(s.light.specular) * m.ms;
-        } else { // issue 17: phong_lighting.glsl's PHONG_SHADOWS, on diffuse and specular only
-            const F shadow = shadowFactor(*s.shadow, worldPos);
-            Vec3<F> diffuse = in.attenuation * max(dot(n, in.l), lanes<F>(0.0f)) * lanes3<F>(s.light.diffuse) * m.md;
-            Vec3<F> specular = in.attenuation * spec * lanes3<F>(s.light.specular) * m.ms;
-            sum.diffuse += shadow * diffuse;
-            sum.specular += shadow * specular;
-        }
-        sum.ambient += s.light.ambient * m.ma;
-    }
+    for (std::size_t i = 0; i < lights.size(); ++i)
+        addLight(sum, lights[i],
+                 i == 0 && first ? *first : lightFactors(lights[i], n, v, worldPos, m.sh, m.blinn), m, worldPos);
     sum.emissive = m.me;
     return sum;
+}
+
+template <class F>
+inline Terms<F> phongTerms(Vec3<F> n, Vec3<F> v, Vec3<F> worldPos, const SurfaceColours<F>& m,
+                           std::span<const ShadingLight> lights) {
+    return sumTerms<F>(nullptr, n, v, worldPos, m, lights);
 }
 
 } // namespace PHONG_SIMD_ISA

@@ -54,11 +54,11 @@ Axis16 linearAxis(__m512 s, __m512i size, bool repeat, bool basePot) {
             _mm512_and_si512(c, mask255)};
 }
 
-// sampler_avx2.cpp's lerp16: a + (((b − a)·w + 128) >> 8) on 32 × u16 lanes of 8-bit values.
+// sampler_avx2.cpp's lerp16: a + (((b − a)·w + 128) >> 8) on 32 × u16 lanes of 8-bit values,
+// as (a·256 + (b − a)·w + 128) >> 8 in wrapping 16-bit arithmetic: the sum lies in 0..65535, so
+// one wrapping product gives it exactly (sampler_avx2.cpp's w·b − w·a takes two).
 __m512i lerp16(__m512i a, __m512i b, __m512i w) {
-    __m512i sum = _mm512_slli_epi16(a, 8);
-    sum = _mm512_add_epi16(sum, _mm512_mullo_epi16(w, b));
-    sum = _mm512_sub_epi16(sum, _mm512_mullo_epi16(w, a));
+    __m512i sum = _mm512_add_epi16(_mm512_slli_epi16(a, 8), _mm512_mullo_epi16(w, _mm512_sub_epi16(b, a)));
     sum = _mm512_add_epi16(sum, _mm512_set1_epi16(128));
     return _mm512_srli_epi16(sum, 8);
 }
@@ -120,26 +120,24 @@ void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& rig
         _mm512_permutex2var_epi32(lo, _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31), hi);
 }
 
-// texelPairs where every lane's pair lies within one of two 16-texel windows of one level,
-// from 2 texels before lane 0's and before lane 2's (the batch's two pixel rows, which may
-// fall on two texel rows): two 64-byte loads and permutes instead of gathers. A magnified
-// map's span touches 1 or 2 texels a row, a minified one's up to ~12.
+// texelPairs where every lane's pair lies within its pixel row's 16-texel window of one level,
+// from 2 texels before lane 0's texel (the batch's first pixel row) and before lane 2's (its
+// second, which may fall on another texel row): two 64-byte loads and two two-source permutes
+// instead of gathers. A magnified map's span touches 1 or 2 texels a row, a minified one's up
+// to ~12.
 bool windowPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
     if (!level.base) return false;
     const __m128i quad0 = _mm512_castsi512_si128(at);
     const int first0 = _mm_cvtsi128_si32(quad0) - 2, first1 = _mm_extract_epi32(quad0, 2) - 2;
     if (first0 < 0 || first1 < 0 || first0 > level.texels - 16 || first1 > level.texels - 16) return false;
-    const __m512i in0 = _mm512_sub_epi32(at, _mm512_set1_epi32(first0));
-    const __m512i in1 = _mm512_sub_epi32(at, _mm512_set1_epi32(first1));
-    const __m512i most = _mm512_set1_epi32(14);
-    const __mmask16 from0 = _mm512_cmple_epu32_mask(in0, most);
-    if ((from0 | _mm512_cmple_epu32_mask(in1, most)) != 0xFFFF) return false;
+    const __mmask16 row1 = 0xCCCC; // lane 4q + i is pixel i of quad q: i = 2, 3 on the second row
+    const __m512i in = _mm512_sub_epi32(at, _mm512_mask_set1_epi32(_mm512_set1_epi32(first0), row1, first1));
+    if (_mm512_cmpgt_epu32_mask(in, _mm512_set1_epi32(14))) return false;
     const auto* texels = static_cast<const std::uint32_t*>(level.base);
     const __m512i window0 = _mm512_loadu_si512(texels + first0), window1 = _mm512_loadu_si512(texels + first1);
-    const __m512i one = _mm512_set1_epi32(1);
-    left = _mm512_mask_permutexvar_epi32(_mm512_permutexvar_epi32(in1, window1), from0, in0, window0);
-    right = _mm512_mask_permutexvar_epi32(_mm512_permutexvar_epi32(_mm512_add_epi32(in1, one), window1), from0,
-                                          _mm512_add_epi32(in0, one), window0);
+    const __m512i pick = _mm512_mask_add_epi32(in, row1, in, _mm512_set1_epi32(16)); // 16..31: window1
+    left = _mm512_permutex2var_epi32(window0, pick, window1);
+    right = _mm512_permutex2var_epi32(window0, _mm512_add_epi32(pick, _mm512_set1_epi32(1)), window1);
     return true;
 }
 

@@ -33,6 +33,9 @@
 #define PHONG_SIMD_ISA sse2
 #endif
 
+// For the fragment shader's parts whose Vec3 arguments would otherwise go through the stack.
+#define PHONG_ALWAYS_INLINE inline __attribute__((always_inline))
+
 namespace phong::soft::simd {
 
 // The GCC vector types behind __m128 and __m256 without their may_alias attribute, which
@@ -158,6 +161,14 @@ template <class F> inline Vec3<F>& operator+=(Vec3<F>& a, Vec3<F> b) { return a 
 template <class F> inline Vec3<F> select(F mask, Vec3<F> a, Vec3<F> b) {
     return {select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)};
 }
+
+// x, which the compiler must take as unknown: no a·b + c contracts across it (where a value
+// once went through memory between two functions, this keeps their rounding as it was).
+template <class F> inline F opaque(F x) {
+    asm("" : "+v"(x));
+    return x;
+}
+template <class F> inline Vec3<F> opaque(Vec3<F> v) { return {opaque(v.x), opaque(v.y), opaque(v.z)}; }
 
 // glm::dot: (x·x + y·y) + z·z.
 template <class F> inline F dot(Vec3<F> a, Vec3<F> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
