@@ -243,13 +243,11 @@ void shadeQuadPairAvx2(const FrameShading& frame, const FragmentStage::Interpola
 // same float → unorm8 conversion). Call only where avx512Available().
 void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
                            const Framebuffer& fb);
-// The 8×2 pixels from (x, y) (x, y even), all of them covered by `in`'s triangle: shaded as
-// 4 quads by shadeStoreQuadsAvx512's code and stored straight into the framebuffer.
-void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
-                     const Framebuffer& fb);
-// The same for the 16×2 pixels from (x, y): two spans side by side, shaded together
-// (shadeColours), bit for bit as two shadeSpanAvx512 calls.
-void shadeSpanPairAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
-                         const Framebuffer& fb);
+// The 8·count × 2 pixels from (x, y) (x, y even), all of them covered by `in`'s triangle:
+// spans of 8×2, each shaded as 4 quads by shadeStoreQuadsAvx512's code, up to kSpansAtOnce
+// of them together (shadeColours), and stored straight into the framebuffer.
+inline constexpr int kSpansAtOnce = 4;
+void shadeSpansAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y, int count,
+                      const Framebuffer& fb);
 
 } // namespace phong::soft

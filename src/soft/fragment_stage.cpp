@@ -202,7 +202,7 @@ std::uint32_t FragmentStage::spanId(const TileBuffers& buffers, int lx, int ly) 
 }
 
 // The quads of one tile row pair [ly, ly + 2): one job per triangle present in each quad, or
-// one span where a triangle covers 8×2 pixels whole.
+// spans where a triangle covers 8×2 pixels whole (up to kSpansAtOnce of them shaded together).
 void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
                                  const TileBuffers& buffers, int ly, int w, int tileX, int tileY, const Framebuffer& fb) {
     const std::uint32_t* row0 = &buffers.id[ly * kTileSize];
@@ -213,14 +213,12 @@ void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const Tile
     for (int lx = 0; lx < w; lx += 2) {
         if (spans && lx + 8 <= w)
             if (std::uint32_t id = spanId(buffers, lx, ly)) {
+                int count = 1; // spans side by side shade faster together (fragment_shader.hpp: shadeColours)
+                while (count < kSpansAtOnce && lx + 8 * (count + 1) <= w && spanId(buffers, lx + 8 * count, ly) == id)
+                    ++count;
                 const Interpolants& in = interpolants(frame, triangles[id - 1], id - 1);
-                if (lx + 16 <= w && spanId(buffers, lx + 8, ly) == id) { // two spans shade faster together
-                    shadeSpanPairAvx512(frame, in, tileX + lx, tileY + ly, fb);
-                    lx += 14;
-                    continue;
-                }
-                shadeSpanAvx512(frame, in, tileX + lx, tileY + ly, fb);
-                lx += 6;
+                shadeSpansAvx512(frame, in, tileX + lx, tileY + ly, count, fb);
+                lx += 8 * count - 2;
                 continue;
             }
         const std::uint32_t ids[4] = {row0[lx], row0[lx + 1], row1[lx], row1[lx + 1]};

@@ -64,9 +64,8 @@ fragment::QuadBatch<simd::F16> spanBatch(const FragmentStage::Interpolants& in, 
     return {{&in, &in, &in, &in}, _mm_setr_epi32(x, x + 2, x + 4, x + 6), _mm_set1_epi32(y), true};
 }
 
-// The span's 16 colours into its 8×2 pixels from (x, y).
-void storeSpan(const simd::Vec3<simd::F16>& c, int x, int y, const Framebuffer& fb) {
-    __m512i rgba = rgba8(c);
+// The span's 16 pixels (RGBA8) into its 8×2 pixels from (x, y).
+void storeSpan(__m512i rgba, int x, int y, const Framebuffer& fb) {
     // Lanes are quad pixels (x, y), (x+1, y), (x, y+1), (x+1, y+1) of 4 quads: rows apart.
     rgba = _mm512_permutexvar_epi32(_mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15), rgba);
     Image& img = *fb.image;
@@ -76,18 +75,49 @@ void storeSpan(const simd::Vec3<simd::F16>& c, int x, int y, const Framebuffer& 
 
 } // namespace
 
-void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
-                     const Framebuffer& fb) {
-    storeSpan(fragment::shadeColour(frame, spanBatch(in, x, y)), x, y, fb);
+namespace {
+
+// Shading::None of a colour map whose factor is white, without vertex colours: md = texel × 1
+// is the pixel's colour, which the framebuffer's conversion turns back into the texel's 8-bit
+// channels unchanged, so the sampler's RGBA8 goes to the image as it is.
+bool texelIsPixel(const FrameShading& frame, const ObjectShading& o) {
+    return frame.shading == Shading::None && o.colourMap.texture && !o.vertexColours &&
+           o.material.diffuse == glm::vec3(1.0f);
 }
 
-void shadeSpanPairAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
-                         const Framebuffer& fb) {
-    const fragment::QuadBatch<simd::F16> batch[2] = {spanBatch(in, x, y), spanBatch(in, x + 8, y)};
-    simd::Vec3<simd::F16> c[2];
+// The span's texels, as shadeColours computes its texture coordinates.
+__m512i spanTexels(const Texture& map, const fragment::QuadBatch<simd::F16>& batch) {
+    const fragment::Pixels<simd::F16> p = fragment::pixelsOf(batch);
+    alignas(64) float s[16], t[16];
+    alignas(64) std::uint32_t rgba[16];
+    simd::store(s, fragment::varyingAt(batch, p, varying::uv));
+    simd::store(t, fragment::varyingAt(batch, p, varying::uv + 1));
+    detail::sampleQuadsRgba8Avx512(map, s, t, rgba);
+    return _mm512_load_si512(rgba);
+}
+
+template <int N>
+void shadeSpans(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y, const Framebuffer& fb) {
+    fragment::QuadBatch<simd::F16> batch[N];
+    for (int k = 0; k < N; ++k) batch[k] = spanBatch(in, x + 8 * k, y);
+    const ObjectShading& o = frame.objects[in.object];
+    if (texelIsPixel(frame, o)) {
+        for (int k = 0; k < N; ++k) storeSpan(spanTexels(*o.colourMap.texture, batch[k]), x + 8 * k, y, fb);
+        return;
+    }
+    simd::Vec3<simd::F16> c[N];
     fragment::shadeColours(frame, batch, c);
-    storeSpan(c[0], x, y, fb);
-    storeSpan(c[1], x + 8, y, fb);
+    for (int k = 0; k < N; ++k) storeSpan(rgba8(c[k]), x + 8 * k, y, fb);
+}
+
+} // namespace
+
+void shadeSpansAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y, int count,
+                      const Framebuffer& fb) {
+    for (; count >= kSpansAtOnce; count -= kSpansAtOnce, x += 8 * kSpansAtOnce)
+        shadeSpans<kSpansAtOnce>(frame, in, x, y, fb);
+    if (count >= 2) shadeSpans<2>(frame, in, x, y, fb), count -= 2, x += 16;
+    if (count) shadeSpans<1>(frame, in, x, y, fb);
 }
 
 } // namespace phong::soft

@@ -61,6 +61,9 @@ struct QuadsRgb {
     float r[16], g[16], b[16];
 };
 void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out);
+// The same texels as RGBA8, alpha 255: what the framebuffer makes of sampleQuadsAvx512's colours
+// unchanged (md = texel × 1, Shading::None), since its conversion returns each 8-bit channel.
+void sampleQuadsRgba8Avx512(const Texture& texture, const float* s, const float* t, std::uint32_t out[16]);
 // a + ((b − a)·w + 128) >> 8, llvmpipe's 8-bit lerp (pmulhrsw form), w in 0..255.
 inline int lerp8(int a, int b, int w) { return a + (((b - a) * w + 128) >> 8); }
 } // namespace detail

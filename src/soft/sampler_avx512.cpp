@@ -243,11 +243,11 @@ LevelLanes levelsAt(const Texture& texture, __m512i level) {
 
 namespace {
 
-// Level 0 (level1 unused), or level0 and level1 blended by `weight`, then v · (1/255). The
-// LevelLanes are built in place, never copied: a copy reloads their scalar `base` within a
-// vector, which stalls store forwarding.
-void filterLevels(const Texture& texture, const LevelLanes& level0, const LevelLanes& level1, __m512i weight,
-                  __m512 s16, __m512 t16, QuadsRgb& out) {
+// Level 0 (level1 unused), or level0 and level1 blended by `weight`: RGBA8 per 32-bit lane
+// (pixels 0..3 of each quad in order). The LevelLanes are built in place, never copied: a copy
+// reloads their scalar `base` within a vector, which stalls store forwarding.
+__m512i filterLevels(const Texture& texture, const LevelLanes& level0, const LevelLanes& level1, __m512i weight,
+                     __m512 s16, __m512 t16) {
     __m512i lo, hi;
     bilinear(texture, level0, s16, t16, lo, hi);
     if (_mm512_test_epi32_mask(weight, weight)) {
@@ -259,39 +259,77 @@ void filterLevels(const Texture& texture, const LevelLanes& level0, const LevelL
         lo = lerp16(lo, lo1, w16);
         hi = lerp16(hi, hi1, w16);
     }
-    // Back to RGBA8 per 32-bit lane (pixels 0..3 of each quad in order), then v · (1/255).
-    const __m512i rgba = _mm512_packus_epi16(lo, hi);
-    const __m512 scale = _mm512_set1_ps(static_cast<float>(1.0 / 255.0));
-    const __m512i byte = _mm512_set1_epi32(255);
-    _mm512_storeu_ps(out.r, _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(rgba, byte)), scale));
-    _mm512_storeu_ps(out.g,
-                     _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 8), byte)), scale));
-    _mm512_storeu_ps(out.b,
-                     _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 16), byte)), scale));
+    return _mm512_packus_epi16(lo, hi);
 }
 
-} // namespace
-
-void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out) {
-    if (texture.filter == Filter::Nearest || texture.levels.empty() || texture.levels[0].empty())
-        return sampleEachQuad(texture, s, t, out);
-    const __m512 s16 = _mm512_loadu_ps(s), t16 = _mm512_loadu_ps(t);
-    if (texture.filter != Filter::Trilinear)
-        return filterLevels(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
-                            s16, t16, out);
+// The 4 quads' texels as RGBA8 where one vector pass serves them (false: Nearest, or more
+// than 16 levels and the quads straddle a level step; sampleEachQuad then).
+bool packedTexels(const Texture& texture, __m512 s16, __m512 t16, __m512i& rgba) {
+    if (texture.filter == Filter::Nearest || texture.levels.empty() || texture.levels[0].empty()) return false;
+    if (texture.filter != Filter::Trilinear) {
+        rgba = filterLevels(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
+                            s16, t16);
+        return true;
+    }
     const MipLanes mip = mipLanes(texture, s16, t16);
     const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
     const int last = int(texture.levels.size()) - 1;
     // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone (the
     // blend with weight 0 is the identity, so level0 + 1, or the last level, serves them).
-    if (!_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(first)))
-        return filterLevels(texture, oneLevel(texture.levels[std::size_t(first)]),
-                            oneLevel(texture.levels[std::size_t(std::min(first + 1, last))]), mip.weight, s16, t16,
-                            out);
-    if (last >= 16) return sampleEachQuad(texture, s, t, out);
+    if (!_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(first))) {
+        rgba = filterLevels(texture, oneLevel(texture.levels[std::size_t(first)]),
+                            oneLevel(texture.levels[std::size_t(std::min(first + 1, last))]), mip.weight, s16, t16);
+        return true;
+    }
+    if (last >= 16) return false;
     // The quads straddle a level step: each lane on its own level.
     const __m512i next = _mm512_min_epi32(_mm512_add_epi32(mip.level0, _mm512_set1_epi32(1)), _mm512_set1_epi32(last));
-    filterLevels(texture, levelsAt(texture, mip.level0), levelsAt(texture, next), mip.weight, s16, t16, out);
+    rgba = filterLevels(texture, levelsAt(texture, mip.level0), levelsAt(texture, next), mip.weight, s16, t16);
+    return true;
+}
+
+// Channel `shift` of every lane, v · (1/255).
+__m512 channel(__m512i rgba, unsigned shift) {
+    const __m512i byte = _mm512_and_si512(_mm512_srli_epi32(rgba, shift), _mm512_set1_epi32(255));
+    return _mm512_mul_ps(_mm512_cvtepi32_ps(byte), _mm512_set1_ps(static_cast<float>(1.0 / 255.0)));
+}
+
+// The framebuffer's conversion (clamp, × 255, round to nearest even) of a channel's floats.
+__m512i unorm8(const float* v) {
+    const __m512 c = _mm512_min_ps(_mm512_max_ps(_mm512_loadu_ps(v), _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+    return _mm512_cvtps_epi32(_mm512_mul_ps(c, _mm512_set1_ps(255.0f)));
+}
+
+// k · (1/255), as channel() makes it, times 255 lies within 0.25 of k for every 8-bit k: the
+// framebuffer's rounding gives each channel back unchanged (sampleQuadsRgba8Avx512).
+constexpr bool channelsRoundTrip() {
+    for (int k = 0; k < 256; ++k) {
+        const float back = float(k) * static_cast<float>(1.0 / 255.0) * 255.0f;
+        if (back - float(k) > 0.25f || float(k) - back > 0.25f) return false;
+    }
+    return true;
+}
+static_assert(channelsRoundTrip());
+
+} // namespace
+
+void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out) {
+    __m512i rgba;
+    if (!packedTexels(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t), rgba)) return sampleEachQuad(texture, s, t, out);
+    _mm512_storeu_ps(out.r, channel(rgba, 0));
+    _mm512_storeu_ps(out.g, channel(rgba, 8));
+    _mm512_storeu_ps(out.b, channel(rgba, 16));
+}
+
+void sampleQuadsRgba8Avx512(const Texture& texture, const float* s, const float* t, std::uint32_t out[16]) {
+    __m512i rgba;
+    if (!packedTexels(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t), rgba)) {
+        QuadsRgb c;
+        sampleEachQuad(texture, s, t, c);
+        rgba = _mm512_or_si512(unorm8(c.r), _mm512_slli_epi32(unorm8(c.g), 8));
+        rgba = _mm512_or_si512(rgba, _mm512_slli_epi32(unorm8(c.b), 16));
+    }
+    _mm512_storeu_si512(out, _mm512_or_si512(rgba, _mm512_set1_epi32(std::int32_t(0xFF000000u))));
 }
 
 } // namespace phong::soft::detail
