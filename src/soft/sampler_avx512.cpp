@@ -32,7 +32,7 @@ struct Axis16 {
 };
 
 // sampler_avx2.cpp's linearAxis, 16 lanes, each on a level of `size` texels along this axis.
-Axis16 linearAxis(__m512 s, __m512i size, bool repeat, bool basePot) {
+[[gnu::always_inline]] inline Axis16 linearAxis(__m512 s, __m512i size, bool repeat, bool basePot) {
     const __m512i one = _mm512_set1_epi32(1), last = _mm512_sub_epi32(size, one);
     const __m512i minus128 = _mm512_set1_epi32(-128), mask255 = _mm512_set1_epi32(255);
     if (repeat && !basePot) {
@@ -57,7 +57,7 @@ Axis16 linearAxis(__m512 s, __m512i size, bool repeat, bool basePot) {
 // sampler_avx2.cpp's lerp16: a + (((b − a)·w + 128) >> 8) on 32 × u16 lanes of 8-bit values,
 // as (a·256 + (b − a)·w + 128) >> 8 in wrapping 16-bit arithmetic: the sum lies in 0..65535, so
 // one wrapping product gives it exactly (sampler_avx2.cpp's w·b − w·a takes two).
-__m512i lerp16(__m512i a, __m512i b, __m512i w) {
+[[gnu::always_inline]] inline __m512i lerp16(__m512i a, __m512i b, __m512i w) {
     __m512i sum = _mm512_add_epi16(_mm512_slli_epi16(a, 8), _mm512_mullo_epi16(w, _mm512_sub_epi16(b, a)));
     sum = _mm512_add_epi16(sum, _mm512_set1_epi16(128));
     return _mm512_srli_epi16(sum, 8);
@@ -65,7 +65,7 @@ __m512i lerp16(__m512i a, __m512i b, __m512i w) {
 
 // Per-lane weights 0..255 → u16 lanes laid out as _mm512_unpack{lo,hi}_epi8 lay out texels
 // (within each 128-bit quad): lo = pixels 0, 1, hi = pixels 2, 3, each weight 4 times.
-void broadcastWeights(__m512i w, __m512i& lo, __m512i& hi) {
+[[gnu::always_inline]] inline void broadcastWeights(__m512i w, __m512i& lo, __m512i& hi) {
     const __m512i both = _mm512_or_si512(w, _mm512_slli_epi32(w, 16));
     lo = _mm512_unpacklo_epi32(both, both);
     hi = _mm512_unpackhi_epi32(both, both);
@@ -94,7 +94,7 @@ void texelAddresses(const LevelLanes& level, __m512i at, __m512i& lo, __m512i& h
 }
 
 // The texels at `at` of 16 lanes.
-__m512i texels(const LevelLanes& level, __m512i at) {
+[[gnu::always_inline]] inline __m512i texels(const LevelLanes& level, __m512i at) {
     if (level.base) return _mm512_i32gather_epi32(at, level.base, 4);
     __m512i lo, hi;
     texelAddresses(level, at, lo, hi);
@@ -104,7 +104,7 @@ __m512i texels(const LevelLanes& level, __m512i at) {
 
 // The texels at `at` and at + 1 of 16 lanes (each lane's two texels side by side in a row):
 // two 8-lane gathers of 64 bits, half the elements of two 16-lane gathers of 32 bits.
-void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
+[[gnu::always_inline]] inline void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
     __m512i lo, hi;
     if (level.base) {
         lo = _mm512_i32gather_epi64(_mm512_castsi512_si256(at), level.base, 4);
@@ -125,7 +125,7 @@ void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& rig
 // second, which may fall on another texel row): two 64-byte loads and two two-source permutes
 // instead of gathers. A magnified map's span touches 1 or 2 texels a row, a minified one's up
 // to ~12.
-bool windowPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
+[[gnu::always_inline]] inline bool windowPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
     if (!level.base) return false;
     const __m128i quad0 = _mm512_castsi512_si128(at);
     const int first0 = _mm_cvtsi128_si32(quad0) - 2, first1 = _mm_extract_epi32(quad0, 2) - 2;
@@ -142,7 +142,7 @@ bool windowPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& ri
 }
 
 // Bilinear filtering of 16 pixels: 8-bit RGBA in u16 lanes (lo, hi as above).
-void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& lo, __m512i& hi) {
+[[gnu::always_inline]] inline void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& lo, __m512i& hi) {
     const __m512i row0 = _mm512_mullo_epi32(y.i0, level.width), row1 = _mm512_mullo_epi32(y.i1, level.width);
     __m512i v00, v01, v10, v11;
     if (_mm512_cmpeq_epi32_mask(x.i1, _mm512_add_epi32(x.i0, _mm512_set1_epi32(1))) == 0xFFFF) {
@@ -167,7 +167,7 @@ void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i
     hi = lerp16(topHi, botHi, wyHi);
 }
 
-void bilinear(const Texture& texture, const LevelLanes& level, __m512 s, __m512 t, __m512i& lo, __m512i& hi) {
+[[gnu::always_inline]] inline void bilinear(const Texture& texture, const LevelLanes& level, __m512 s, __m512 t, __m512i& lo, __m512i& hi) {
     const bool repeat = texture.wrap == Wrap::Repeat;
     const Axis16 x = linearAxis(s, level.width, repeat, lod::isPowerOfTwo(texture.width()));
     const Axis16 y = linearAxis(t, level.height, repeat, lod::isPowerOfTwo(texture.height()));
@@ -246,7 +246,7 @@ namespace {
 // Level 0 (level1 unused), or level0 and level1 blended by `weight`: RGBA8 per 32-bit lane
 // (pixels 0..3 of each quad in order). The LevelLanes are built in place, never copied: a copy
 // reloads their scalar `base` within a vector, which stalls store forwarding.
-__m512i filterLevels(const Texture& texture, const LevelLanes& level0, const LevelLanes& level1, __m512i weight,
+[[gnu::always_inline]] inline __m512i filterLevels(const Texture& texture, const LevelLanes& level0, const LevelLanes& level1, __m512i weight,
                      __m512 s16, __m512 t16) {
     __m512i lo, hi;
     bilinear(texture, level0, s16, t16, lo, hi);
