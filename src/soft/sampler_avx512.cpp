@@ -54,19 +54,17 @@ struct Axis16 {
             _mm512_and_si512(c, mask255)};
 }
 
-// sampler_avx2.cpp's lerp16: a + (((b − a)·w + 128) >> 8) on 32 × u16 lanes of 8-bit values,
-// as (a·256 + (b − a)·w + 128) >> 8 in wrapping 16-bit arithmetic: the sum lies in 0..65535, so
-// one wrapping product gives it exactly (sampler_avx2.cpp's w·b − w·a takes two).
-[[gnu::always_inline]] inline __m512i lerp16(__m512i a, __m512i b, __m512i w) {
-    __m512i sum = _mm512_add_epi16(_mm512_slli_epi16(a, 8), _mm512_mullo_epi16(w, _mm512_sub_epi16(b, a)));
-    sum = _mm512_add_epi16(sum, _mm512_set1_epi16(128));
-    return _mm512_srli_epi16(sum, 8);
+// sampler_avx2.cpp's lerp16, a + (((b − a)·w + 128) >> 8) on 32 × u16 lanes of 8-bit values,
+// in llvmpipe's pmulhrsw form: with w7 = w·128, (d·w7 + 2^14) >> 15 = (d·w + 128) >> 8 exactly
+// (the product fits: |d| ≤ 255, w7 ≤ 32640), the shift rounding down as `>>` does.
+[[gnu::always_inline]] inline __m512i lerp16(__m512i a, __m512i b, __m512i w7) {
+    return _mm512_add_epi16(a, _mm512_mulhrs_epi16(_mm512_sub_epi16(b, a), w7));
 }
 
-// Per-lane weights 0..255 → u16 lanes laid out as _mm512_unpack{lo,hi}_epi8 lay out texels
-// (within each 128-bit quad): lo = pixels 0, 1, hi = pixels 2, 3, each weight 4 times.
+// Per-lane weights 0..255 → w·128 in u16 lanes laid out as _mm512_unpack{lo,hi}_epi8 lay out
+// texels (within each 128-bit quad): lo = pixels 0, 1, hi = pixels 2, 3, each weight 4 times.
 [[gnu::always_inline]] inline void broadcastWeights(__m512i w, __m512i& lo, __m512i& hi) {
-    const __m512i both = _mm512_or_si512(w, _mm512_slli_epi32(w, 16));
+    const __m512i both = _mm512_or_si512(_mm512_slli_epi32(w, 7), _mm512_slli_epi32(w, 23));
     lo = _mm512_unpacklo_epi32(both, both);
     hi = _mm512_unpackhi_epi32(both, both);
 }
@@ -255,9 +253,9 @@ namespace {
         // (a + ((b − a)·0 + 128) >> 8 = a), as the AVX2 sampler, which skips the blend then.
         __m512i lo1, hi1;
         bilinear(texture, level1, s16, t16, lo1, hi1);
-        const __m512i w16 = _mm512_or_si512(weight, _mm512_slli_epi32(weight, 16));
-        lo = lerp16(lo, lo1, w16);
-        hi = lerp16(hi, hi1, w16);
+        const __m512i w7 = _mm512_or_si512(_mm512_slli_epi32(weight, 7), _mm512_slli_epi32(weight, 23));
+        lo = lerp16(lo, lo1, w7);
+        hi = lerp16(hi, hi1, w7);
     }
     return _mm512_packus_epi16(lo, hi);
 }
