@@ -6,7 +6,7 @@
 
 #include "soft/fragment_stage.hpp" // avx2Available
 
-#include <emmintrin.h>
+#include <immintrin.h>
 
 #include <algorithm>
 #include <cmath>
@@ -146,9 +146,29 @@ void clearTile(TileBuffers& buffers) {
     std::fill(std::begin(buffers.rowCovered), std::end(buffers.rowCovered), std::uint8_t(0));
 }
 
+namespace {
+
+// clearCoveredRows with 64-byte stores: a full-frame tile's 32 KB took a twentieth of the
+// shading's time by 16-byte stores and memset calls.
+__attribute__((target("avx512f"))) void clearCoveredRowsAvx512(TileBuffers& buffers) {
+    const __m512i depth = _mm512_set1_epi32(std::int32_t(kDepthClear)), zero = _mm512_setzero_si512();
+    for (int pair = 0; pair < kTileSize / 2; ++pair) {
+        if (!buffers.rowCovered[pair]) continue;
+        std::size_t at = std::size_t(pair) * 2 * kTileSize;
+        for (std::size_t i = at; i < at + 2 * kTileSize; i += 16) {
+            _mm512_store_si512(&buffers.depth[i], depth);
+            _mm512_store_si512(&buffers.id[i], zero);
+        }
+        buffers.rowCovered[pair] = 0;
+    }
+}
+
+} // namespace
+
 // Only depthTest4x4 writes depth and ids, and it marks their row pairs first: clearing those
 // rows restores clearTile's state at a cost proportional to what the tile covered.
 void clearCoveredRows(TileBuffers& buffers) {
+    if (avx512Available()) return clearCoveredRowsAvx512(buffers);
     for (int pair = 0; pair < kTileSize / 2; ++pair) {
         if (!buffers.rowCovered[pair]) continue;
         std::size_t at = std::size_t(pair) * 2 * kTileSize;
