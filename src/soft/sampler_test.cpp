@@ -80,6 +80,20 @@ TEST(SamplerTest, LerpIsLlvmpipesRoundedForm) {
     EXPECT_EQ(detail::lerp8(0, 255, 255), 254); // weights never reach 256
 }
 
+// sampler_avx512.cpp's lerp16 in pmulhrsw form, (d·(w·128) + 2^14) >> 15 with d = b − a, as
+// the instruction computes it per 16-bit lane, for every 8-bit a, b and weight.
+TEST(SamplerTest, PmulhrswLerpEqualsTheRoundedFormForEveryInput) {
+    int wrong = 0;
+    for (int a = 0; a < 256; ++a)
+        for (int b = 0; b < 256; ++b)
+            for (int w = 0; w < 256; ++w) {
+                const std::int32_t product = std::int32_t(std::int16_t(b - a)) * std::int32_t(std::int16_t(w << 7));
+                const int viaMulhrs = a + std::int16_t((product + 0x4000) >> 15);
+                if (viaMulhrs != detail::lerp8(a, b, w)) ++wrong;
+            }
+    EXPECT_EQ(wrong, 0);
+}
+
 TEST(SamplerTest, MagnificationBlendsTwoTexelsWithEightBitWeights) {
     // 2×1 level 0 plus a 1×1 level 1 in a colour that must not appear (magnification = level 0).
     Texture tex = texture({row({{0, 100, 200, 255}, {255, 0, 100, 255}}), solid(1, 1, {7, 7, 7, 7})}, Wrap::ClampToEdge,
