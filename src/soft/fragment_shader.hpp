@@ -141,12 +141,13 @@ template <class F> inline Vec3<F> flatNormalOf(const QuadBatch<F>& b) {
             perQuadOf(b, [](const Interpolants& in) { return in.flatNormal.z; })};
 }
 
-// md: texture(colourMap, v_texCoord).rgb × diffuse (× v_colour).
+// md: texture(colourMap, v_texCoord).rgb × diffuse (× v_colour, at the pixels `p`, or where
+// null at pixelsOf(b) again: bit for bit the same, and cheaper than keeping them).
 template <class F>
-PHONG_ALWAYS_INLINE Vec3<F> diffuseColour(const ObjectShading& o, const QuadBatch<F>& b, const Pixels<F>& p, F uvS,
+PHONG_ALWAYS_INLINE Vec3<F> diffuseColour(const ObjectShading& o, const QuadBatch<F>& b, const Pixels<F>* p, F uvS,
                                           F uvT) {
     Vec3<F> md = texel(o.colourMap, uvS, uvT) * lanes3<F>(o.material.diffuse);
-    if (o.vertexColours) md = md * vec3At(b, p, varying::colour); // phong.frag: × v_colour
+    if (o.vertexColours) md = md * vec3At(b, p ? *p : pixelsOf(b), varying::colour); // phong.frag: × v_colour
     return md;
 }
 
@@ -159,25 +160,35 @@ PHONG_ALWAYS_INLINE Vec3<F> diffuseColour(const ObjectShading& o, const QuadBatc
 // own: no a·b + c contracts across that boundary, and the images stay byte-identical.
 template <class F, int N>
 PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShading& o, const QuadBatch<F> (&b)[N],
-                                    const Pixels<F> (&p)[N], const F (&uvS)[N], const F (&uvT)[N], Vec3<F> (&out)[N]) {
+                                    Vec3<F> (&out)[N]) {
     const Material& mat = o.material;
     const bool any = !frame.lights.empty();
+    // One light without a shadow (the chapter's sun): its factors are all the sums need, and
+    // n, v and worldPos are not kept from one phase to the next (a store and a load each).
+    const bool firstOnly = frame.lights.size() == 1 && !frame.lights[0].shadow;
     Vec3<F> n[N], v[N], worldPos[N];
     quad::LightFactors<F> first[N];
+    F uvS[N], uvT[N];
     for (int k = 0; k < N; ++k) {
-        n[k] = frame.shading == Shading::Flat ? flatNormalOf(b[k]) : normalize(vec3At(b[k], p[k], varying::normal));
-        n[k] = opaque(normalSign(b[k], o.twoSided) * n[k]);
-        v[k] = opaque(normalize(vec3At(b[k], p[k], varying::view)));
-        worldPos[k] = opaque(vec3At(b[k], p[k], varying::worldPos));
-        if (any) first[k] = quad::lightFactors(frame.lights[0], n[k], v[k], worldPos[k], mat.shininess, frame.blinn);
+        const Pixels<F> pk = pixelsOf(b[k]);
+        uvS[k] = varyingAt(b[k], pk, varying::uv), uvT[k] = varyingAt(b[k], pk, varying::uv + 1);
+        Vec3<F> nk =
+            frame.shading == Shading::Flat ? flatNormalOf(b[k]) : normalize(vec3At(b[k], pk, varying::normal));
+        nk = opaque(normalSign(b[k], o.twoSided) * nk);
+        const Vec3<F> vk = opaque(normalize(vec3At(b[k], pk, varying::view)));
+        const Vec3<F> worldPosK = opaque(vec3At(b[k], pk, varying::worldPos));
+        if (any) first[k] = quad::lightFactors(frame.lights[0], nk, vk, worldPosK, mat.shininess, frame.blinn);
+        if (!firstOnly) n[k] = nk, v[k] = vk, worldPos[k] = worldPosK;
     }
     for (int k = 0; k < N; ++k) {
-        const Vec3<F> md = opaque(diffuseColour(o, b[k], p[k], uvS[k], uvT[k]));
+        const Vec3<F> md = opaque(diffuseColour<F>(o, b[k], nullptr, uvS[k], uvT[k]));
         // The specular and emissive maps are read here only: vertex lighting ignores them.
         const Vec3<F> ms = opaque(texel(o.specularMap, uvS[k], uvT[k]).x * lanes3<F>(mat.specular));
         const Vec3<F> me = opaque(texel(o.emissiveMap, uvS[k], uvT[k]) * lanes3<F>(mat.emissive));
         quad::SurfaceColours<F> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
-        quad::Terms<F> t = quad::sumTerms(any ? &first[k] : nullptr, n[k], v[k], worldPos[k], m, frame.lights);
+        quad::Terms<F> t =
+            firstOnly ? quad::firstLightTerms(first[k], m, frame.lights[0])
+                      : quad::sumTerms(any ? &first[k] : nullptr, n[k], v[k], worldPos[k], m, frame.lights);
         out[k] = opaque(t.diffuse) + opaque(t.specular) + lanes3<F>(t.ambient) + opaque(t.emissive); // Terms::colour
     }
 }
@@ -186,7 +197,7 @@ PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShadi
 template <class F>
 PHONG_ALWAYS_INLINE Vec3<F> unlitColour(const FrameShading& frame, const ObjectShading& o, const QuadBatch<F>& b,
                                         const Pixels<F>& p, F uvS, F uvT) {
-    const Vec3<F> md = diffuseColour(o, b, p, uvS, uvT);
+    const Vec3<F> md = diffuseColour(o, b, &p, uvS, uvT);
     if (frame.shading == Shading::None) return md;
     Vec3<F> d = sideVec3At(b, p, o.twoSided, varying::d, varying::dBack);
     Vec3<F> s = sideVec3At(b, p, o.twoSided, varying::s, varying::sBack);
@@ -201,15 +212,11 @@ PHONG_ALWAYS_INLINE Vec3<F> unlitColour(const FrameShading& frame, const ObjectS
 template <class F, int N>
 PHONG_ALWAYS_INLINE void shadeColours(const FrameShading& frame, const QuadBatch<F> (&b)[N], Vec3<F> (&out)[N]) {
     const ObjectShading& o = frame.objects[b[0].in[0]->object];
-    Pixels<F> p[N];
-    F uvS[N], uvT[N];
+    if (frame.shading == Shading::Fragment || frame.shading == Shading::Flat) return litColours(frame, o, b, out);
     for (int k = 0; k < N; ++k) {
-        p[k] = pixelsOf(b[k]);
-        uvS[k] = varyingAt(b[k], p[k], varying::uv), uvT[k] = varyingAt(b[k], p[k], varying::uv + 1);
+        const Pixels<F> p = pixelsOf(b[k]);
+        out[k] = unlitColour(frame, o, b[k], p, varyingAt(b[k], p, varying::uv), varyingAt(b[k], p, varying::uv + 1));
     }
-    if (frame.shading == Shading::Fragment || frame.shading == Shading::Flat)
-        return litColours(frame, o, b, p, uvS, uvT, out);
-    for (int k = 0; k < N; ++k) out[k] = unlitColour(frame, o, b[k], p[k], uvS[k], uvT[k]);
 }
 
 template <class F> inline Vec3<F> shadeColour(const FrameShading& frame, const QuadBatch<F>& b) {

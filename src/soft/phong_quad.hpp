@@ -125,6 +125,18 @@ PHONG_ALWAYS_INLINE Terms<F> sumTerms(const LightFactors<F>* first, Vec3<F> n, V
     return sum;
 }
 
+// sumTerms of one light that casts no shadow, from its factors alone.
+template <class F>
+PHONG_ALWAYS_INLINE Terms<F> firstLightTerms(const LightFactors<F>& f, const SurfaceColours<F>& m,
+                                             const ShadingLight& light) {
+    Terms<F> sum;
+    sum.diffuse = lanes3<F>(glm::vec3(0.0f));
+    sum.specular = lanes3<F>(glm::vec3(0.0f));
+    addLight(sum, light, f, m, Vec3<F>{}); // worldPos: read only for a shadow
+    sum.emissive = m.me;
+    return sum;
+}
+
 template <class F>
 inline Terms<F> phongTerms(Vec3<F> n, Vec3<F> v, Vec3<F> worldPos, const SurfaceColours<F>& m,
                            std::span<const ShadingLight> lights) {
