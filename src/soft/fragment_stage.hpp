@@ -11,7 +11,7 @@
 // from those 4 uvs), and the Phong model runs 4 pixels wide (simd.hpp), mirroring phong.hpp.
 // Quads are shaded in batches of one object: 1 (SSE2), 2 (AVX2) or 4 (AVX-512). With AVX-512,
 // 8×2 pixels that one triangle covers whole (most of a large triangle) are a span: shaded as
-// 4 quads and stored without per-quad masks.
+// 4 quads and stored without per-quad masks, up to 4 spans side by side in one call.
 #pragma once
 
 #include "soft/pipeline.hpp"

@@ -1,12 +1,13 @@
 // Fragment stage, AVX-512 part: the fragment shader (fragment_shader.hpp) four quads at a
-// time, in 16-wide vectors, and the span store for 8×2 pixels one triangle covers. This file
+// time, in 16-wide vectors, and spans: 8×2 pixels one triangle covers, up to kSpansAtOnce side
+// by side shaded together (fragment_shader.hpp: shadeColours), stored without masks. This file
 // alone is compiled with the AVX-512 flags, -mfma and -ffp-contract=fast (CMakeLists.txt), as
 // the AVX2 build is: the same expressions fuse the same way, so every lane equals the AVX2
 // build's bit for bit (SoftRenderer.Avx512AndAvx2ImagesAreByteIdentical). fragment_stage.cpp
 // calls it only where avx512Available().
 //
 // Consumes: up to four quads of one object (QuadJobs: Interpolants, position, lane mask), or
-//           8×2 pixels of one triangle.
+//           a row of 8×2-pixel spans of one triangle.
 // Produces: their RGBA8 pixels in the framebuffer (framebuffer.cpp's conversion: clamp, × 255,
 //           round to nearest even, alpha 255), quads through masked stores of their lanes.
 #include "soft/fragment_shader.hpp"
