@@ -86,10 +86,6 @@ void storeSpan(__m512i rgba, int x, int y, const Framebuffer& fb) {
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(img.at(x, img.height - 2 - y)), _mm512_extracti64x4_epi64(rgba, 1));
 }
 
-} // namespace
-
-namespace {
-
 // Shading::None of a colour map whose factor is white, without vertex colours: md = texel × 1
 // is the pixel's colour, which the framebuffer's conversion turns back into the texel's 8-bit
 // channels unchanged, so the sampler's RGBA8 goes to the image as it is.
