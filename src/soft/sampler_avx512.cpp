@@ -32,7 +32,7 @@ struct Axis16 {
 };
 
 // sampler_avx2.cpp's linearAxis, 16 lanes, each on a level of `size` texels along this axis.
-Axis16 linearAxis(__m512 s, __m512i size, bool repeat, bool basePot) {
+[[gnu::always_inline]] inline Axis16 linearAxis(__m512 s, __m512i size, bool repeat, bool basePot) {
     const __m512i one = _mm512_set1_epi32(1), last = _mm512_sub_epi32(size, one);
     const __m512i minus128 = _mm512_set1_epi32(-128), mask255 = _mm512_set1_epi32(255);
     if (repeat && !basePot) {
@@ -54,19 +54,17 @@ Axis16 linearAxis(__m512 s, __m512i size, bool repeat, bool basePot) {
             _mm512_and_si512(c, mask255)};
 }
 
-// sampler_avx2.cpp's lerp16: a + (((b − a)·w + 128) >> 8) on 32 × u16 lanes of 8-bit values.
-__m512i lerp16(__m512i a, __m512i b, __m512i w) {
-    __m512i sum = _mm512_slli_epi16(a, 8);
-    sum = _mm512_add_epi16(sum, _mm512_mullo_epi16(w, b));
-    sum = _mm512_sub_epi16(sum, _mm512_mullo_epi16(w, a));
-    sum = _mm512_add_epi16(sum, _mm512_set1_epi16(128));
-    return _mm512_srli_epi16(sum, 8);
+// sampler_avx2.cpp's lerp16, a + (((b − a)·w + 128) >> 8) on 32 × u16 lanes of 8-bit values,
+// in llvmpipe's pmulhrsw form: with w7 = w·128, (d·w7 + 2^14) >> 15 = (d·w + 128) >> 8 exactly
+// (the product fits: |d| ≤ 255, w7 ≤ 32640), the shift rounding down as `>>` does.
+[[gnu::always_inline]] inline __m512i lerp16(__m512i a, __m512i b, __m512i w7) {
+    return _mm512_add_epi16(a, _mm512_mulhrs_epi16(_mm512_sub_epi16(b, a), w7));
 }
 
-// Per-lane weights 0..255 → u16 lanes laid out as _mm512_unpack{lo,hi}_epi8 lay out texels
-// (within each 128-bit quad): lo = pixels 0, 1, hi = pixels 2, 3, each weight 4 times.
-void broadcastWeights(__m512i w, __m512i& lo, __m512i& hi) {
-    const __m512i both = _mm512_or_si512(w, _mm512_slli_epi32(w, 16));
+// Per-lane weights 0..255 → w·128 in u16 lanes laid out as _mm512_unpack{lo,hi}_epi8 lay out
+// texels (within each 128-bit quad): lo = pixels 0, 1, hi = pixels 2, 3, each weight 4 times.
+[[gnu::always_inline]] inline void broadcastWeights(__m512i w, __m512i& lo, __m512i& hi) {
+    const __m512i both = _mm512_or_si512(_mm512_slli_epi32(w, 7), _mm512_slli_epi32(w, 23));
     lo = _mm512_unpacklo_epi32(both, both);
     hi = _mm512_unpackhi_epi32(both, both);
 }
@@ -94,7 +92,7 @@ void texelAddresses(const LevelLanes& level, __m512i at, __m512i& lo, __m512i& h
 }
 
 // The texels at `at` of 16 lanes.
-__m512i texels(const LevelLanes& level, __m512i at) {
+[[gnu::always_inline]] inline __m512i texels(const LevelLanes& level, __m512i at) {
     if (level.base) return _mm512_i32gather_epi32(at, level.base, 4);
     __m512i lo, hi;
     texelAddresses(level, at, lo, hi);
@@ -104,7 +102,7 @@ __m512i texels(const LevelLanes& level, __m512i at) {
 
 // The texels at `at` and at + 1 of 16 lanes (each lane's two texels side by side in a row):
 // two 8-lane gathers of 64 bits, half the elements of two 16-lane gathers of 32 bits.
-void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
+[[gnu::always_inline]] inline void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
     __m512i lo, hi;
     if (level.base) {
         lo = _mm512_i32gather_epi64(_mm512_castsi512_si256(at), level.base, 4);
@@ -120,31 +118,29 @@ void texelPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& rig
         _mm512_permutex2var_epi32(lo, _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31), hi);
 }
 
-// texelPairs where every lane's pair lies within one of two 16-texel windows of one level,
-// from 2 texels before lane 0's and before lane 2's (the batch's two pixel rows, which may
-// fall on two texel rows): two 64-byte loads and permutes instead of gathers. A magnified
-// map's span touches 1 or 2 texels a row, a minified one's up to ~12.
-bool windowPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
+// texelPairs where every lane's pair lies within its pixel row's 16-texel window of one level,
+// from 2 texels before lane 0's texel (the batch's first pixel row) and before lane 2's (its
+// second, which may fall on another texel row): two 64-byte loads and two two-source permutes
+// instead of gathers. A magnified map's span touches 1 or 2 texels a row, a minified one's up
+// to ~12.
+[[gnu::always_inline]] inline bool windowPairs(const LevelLanes& level, __m512i at, __m512i& left, __m512i& right) {
     if (!level.base) return false;
     const __m128i quad0 = _mm512_castsi512_si128(at);
     const int first0 = _mm_cvtsi128_si32(quad0) - 2, first1 = _mm_extract_epi32(quad0, 2) - 2;
     if (first0 < 0 || first1 < 0 || first0 > level.texels - 16 || first1 > level.texels - 16) return false;
-    const __m512i in0 = _mm512_sub_epi32(at, _mm512_set1_epi32(first0));
-    const __m512i in1 = _mm512_sub_epi32(at, _mm512_set1_epi32(first1));
-    const __m512i most = _mm512_set1_epi32(14);
-    const __mmask16 from0 = _mm512_cmple_epu32_mask(in0, most);
-    if ((from0 | _mm512_cmple_epu32_mask(in1, most)) != 0xFFFF) return false;
+    const __mmask16 row1 = 0xCCCC; // lane 4q + i is pixel i of quad q: i = 2, 3 on the second row
+    const __m512i in = _mm512_sub_epi32(at, _mm512_mask_set1_epi32(_mm512_set1_epi32(first0), row1, first1));
+    if (_mm512_cmpgt_epu32_mask(in, _mm512_set1_epi32(14))) return false;
     const auto* texels = static_cast<const std::uint32_t*>(level.base);
     const __m512i window0 = _mm512_loadu_si512(texels + first0), window1 = _mm512_loadu_si512(texels + first1);
-    const __m512i one = _mm512_set1_epi32(1);
-    left = _mm512_mask_permutexvar_epi32(_mm512_permutexvar_epi32(in1, window1), from0, in0, window0);
-    right = _mm512_mask_permutexvar_epi32(_mm512_permutexvar_epi32(_mm512_add_epi32(in1, one), window1), from0,
-                                          _mm512_add_epi32(in0, one), window0);
+    const __m512i pick = _mm512_mask_add_epi32(in, row1, in, _mm512_set1_epi32(16)); // 16..31: window1
+    left = _mm512_permutex2var_epi32(window0, pick, window1);
+    right = _mm512_permutex2var_epi32(window0, _mm512_add_epi32(pick, _mm512_set1_epi32(1)), window1);
     return true;
 }
 
 // Bilinear filtering of 16 pixels: 8-bit RGBA in u16 lanes (lo, hi as above).
-void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& lo, __m512i& hi) {
+[[gnu::always_inline]] inline void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& lo, __m512i& hi) {
     const __m512i row0 = _mm512_mullo_epi32(y.i0, level.width), row1 = _mm512_mullo_epi32(y.i1, level.width);
     __m512i v00, v01, v10, v11;
     if (_mm512_cmpeq_epi32_mask(x.i1, _mm512_add_epi32(x.i0, _mm512_set1_epi32(1))) == 0xFFFF) {
@@ -169,7 +165,7 @@ void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i
     hi = lerp16(topHi, botHi, wyHi);
 }
 
-void bilinear(const Texture& texture, const LevelLanes& level, __m512 s, __m512 t, __m512i& lo, __m512i& hi) {
+[[gnu::always_inline]] inline void bilinear(const Texture& texture, const LevelLanes& level, __m512 s, __m512 t, __m512i& lo, __m512i& hi) {
     const bool repeat = texture.wrap == Wrap::Repeat;
     const Axis16 x = linearAxis(s, level.width, repeat, lod::isPowerOfTwo(texture.width()));
     const Axis16 y = linearAxis(t, level.height, repeat, lod::isPowerOfTwo(texture.height()));
@@ -245,11 +241,11 @@ LevelLanes levelsAt(const Texture& texture, __m512i level) {
 
 namespace {
 
-// Level 0 (level1 unused), or level0 and level1 blended by `weight`, then v · (1/255). The
-// LevelLanes are built in place, never copied: a copy reloads their scalar `base` within a
-// vector, which stalls store forwarding.
-void filterLevels(const Texture& texture, const LevelLanes& level0, const LevelLanes& level1, __m512i weight,
-                  __m512 s16, __m512 t16, QuadsRgb& out) {
+// Level 0 (level1 unused), or level0 and level1 blended by `weight`: RGBA8 per 32-bit lane
+// (pixels 0..3 of each quad in order). The LevelLanes are built in place, never copied: a copy
+// reloads their scalar `base` within a vector, which stalls store forwarding.
+[[gnu::always_inline]] inline __m512i filterLevels(const Texture& texture, const LevelLanes& level0, const LevelLanes& level1, __m512i weight,
+                     __m512 s16, __m512 t16) {
     __m512i lo, hi;
     bilinear(texture, level0, s16, t16, lo, hi);
     if (_mm512_test_epi32_mask(weight, weight)) {
@@ -257,43 +253,81 @@ void filterLevels(const Texture& texture, const LevelLanes& level0, const LevelL
         // (a + ((b − a)·0 + 128) >> 8 = a), as the AVX2 sampler, which skips the blend then.
         __m512i lo1, hi1;
         bilinear(texture, level1, s16, t16, lo1, hi1);
-        const __m512i w16 = _mm512_or_si512(weight, _mm512_slli_epi32(weight, 16));
-        lo = lerp16(lo, lo1, w16);
-        hi = lerp16(hi, hi1, w16);
+        const __m512i w7 = _mm512_or_si512(_mm512_slli_epi32(weight, 7), _mm512_slli_epi32(weight, 23));
+        lo = lerp16(lo, lo1, w7);
+        hi = lerp16(hi, hi1, w7);
     }
-    // Back to RGBA8 per 32-bit lane (pixels 0..3 of each quad in order), then v · (1/255).
-    const __m512i rgba = _mm512_packus_epi16(lo, hi);
-    const __m512 scale = _mm512_set1_ps(static_cast<float>(1.0 / 255.0));
-    const __m512i byte = _mm512_set1_epi32(255);
-    _mm512_storeu_ps(out.r, _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(rgba, byte)), scale));
-    _mm512_storeu_ps(out.g,
-                     _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 8), byte)), scale));
-    _mm512_storeu_ps(out.b,
-                     _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 16), byte)), scale));
+    return _mm512_packus_epi16(lo, hi);
 }
 
-} // namespace
-
-void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out) {
-    if (texture.filter == Filter::Nearest || texture.levels.empty() || texture.levels[0].empty())
-        return sampleEachQuad(texture, s, t, out);
-    const __m512 s16 = _mm512_loadu_ps(s), t16 = _mm512_loadu_ps(t);
-    if (texture.filter != Filter::Trilinear)
-        return filterLevels(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
-                            s16, t16, out);
+// The 4 quads' texels as RGBA8 where one vector pass serves them (false: Nearest, or more
+// than 16 levels and the quads straddle a level step; sampleEachQuad then).
+bool packedTexels(const Texture& texture, __m512 s16, __m512 t16, __m512i& rgba) {
+    if (texture.filter == Filter::Nearest || texture.levels.empty() || texture.levels[0].empty()) return false;
+    if (texture.filter != Filter::Trilinear) {
+        rgba = filterLevels(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
+                            s16, t16);
+        return true;
+    }
     const MipLanes mip = mipLanes(texture, s16, t16);
     const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
     const int last = int(texture.levels.size()) - 1;
     // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone (the
     // blend with weight 0 is the identity, so level0 + 1, or the last level, serves them).
-    if (!_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(first)))
-        return filterLevels(texture, oneLevel(texture.levels[std::size_t(first)]),
-                            oneLevel(texture.levels[std::size_t(std::min(first + 1, last))]), mip.weight, s16, t16,
-                            out);
-    if (last >= 16) return sampleEachQuad(texture, s, t, out);
+    if (!_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(first))) {
+        rgba = filterLevels(texture, oneLevel(texture.levels[std::size_t(first)]),
+                            oneLevel(texture.levels[std::size_t(std::min(first + 1, last))]), mip.weight, s16, t16);
+        return true;
+    }
+    if (last >= 16) return false;
     // The quads straddle a level step: each lane on its own level.
     const __m512i next = _mm512_min_epi32(_mm512_add_epi32(mip.level0, _mm512_set1_epi32(1)), _mm512_set1_epi32(last));
-    filterLevels(texture, levelsAt(texture, mip.level0), levelsAt(texture, next), mip.weight, s16, t16, out);
+    rgba = filterLevels(texture, levelsAt(texture, mip.level0), levelsAt(texture, next), mip.weight, s16, t16);
+    return true;
+}
+
+// Channel `shift` of every lane, v · (1/255).
+__m512 channel(__m512i rgba, unsigned shift) {
+    const __m512i byte = _mm512_and_si512(_mm512_srli_epi32(rgba, shift), _mm512_set1_epi32(255));
+    return _mm512_mul_ps(_mm512_cvtepi32_ps(byte), _mm512_set1_ps(static_cast<float>(1.0 / 255.0)));
+}
+
+// The framebuffer's conversion (clamp, × 255, round to nearest even) of a channel's floats.
+__m512i unorm8(const float* v) {
+    const __m512 c = _mm512_min_ps(_mm512_max_ps(_mm512_loadu_ps(v), _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+    return _mm512_cvtps_epi32(_mm512_mul_ps(c, _mm512_set1_ps(255.0f)));
+}
+
+// k · (1/255), as channel() makes it, times 255 lies within 0.25 of k for every 8-bit k: the
+// framebuffer's rounding gives each channel back unchanged (sampleQuadsRgba8Avx512).
+constexpr bool channelsRoundTrip() {
+    for (int k = 0; k < 256; ++k) {
+        const float back = float(k) * static_cast<float>(1.0 / 255.0) * 255.0f;
+        if (back - float(k) > 0.25f || float(k) - back > 0.25f) return false;
+    }
+    return true;
+}
+static_assert(channelsRoundTrip());
+
+} // namespace
+
+void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, QuadsRgb& out) {
+    __m512i rgba;
+    if (!packedTexels(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t), rgba)) return sampleEachQuad(texture, s, t, out);
+    _mm512_storeu_ps(out.r, channel(rgba, 0));
+    _mm512_storeu_ps(out.g, channel(rgba, 8));
+    _mm512_storeu_ps(out.b, channel(rgba, 16));
+}
+
+void sampleQuadsRgba8Avx512(const Texture& texture, const float* s, const float* t, std::uint32_t out[16]) {
+    __m512i rgba;
+    if (!packedTexels(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t), rgba)) {
+        QuadsRgb c;
+        sampleEachQuad(texture, s, t, c);
+        rgba = _mm512_or_si512(unorm8(c.r), _mm512_slli_epi32(unorm8(c.g), 8));
+        rgba = _mm512_or_si512(rgba, _mm512_slli_epi32(unorm8(c.b), 16));
+    }
+    _mm512_storeu_si512(out, _mm512_or_si512(rgba, _mm512_set1_epi32(std::int32_t(0xFF000000u))));
 }
 
 } // namespace phong::soft::detail
