@@ -1,12 +1,13 @@
 // Fragment stage, AVX-512 part: the fragment shader (fragment_shader.hpp) four quads at a
-// time, in 16-wide vectors, and the span store for 8×2 pixels one triangle covers. This file
+// time, in 16-wide vectors, and spans: 8×2 pixels one triangle covers, up to kSpansAtOnce side
+// by side shaded together (fragment_shader.hpp: shadeColours), stored without masks. This file
 // alone is compiled with the AVX-512 flags, -mfma and -ffp-contract=fast (CMakeLists.txt), as
 // the AVX2 build is: the same expressions fuse the same way, so every lane equals the AVX2
 // build's bit for bit (SoftRenderer.Avx512AndAvx2ImagesAreByteIdentical). fragment_stage.cpp
 // calls it only where avx512Available().
 //
 // Consumes: up to four quads of one object (QuadJobs: Interpolants, position, lane mask), or
-//           8×2 pixels of one triangle.
+//           a row of 8×2-pixel spans of one triangle.
 // Produces: their RGBA8 pixels in the framebuffer (framebuffer.cpp's conversion: clamp, × 255,
 //           round to nearest even, alpha 255), quads through masked stores of their lanes.
 #include "soft/fragment_shader.hpp"
@@ -21,12 +22,16 @@ namespace {
 
 __m512i unorm8(simd::F16 c) { return _mm512_cvtps_epi32(simd::clamp(c, 0.0f, 1.0f) * simd::lanes<simd::F16>(255.0f)); }
 
-// The batch's colours as RGBA8, alpha 255: lane 4q + i = pixel i of quad q.
-__m512i shadeRgba8(const FrameShading& frame, const fragment::QuadBatch<simd::F16>& batch) {
-    const simd::Vec3<simd::F16> c = fragment::shadeColour(frame, batch);
+// Colours as RGBA8, alpha 255: lane 4q + i = pixel i of quad q.
+__m512i rgba8(const simd::Vec3<simd::F16>& c) {
     __m512i rgba = _mm512_or_si512(unorm8(c.x), _mm512_slli_epi32(unorm8(c.y), 8));
     rgba = _mm512_or_si512(rgba, _mm512_slli_epi32(unorm8(c.z), 16));
     return _mm512_or_si512(rgba, _mm512_set1_epi32(std::int32_t(0xFF000000u)));
+}
+
+// The batch's colours as RGBA8.
+__m512i shadeRgba8(const FrameShading& frame, const fragment::QuadBatch<simd::F16>& batch) {
+    return rgba8(fragment::shadeColour(frame, batch));
 }
 
 // The first `count` jobs as one batch, a short one filled with copies of its first quad.
@@ -66,16 +71,62 @@ void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJ
     }
 }
 
-void shadeSpanAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y,
-                     const Framebuffer& fb) {
-    const fragment::QuadBatch<simd::F16> batch{
-        {&in, &in, &in, &in}, _mm_setr_epi32(x, x + 2, x + 4, x + 6), _mm_set1_epi32(y), true};
-    __m512i rgba = shadeRgba8(frame, batch);
+namespace {
+
+fragment::QuadBatch<simd::F16> spanBatch(const FragmentStage::Interpolants& in, int x, int y) {
+    return {{&in, &in, &in, &in}, _mm_setr_epi32(x, x + 2, x + 4, x + 6), _mm_set1_epi32(y), true};
+}
+
+// The span's 16 pixels (RGBA8) into its 8×2 pixels from (x, y).
+void storeSpan(__m512i rgba, int x, int y, const Framebuffer& fb) {
     // Lanes are quad pixels (x, y), (x+1, y), (x, y+1), (x+1, y+1) of 4 quads: rows apart.
     rgba = _mm512_permutexvar_epi32(_mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15), rgba);
     Image& img = *fb.image;
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(img.at(x, img.height - 1 - y)), _mm512_castsi512_si256(rgba));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(img.at(x, img.height - 2 - y)), _mm512_extracti64x4_epi64(rgba, 1));
+}
+
+// Shading::None of a colour map whose factor is white, without vertex colours: md = texel × 1
+// is the pixel's colour, which the framebuffer's conversion turns back into the texel's 8-bit
+// channels unchanged, so the sampler's RGBA8 goes to the image as it is.
+bool texelIsPixel(const FrameShading& frame, const ObjectShading& o) {
+    return frame.shading == Shading::None && o.colourMap.texture && !o.vertexColours &&
+           o.material.diffuse == glm::vec3(1.0f);
+}
+
+// The span's texels, as shadeColours computes its texture coordinates.
+__m512i spanTexels(const Texture& map, const fragment::QuadBatch<simd::F16>& batch) {
+    const fragment::Pixels<simd::F16> p = fragment::pixelsOf(batch);
+    alignas(64) float s[16], t[16];
+    alignas(64) std::uint32_t rgba[16];
+    simd::store(s, fragment::varyingAt(batch, p, varying::uv));
+    simd::store(t, fragment::varyingAt(batch, p, varying::uv + 1));
+    detail::sampleQuadsRgba8Avx512(map, s, t, rgba);
+    return _mm512_load_si512(rgba);
+}
+
+template <int N>
+void shadeSpans(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y, const Framebuffer& fb) {
+    fragment::QuadBatch<simd::F16> batch[N];
+    for (int k = 0; k < N; ++k) batch[k] = spanBatch(in, x + 8 * k, y);
+    const ObjectShading& o = frame.objects[in.object];
+    if (texelIsPixel(frame, o)) {
+        for (int k = 0; k < N; ++k) storeSpan(spanTexels(*o.colourMap.texture, batch[k]), x + 8 * k, y, fb);
+        return;
+    }
+    simd::Vec3<simd::F16> c[N];
+    fragment::shadeColours(frame, batch, c);
+    for (int k = 0; k < N; ++k) storeSpan(rgba8(c[k]), x + 8 * k, y, fb);
+}
+
+} // namespace
+
+void shadeSpansAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y, int count,
+                      const Framebuffer& fb) {
+    for (; count >= kSpansAtOnce; count -= kSpansAtOnce, x += 8 * kSpansAtOnce)
+        shadeSpans<kSpansAtOnce>(frame, in, x, y, fb);
+    if (count >= 2) shadeSpans<2>(frame, in, x, y, fb), count -= 2, x += 16;
+    if (count) shadeSpans<1>(frame, in, x, y, fb);
 }
 
 } // namespace phong::soft
