@@ -50,7 +50,7 @@ template <class F, class Value> inline F perQuadOf(const QuadBatch<F>& b, Value 
 
 // A plane per quad (get(interpolants) picks it), evaluated at that quad's 4 pixel centres.
 // Quads of several triangles: each plane's a0, dadx, dady (and the float after it, which
-// Interpolants always has: another plane or flatNormal) loaded as one vector and transposed.
+// Interpolants always has: another plane, flatNormal or tail) loaded as one vector and transposed.
 template <class F, class Get> inline F planeAt(const QuadBatch<F>& b, const Pixels<F>& p, Get get) {
     if (b.oneTriangle || kQuads<F> == 1) {
         const Plane& plane = get(*b.in[0]);

@@ -101,6 +101,10 @@ public:
         std::uint16_t object = 0;
         glm::vec3 flatNormal{0.0f};
         Plane attribute[varying::max]; // attribute / w
+        // planeAt (fragment_shader.hpp) loads a plane's a0, dadx, dady as 4 floats: the last
+        // attribute's fourth is this one, inside the object (an Interpolants at the end of its
+        // vector would otherwise be read past).
+        float tail = 0.0f;
     };
 
     // One triangle's pixels in one quad.
