@@ -16,8 +16,12 @@ std::filesystem::path outputDir() {
 
 std::filesystem::path freshTempDir(const std::string& name) {
     // Under the build tree, not a fixed /tmp name: the suites of two checkouts run at once
-    // would wipe each other's files.
-    std::filesystem::path dir = std::filesystem::path(PHONG_TEST_TMP) / name;
+    // would wipe each other's files. One folder per test, since ctest -j runs tests that share
+    // a helper (and so a name) at the same time, and one's remove_all would take the other's.
+    std::filesystem::path dir = std::filesystem::path(PHONG_TEST_TMP);
+    if (const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info())
+        dir /= std::string(test->test_suite_name()) + "." + test->name();
+    dir /= name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

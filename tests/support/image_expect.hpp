@@ -20,7 +20,7 @@ struct Tolerance {
 // Where failing tests write their images: <build>/test-output/, created on demand.
 std::filesystem::path outputDir();
 
-// A fresh empty directory for one test: test-tmp/NAME in the build tree.
+// A fresh empty directory for one test: test-tmp/SUITE.TEST/NAME in the build tree.
 std::filesystem::path freshTempDir(const std::string& name);
 
 // EXPECTs that `actual` matches `expected` within `tol`; on failure writes
