@@ -20,16 +20,22 @@ std::uint32_t keep(const ClipVertex& v, VertexBuffer& clipped) {
     return std::uint32_t(i) | kClipped;
 }
 
-// Appends a set-up triangle with its vertex references (in setup's order), and its tile.
-void keepTriangle(const AssemblyInput& in, SetupTriangle t, const int order[3], const std::uint32_t ref[3],
-                  std::uint32_t prim, TriangleChunk& chunk) {
+// Completes a set-up triangle in its chunk with its vertex references (in setup's order), and
+// notes its tile.
+void finishTriangle(const AssemblyInput& in, SetupTriangle& t, const int order[3], const std::uint32_t ref[3],
+                    std::uint32_t prim, TriangleChunk& chunk) {
     for (int i = 0; i < 3; ++i) t.vertex[i] = ref[order[i]];
     t.primitive = prim;
     t.object = in.object;
-    chunk.triangles.push_back(t);
     const int tx = t.minX >> kTileOrder, ty = t.minY >> kTileOrder;
     const bool oneTile = tx == (t.maxX >> kTileOrder) && ty == (t.maxY >> kTileOrder);
     chunk.tileOf.push_back(oneTile ? std::uint32_t(ty * in.tilesX + tx) : kManyTiles);
+}
+
+void keepTriangle(const AssemblyInput& in, const SetupTriangle& t, const int order[3], const std::uint32_t ref[3],
+                  std::uint32_t prim, TriangleChunk& chunk) {
+    chunk.triangles.push_back(t);
+    finishTriangle(in, chunk.triangles.back(), order, ref, prim, chunk);
 }
 
 void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std::uint32_t ref[3], std::uint32_t prim,
@@ -52,13 +58,19 @@ struct SetupBatch {
 
     void flush(const AssemblyInput& in, TriangleChunk& chunk) {
         if (count == 8) {
-            SetupTriangle out[8];
+            // Setup writes the kept records straight into 8 unwritten places at the chunk's end:
+            // copied from a stack array instead, each record was reloaded in 16-byte pieces
+            // over its fields' narrower stores, failed store forwards that led assembly's time.
+            const std::size_t n = chunk.triangles.size();
+            chunk.triangles.resize(n + 8);
             int order[8][3];
-            for (unsigned kept = setupTrianglesAvx2(window, in.cull, in.width, in.height, out, order); kept;
-                 kept &= kept - 1) {
-                const int t = __builtin_ctz(kept);
-                keepTriangle(in, out[t], order[t], ref[t], prim[t], chunk);
+            SetupTriangle* t = chunk.triangles.data() + n;
+            const unsigned kept = setupTrianglesAvx2(window, in.cull, in.width, in.height, t, order);
+            for (unsigned bits = kept; bits; bits &= bits - 1, ++t) {
+                const int lane = __builtin_ctz(bits);
+                finishTriangle(in, *t, order[lane], ref[lane], prim[lane], chunk);
             }
+            chunk.triangles.resize(n + unsigned(__builtin_popcount(kept)));
         } else {
             for (int t = 0; t < count; ++t) setupAndKeep(in, window[t], ref[t], prim[t], chunk);
         }

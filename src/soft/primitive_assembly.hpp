@@ -13,10 +13,27 @@
 #include <phong/mesh.hpp>
 #include <phong/renderer.hpp>
 
+#include <memory>
+#include <utility>
+#include <vector>
+
 namespace phong::soft {
 
+// An allocator whose new elements start unwritten (SetupTriangle is an aggregate, an
+// implicit-lifetime type): primitive assembly grows `triangles` by a batch and lets setup
+// write each record in place, with stores of each field's own size, never read back.
+template <class T> struct UnwrittenAllocator : std::allocator<T> {
+    template <class U> struct rebind { using other = UnwrittenAllocator<U>; };
+    UnwrittenAllocator() = default;
+    template <class U> UnwrittenAllocator(const UnwrittenAllocator<U>&) noexcept {}
+    template <class U> void construct(U*) noexcept {}
+    template <class U, class... A> void construct(U* p, A&&... a) {
+        ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+    }
+};
+
 struct TriangleChunk {
-    std::vector<SetupTriangle> triangles;
+    std::vector<SetupTriangle, UnwrittenAllocator<SetupTriangle>> triangles;
     // Per triangle, the one tile its bounds lie in, or kManyTiles: what the binner reads,
     // written while the triangle is still in cache (a dense mesh's records are not, later).
     std::vector<std::uint32_t> tileOf;

@@ -31,9 +31,10 @@ bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, 
 bool setupTriangleMsaa(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]);
 
 // setupTriangle for 8 triangles at once with AVX2 (setup_avx2.cpp; call only where
-// avx2Available()): bit i of the result is set where triangle i is kept, and then out[i] and
-// order[i] are exactly what setupTriangle gives. Only edge, z, the bounds, front and small are
-// written, as by setupTriangle.
+// avx2Available()): bit i of the result is set where triangle i is kept, and then order[i] and
+// out[k], k the number of kept triangles before i, are exactly what setupTriangle gives (the
+// kept ones packed in lane order). Only edge, z, the bounds, front and small are written, as
+// by setupTriangle.
 unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
                             int order[8][3]);
 

@@ -207,15 +207,15 @@ unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, 
     _mm256_store_si256(reinterpret_cast<__m256i*>(smallLanes), small);
     _mm256_store_si256(reinterpret_cast<__m256i*>(frontLanes), front);
     _mm256_store_ps(za0, a0), _mm256_store_ps(zdx, dadx), _mm256_store_ps(zdy, dady);
-    for (unsigned bits = kept; bits; bits &= bits - 1) {
+    SetupTriangle* s = out;
+    for (unsigned bits = kept; bits; bits &= bits - 1, ++s) {
         const int t = __builtin_ctz(bits);
-        SetupTriangle& s = out[t];
-        for (int i = 0; i < 3; ++i) s.edge[i] = {std::int64_t(cs[i][t]), ex[i][t], ey[i][t]};
-        s.z = {za0[t], zdx[t], zdy[t]};
-        s.minX = std::int16_t(bounds[0][t]), s.minY = std::int16_t(bounds[1][t]);
-        s.maxX = std::int16_t(bounds[2][t]), s.maxY = std::int16_t(bounds[3][t]);
-        s.front = frontLanes[t] ? 1 : 0;
-        s.small = smallLanes[t] ? 1 : 0;
+        for (int i = 0; i < 3; ++i) s->edge[i] = {std::int64_t(cs[i][t]), ex[i][t], ey[i][t]};
+        s->z = {za0[t], zdx[t], zdy[t]};
+        s->minX = std::int16_t(bounds[0][t]), s->minY = std::int16_t(bounds[1][t]);
+        s->maxX = std::int16_t(bounds[2][t]), s->maxY = std::int16_t(bounds[3][t]);
+        s->front = frontLanes[t] ? 1 : 0;
+        s->small = smallLanes[t] ? 1 : 0;
         order[t][0] = frontLanes[t] ? 1 : 0, order[t][1] = frontLanes[t] ? 0 : 1, order[t][2] = 2;
     }
     return kept;

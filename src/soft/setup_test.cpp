@@ -160,7 +160,9 @@ TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetup) {
                     const bool keep = setupTriangle(window[t], cull, width, height, one, order);
                     ASSERT_EQ(keep, ((bits >> t) & 1u) != 0) << "group " << group << " lane " << t;
                     if (keep) {
-                        ASSERT_TRUE(sameSetup(one, order, batch[t], batchOrder[t])) << "group " << group << " lane " << t;
+                        const int packed = __builtin_popcount(bits & ((1u << t) - 1u)); // kept lanes before t
+                        ASSERT_TRUE(sameSetup(one, order, batch[packed], batchOrder[t]))
+                            << "group " << group << " lane " << t;
                     }
                     kept += keep;
                     ++tested;
