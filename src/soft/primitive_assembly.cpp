@@ -65,7 +65,8 @@ struct SetupBatch {
             chunk.triangles.resize(n + 8);
             int order[8][3];
             SetupTriangle* t = chunk.triangles.data() + n;
-            const unsigned kept = setupTrianglesAvx2(window, in.cull, in.width, in.height, t, order);
+            const unsigned kept = (avx512Available() ? setupTrianglesAvx512vl : setupTrianglesAvx2)(
+                window, in.cull, in.width, in.height, t, order);
             for (unsigned bits = kept; bits; bits &= bits - 1, ++t) {
                 const int lane = __builtin_ctz(bits);
                 finishTriangle(in, *t, order[lane], ref[lane], prim[lane], chunk);

@@ -37,6 +37,10 @@ bool setupTriangleMsaa(const glm::vec4 window[3], Cull cull, int width, int heig
 // by setupTriangle.
 unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
                             int order[8][3]);
+// The same function built with AVX-512VL (setup_avx512vl.cpp; call only where
+// avx512Available()): identical results.
+unsigned setupTrianglesAvx512vl(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
+                                int order[8][3]);
 
 // The shared part of every attribute plane of one triangle (lp_state_setup.c's dx01, dy20,
 // 1/area), from the float window coordinates with llvmpipe's half-pixel offset.
