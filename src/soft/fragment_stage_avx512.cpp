@@ -94,15 +94,17 @@ bool texelIsPixel(const FrameShading& frame, const ObjectShading& o) {
            o.material.diffuse == glm::vec3(1.0f);
 }
 
-// The span's texels, as shadeColours computes its texture coordinates.
-__m512i spanTexels(const Texture& map, const fragment::QuadBatch<simd::F16>& batch) {
-    const fragment::Pixels<simd::F16> p = fragment::pixelsOf(batch);
-    alignas(64) float s[16], t[16];
-    alignas(64) std::uint32_t rgba[16];
-    simd::store(s, fragment::varyingAt(batch, p, varying::uv));
-    simd::store(t, fragment::varyingAt(batch, p, varying::uv + 1));
-    detail::sampleQuadsRgba8Avx512(map, s, t, rgba);
-    return _mm512_load_si512(rgba);
+// The N spans' texels, as shadeColours computes their texture coordinates, into rgba.
+template <int N>
+void spanTexels(const Texture& map, const fragment::QuadBatch<simd::F16> batch[N], std::uint32_t rgba[16 * N]) {
+    static_assert(N <= detail::kMaxSpanBatches);
+    alignas(64) float s[16 * N], t[16 * N];
+    for (int k = 0; k < N; ++k) {
+        const fragment::Pixels<simd::F16> p = fragment::pixelsOf(batch[k]);
+        simd::store(s + 16 * k, fragment::varyingAt(batch[k], p, varying::uv));
+        simd::store(t + 16 * k, fragment::varyingAt(batch[k], p, varying::uv + 1));
+    }
+    detail::sampleSpansRgba8Avx512(map, s, t, N, rgba);
 }
 
 template <int N>
@@ -111,7 +113,9 @@ void shadeSpans(const FrameShading& frame, const FragmentStage::Interpolants& in
     for (int k = 0; k < N; ++k) batch[k] = spanBatch(in, x + 8 * k, y);
     const ObjectShading& o = frame.objects[in.object];
     if (texelIsPixel(frame, o)) {
-        for (int k = 0; k < N; ++k) storeSpan(spanTexels(*o.colourMap.texture, batch[k]), x + 8 * k, y, fb);
+        alignas(64) std::uint32_t rgba[16 * N];
+        spanTexels<N>(*o.colourMap.texture, batch, rgba);
+        for (int k = 0; k < N; ++k) storeSpan(_mm512_load_si512(rgba + 16 * k), x + 8 * k, y, fb);
         return;
     }
     simd::Vec3<simd::F16> c[N];

@@ -64,6 +64,10 @@ void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, Q
 // The same texels as RGBA8, alpha 255: what the framebuffer makes of sampleQuadsAvx512's colours
 // unchanged (md = texel × 1, Shading::None), since its conversion returns each 8-bit channel.
 void sampleQuadsRgba8Avx512(const Texture& texture, const float* s, const float* t, std::uint32_t out[16]);
+// sampleQuadsRgba8Avx512 of `count` (≤ kMaxSpanBatches) batches of 16 pixels side by side:
+// s[16k..16k+15], t[…] → out[16k..16k+15].
+inline constexpr int kMaxSpanBatches = 4;
+void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float* t, int count, std::uint32_t* out);
 // a + ((b − a)·w + 128) >> 8, llvmpipe's 8-bit lerp (pmulhrsw form), w in 0..255.
 inline int lerp8(int a, int b, int w) { return a + (((b - a) * w + 128) >> 8); }
 } // namespace detail

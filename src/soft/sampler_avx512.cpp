@@ -260,16 +260,13 @@ namespace {
     return _mm512_packus_epi16(lo, hi);
 }
 
-// The 4 quads' texels as RGBA8 where one vector pass serves them (false: Nearest, or more
-// than 16 levels and the quads straddle a level step; sampleEachQuad then).
-bool packedTexels(const Texture& texture, __m512 s16, __m512 t16, __m512i& rgba) {
-    if (texture.filter == Filter::Nearest || texture.levels.empty() || texture.levels[0].empty()) return false;
-    if (texture.filter != Filter::Trilinear) {
-        rgba = filterLevels(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
-                            s16, t16);
-        return true;
-    }
-    const MipLanes mip = mipLanes(texture, s16, t16);
+// Whether packedTexels' vector pass can serve this texture at all (not Nearest, a level 0).
+bool vectorFilter(const Texture& texture) {
+    return texture.filter != Filter::Nearest && !texture.levels.empty() && !texture.levels[0].empty();
+}
+
+// packedTexels of a trilinear texture whose quads' levels are `mip`.
+bool trilinearTexels(const Texture& texture, const MipLanes& mip, __m512 s16, __m512 t16, __m512i& rgba) {
     const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
     const int last = int(texture.levels.size()) - 1;
     // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone (the
@@ -284,6 +281,18 @@ bool packedTexels(const Texture& texture, __m512 s16, __m512 t16, __m512i& rgba)
     const __m512i next = _mm512_min_epi32(_mm512_add_epi32(mip.level0, _mm512_set1_epi32(1)), _mm512_set1_epi32(last));
     rgba = filterLevels(texture, levelsAt(texture, mip.level0), levelsAt(texture, next), mip.weight, s16, t16);
     return true;
+}
+
+// The 4 quads' texels as RGBA8 where one vector pass serves them (false: Nearest, or more
+// than 16 levels and the quads straddle a level step; sampleEachQuad then).
+bool packedTexels(const Texture& texture, __m512 s16, __m512 t16, __m512i& rgba) {
+    if (!vectorFilter(texture)) return false;
+    if (texture.filter != Filter::Trilinear) {
+        rgba = filterLevels(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
+                            s16, t16);
+        return true;
+    }
+    return trilinearTexels(texture, mipLanes(texture, s16, t16), s16, t16, rgba);
 }
 
 // Channel `shift` of every lane, v · (1/255).
@@ -319,15 +328,46 @@ void sampleQuadsAvx512(const Texture& texture, const float* s, const float* t, Q
     _mm512_storeu_ps(out.b, channel(rgba, 16));
 }
 
+namespace {
+
+// Texels' RGB8 with alpha 255.
+void storeRgba8(__m512i rgba, std::uint32_t out[16]) {
+    _mm512_storeu_si512(out, _mm512_or_si512(rgba, _mm512_set1_epi32(std::int32_t(0xFF000000u))));
+}
+
+// sampleEachQuad's colours as RGBA8, alpha 255, as the framebuffer converts them.
+void eachQuadRgba8(const Texture& texture, const float* s, const float* t, std::uint32_t out[16]) {
+    QuadsRgb c;
+    sampleEachQuad(texture, s, t, c);
+    const __m512i rgb = _mm512_or_si512(unorm8(c.r), _mm512_slli_epi32(unorm8(c.g), 8));
+    storeRgba8(_mm512_or_si512(rgb, _mm512_slli_epi32(unorm8(c.b), 16)), out);
+}
+
+} // namespace
+
 void sampleQuadsRgba8Avx512(const Texture& texture, const float* s, const float* t, std::uint32_t out[16]) {
     __m512i rgba;
-    if (!packedTexels(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t), rgba)) {
-        QuadsRgb c;
-        sampleEachQuad(texture, s, t, c);
-        rgba = _mm512_or_si512(unorm8(c.r), _mm512_slli_epi32(unorm8(c.g), 8));
-        rgba = _mm512_or_si512(rgba, _mm512_slli_epi32(unorm8(c.b), 16));
+    if (!packedTexels(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t), rgba)) return eachQuadRgba8(texture, s, t, out);
+    storeRgba8(rgba, out);
+}
+
+void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float* t, int count, std::uint32_t* out) {
+    if (!vectorFilter(texture) || texture.filter != Filter::Trilinear) {
+        for (int k = 0; k < count; ++k) sampleQuadsRgba8Avx512(texture, s + 16 * k, t + 16 * k, out + 16 * k);
+        return;
     }
-    _mm512_storeu_si512(out, _mm512_or_si512(rgba, _mm512_set1_epi32(std::int32_t(0xFF000000u))));
+    // Every batch's LOD first: these chains have no branch and run side by side; each
+    // batch's filtering then starts from its levels instead of waiting for them.
+    MipLanes mip[kMaxSpanBatches];
+    for (int k = 0; k < count; ++k)
+        mip[k] = mipLanes(texture, _mm512_loadu_ps(s + 16 * k), _mm512_loadu_ps(t + 16 * k));
+    for (int k = 0; k < count; ++k) {
+        __m512i rgba;
+        if (trilinearTexels(texture, mip[k], _mm512_loadu_ps(s + 16 * k), _mm512_loadu_ps(t + 16 * k), rgba))
+            storeRgba8(rgba, out + 16 * k);
+        else
+            eachQuadRgba8(texture, s + 16 * k, t + 16 * k, out + 16 * k);
+    }
 }
 
 } // namespace phong::soft::detail
