@@ -193,7 +193,7 @@ struct MipLanes {
     __m512i level0, weight;
 };
 
-MipLanes mipLanes(const Texture& texture, __m512 s, __m512 t) {
+[[gnu::always_inline]] inline MipLanes mipLanes(const Texture& texture, __m512 s, __m512 t) {
     const __m512 w = _mm512_set1_ps(float(texture.width())), h = _mm512_set1_ps(float(texture.height()));
     const __m512 s0 = _mm512_permute_ps(s, 0x00), s1 = _mm512_permute_ps(s, 0x55), s2 = _mm512_permute_ps(s, 0xAA);
     const __m512 t0 = _mm512_permute_ps(t, 0x00), t1 = _mm512_permute_ps(t, 0x55), t2 = _mm512_permute_ps(t, 0xAA);
@@ -266,7 +266,8 @@ bool vectorFilter(const Texture& texture) {
 }
 
 // packedTexels of a trilinear texture whose quads' levels are `mip`.
-bool trilinearTexels(const Texture& texture, const MipLanes& mip, __m512 s16, __m512 t16, __m512i& rgba) {
+[[gnu::always_inline]] inline bool trilinearTexels(const Texture& texture, const MipLanes& mip, __m512 s16, __m512 t16,
+                                                   __m512i& rgba) {
     const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
     const int last = int(texture.levels.size()) - 1;
     // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone (the
