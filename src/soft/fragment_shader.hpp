@@ -244,11 +244,12 @@ template <class F> inline void shadeQuads(const FrameShading& frame, const QuadB
 void shadeQuadPairAvx2(const FrameShading& frame, const FragmentStage::Interpolants* const in[2], const int x[2],
                        const int y[2], QuadColour out[2]);
 
-// fragment_stage_avx512.cpp: shadeQuads for the first `count` (1 to 4) quads of `jobs`, all of
-// one object, with AVX-512 (a short batch repeats its first quad), stored straight into the
-// framebuffer in the pixels of each job's lane mask (framebuffer.hpp's storeQuad, with the
-// same float → unorm8 conversion). Call only where avx512Available().
-void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
+// fragment_stage_avx512.cpp: shadeQuads for the first `count` (1 to 8) quads of `jobs`, all of
+// one object, with AVX-512 in batches of 4 (a short batch repeats its first quad; two batches
+// shaded side by side, shadeColours), stored straight into the framebuffer in the pixels of
+// each job's lane mask (framebuffer.hpp's storeQuad, with the same float → unorm8
+// conversion). Call only where avx512Available().
+void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[8], int count,
                            const Framebuffer& fb);
 // The same colours returned instead of stored (issue 17, MSAA's quad list): rgba[4q + i] =
 // pixel i of quad q (storeQuad's lane order), RGBA8 with alpha 255, all 4 pixels of each quad.

@@ -191,7 +191,8 @@ void FragmentStage::shade(const FrameShading& frame, const Framebuffer& fb, cons
     }
     if (pendingCount_ > 0 && pending_[0].in->object != job.in->object) flushPending(frame, fb);
     pending_[pendingCount_++] = job;
-    if (pendingCount_ == batch_) flushPending(frame, fb);
+    // AVX-512 shades two batches side by side (shadeStoreQuadsAvx512): 8 quads.
+    if (pendingCount_ == (batch_ == 4 ? 8 : batch_)) flushPending(frame, fb);
 }
 
 void FragmentStage::flushPending(const FrameShading& frame, const Framebuffer& fb) {

@@ -126,7 +126,7 @@ private:
     std::vector<Interpolants> cache_;
     std::vector<std::uint32_t> slot_; // per triangle of the tile: 1 + its slot in cache_, 0 until seen
     std::uint32_t slots_ = 0;
-    QuadJob pending_[4]; // quads of one object waiting for a full batch
+    QuadJob pending_[8]; // quads of one object waiting for a full batch (2 batches with AVX-512)
     int pendingCount_ = 0;
     int batch_ = 1;      // quads per shader call: 1, 2 or 4
 };

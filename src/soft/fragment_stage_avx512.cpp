@@ -51,10 +51,12 @@ void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jo
     _mm512_storeu_si512(rgba, shadeRgba8(frame, batchOf(jobs, count)));
 }
 
-void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
-                           const Framebuffer& fb) {
+namespace {
+
+// A batch's 16 pixels (RGBA8) into the lanes of its first `count` jobs.
+void storeJobs(__m512i pixels16, const FragmentStage::QuadJob jobs[4], int count, const Framebuffer& fb) {
     alignas(64) std::uint32_t rgba[16];
-    _mm512_store_si512(rgba, shadeRgba8(frame, batchOf(jobs, count)));
+    _mm512_store_si512(rgba, pixels16);
     Image& img = *fb.image;
     for (int q = 0; q < count; ++q) {
         // Masked stores write only the quad's lanes (and nothing past an odd-sized image's
@@ -69,6 +71,20 @@ void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJ
             _mm_mask_storeu_epi32(img.at(job.x, img.height - 2 - job.y), __mmask8((m >> 2) & 3u),
                                   _mm_srli_si128(pixels, 8));
     }
+}
+
+} // namespace
+
+void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[8], int count,
+                           const Framebuffer& fb) {
+    if (count <= 4) return storeJobs(shadeRgba8(frame, batchOf(jobs, count)), jobs, count, fb);
+    // Two batches side by side: each one's chains (normalize, pow, the sampler) overlap the
+    // other's, as the spans' do (shadeSpans).
+    const fragment::QuadBatch<simd::F16> batch[2] = {batchOf(jobs, 4), batchOf(jobs + 4, count - 4)};
+    simd::Vec3<simd::F16> c[2];
+    fragment::shadeColours(frame, batch, c);
+    storeJobs(rgba8(c[0]), jobs, 4, fb);
+    storeJobs(rgba8(c[1]), jobs + 4, count - 4, fb);
 }
 
 namespace {
