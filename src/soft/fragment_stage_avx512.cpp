@@ -51,10 +51,12 @@ void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jo
     _mm512_storeu_si512(rgba, shadeRgba8(frame, batchOf(jobs, count)));
 }
 
-void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,
-                           const Framebuffer& fb) {
+namespace {
+
+// A batch's 16 pixels (RGBA8) into the lanes of its first `count` jobs.
+void storeJobs(__m512i pixels16, const FragmentStage::QuadJob jobs[4], int count, const Framebuffer& fb) {
     alignas(64) std::uint32_t rgba[16];
-    _mm512_store_si512(rgba, shadeRgba8(frame, batchOf(jobs, count)));
+    _mm512_store_si512(rgba, pixels16);
     Image& img = *fb.image;
     for (int q = 0; q < count; ++q) {
         // Masked stores write only the quad's lanes (and nothing past an odd-sized image's
@@ -69,6 +71,20 @@ void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJ
             _mm_mask_storeu_epi32(img.at(job.x, img.height - 2 - job.y), __mmask8((m >> 2) & 3u),
                                   _mm_srli_si128(pixels, 8));
     }
+}
+
+} // namespace
+
+void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[8], int count,
+                           const Framebuffer& fb) {
+    if (count <= 4) return storeJobs(shadeRgba8(frame, batchOf(jobs, count)), jobs, count, fb);
+    // Two batches side by side: each one's chains (normalize, pow, the sampler) overlap the
+    // other's, as the spans' do (shadeSpans).
+    const fragment::QuadBatch<simd::F16> batch[2] = {batchOf(jobs, 4), batchOf(jobs + 4, count - 4)};
+    simd::Vec3<simd::F16> c[2];
+    fragment::shadeColours(frame, batch, c);
+    storeJobs(rgba8(c[0]), jobs, 4, fb);
+    storeJobs(rgba8(c[1]), jobs + 4, count - 4, fb);
 }
 
 namespace {
@@ -94,15 +110,17 @@ bool texelIsPixel(const FrameShading& frame, const ObjectShading& o) {
            o.material.diffuse == glm::vec3(1.0f);
 }
 
-// The span's texels, as shadeColours computes its texture coordinates.
-__m512i spanTexels(const Texture& map, const fragment::QuadBatch<simd::F16>& batch) {
-    const fragment::Pixels<simd::F16> p = fragment::pixelsOf(batch);
-    alignas(64) float s[16], t[16];
-    alignas(64) std::uint32_t rgba[16];
-    simd::store(s, fragment::varyingAt(batch, p, varying::uv));
-    simd::store(t, fragment::varyingAt(batch, p, varying::uv + 1));
-    detail::sampleQuadsRgba8Avx512(map, s, t, rgba);
-    return _mm512_load_si512(rgba);
+// The N spans' texels, as shadeColours computes their texture coordinates, into rgba.
+template <int N>
+void spanTexels(const Texture& map, const fragment::QuadBatch<simd::F16> batch[N], std::uint32_t rgba[16 * N]) {
+    static_assert(N <= detail::kMaxSpanBatches);
+    alignas(64) float s[16 * N], t[16 * N];
+    for (int k = 0; k < N; ++k) {
+        const fragment::Pixels<simd::F16> p = fragment::pixelsOf(batch[k]);
+        simd::store(s + 16 * k, fragment::varyingAt(batch[k], p, varying::uv));
+        simd::store(t + 16 * k, fragment::varyingAt(batch[k], p, varying::uv + 1));
+    }
+    detail::sampleSpansRgba8Avx512(map, s, t, N, rgba);
 }
 
 template <int N>
@@ -111,7 +129,9 @@ void shadeSpans(const FrameShading& frame, const FragmentStage::Interpolants& in
     for (int k = 0; k < N; ++k) batch[k] = spanBatch(in, x + 8 * k, y);
     const ObjectShading& o = frame.objects[in.object];
     if (texelIsPixel(frame, o)) {
-        for (int k = 0; k < N; ++k) storeSpan(spanTexels(*o.colourMap.texture, batch[k]), x + 8 * k, y, fb);
+        alignas(64) std::uint32_t rgba[16 * N];
+        spanTexels<N>(*o.colourMap.texture, batch, rgba);
+        for (int k = 0; k < N; ++k) storeSpan(_mm512_load_si512(rgba + 16 * k), x + 8 * k, y, fb);
         return;
     }
     simd::Vec3<simd::F16> c[N];
