@@ -26,7 +26,7 @@ for f in cmake/phong/phongConfig.cmake cmake/phong/phongConfigVersion.cmake pkgc
 done
 [[ -x "$prefix/bin/phong" ]] || fail "missing bin/phong"
 [[ -s "$prefix/share/man/man1/phong.1" ]] && grep -q "phong" "$prefix/share/man/man1/phong.1" || fail "missing man page"
-"$prefix/bin/phong" --version | grep -qx "phong 0.2.0" || fail "installed phong --version"
+[[ "$("$prefix/bin/phong" --version)" == "phong 0.2.0" ]] || fail "installed phong --version"
 
 # examples/cpp, with find_package and with pkg-config.
 cmake -S "$example" -B "$work/example" -G Ninja -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix" \
@@ -37,7 +37,10 @@ export PKG_CONFIG_PATH=$libdir/pkgconfig
 "$cxx" -O1 "$example/render_scene.cpp" $(pkg-config --cflags --libs phong) -Wl,-rpath,"$libdir" -o "$work/render_pc" ||
   fail "build examples/cpp with pkg-config"
 [[ "$(pkg-config --modversion phong)" == "0.2.0" ]] || fail "pkg-config --modversion"
-ldd "$work/example/render_scene" | grep -q "$libdir/libphong.so.0.2" || fail "the example does not use the installed library"
+# ldd's whole output first: `ldd | grep -q` under pipefail fails whenever grep quits at its match
+# before ldd has written the rest (SIGPIPE), which made this test fail now and then.
+linked=$(ldd "$work/example/render_scene")
+[[ "$linked" == *"$libdir/libphong.so.0.2"* ]] || fail "the example does not use the installed library"
 
 lights=(--light directional:dir=1,1,1 --light point:pos=0,40,20:color=1,0.6,0.3:atten=1,0,0.0005)
 backends=(soft)
