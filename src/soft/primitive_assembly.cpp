@@ -66,7 +66,7 @@ struct SetupBatch {
             int order[8][3];
             SetupTriangle* t = chunk.triangles.data() + n;
             const unsigned kept = (avx512Available() ? setupTrianglesAvx512vl : setupTrianglesAvx2)(
-                window, in.cull, in.width, in.height, t, order);
+                window, in.cull, in.width, in.height, t, order, in.samples > 1);
             for (unsigned bits = kept; bits; bits &= bits - 1, ++t) {
                 const int lane = __builtin_ctz(bits);
                 finishTriangle(in, *t, order[lane], ref[lane], prim[lane], chunk);
@@ -111,7 +111,7 @@ void clipAndSetup(const AssemblyInput& in, const std::uint32_t idx[3], std::uint
 void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t last, TriangleChunk& chunk) {
     const VertexBuffer& vb = *in.vertices;
     const std::vector<std::uint32_t>& indices = in.mesh->indices;
-    const bool batched = avx2Available() && in.samples == 1;
+    const bool batched = avx2Available();
     SetupBatch batch;
     for (std::size_t t = first; t < last; ++t) {
         const std::uint32_t idx[3] = {indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]};

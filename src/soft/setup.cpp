@@ -157,9 +157,6 @@ bool coversAPixelCentre(const SetupTriangle& t) {
     return _mm_movemask_epi8(covered) != 0;
 }
 
-// Samples lie at most 96/256 px (0.375) from the pixel centre on each axis (issue 17).
-constexpr int kSampleReach = 96;
-
 // setupTriangle (Msaa false) and setupTriangleMsaa (true): only the bounds, the pixel-centre
 // rejection and the small-triangle limit differ.
 template <bool Msaa>

@@ -24,6 +24,9 @@ constexpr float kMaxCoord = 16448.0f;
 // permutation setup rasterizes with (llvmpipe turns clockwise triangles by swapping v0, v1).
 bool setupTriangle(const glm::vec4 window[3], Cull cull, int width, int height, SetupTriangle& out, int order[3]);
 
+// Samples lie at most 96/256 px (0.375) from the pixel centre on each axis (issue 17).
+constexpr int kSampleReach = 96;
+
 // setupTriangle for 4× multisampling (issue 17): the same edges, z plane and front, but bounds
 // that hold every pixel whose sample positions (msaa_samples.hpp, within ±0.375 px of the
 // centre) the triangle may cover, no rejection of triangles that miss every pixel centre, and
@@ -34,13 +37,13 @@ bool setupTriangleMsaa(const glm::vec4 window[3], Cull cull, int width, int heig
 // avx2Available()): bit i of the result is set where triangle i is kept, and then order[i] and
 // out[k], k the number of kept triangles before i, are exactly what setupTriangle gives (the
 // kept ones packed in lane order). Only edge, z, the bounds, front and small are written, as
-// by setupTriangle.
+// by setupTriangle. With msaa, likewise exactly what setupTriangleMsaa gives.
 unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
-                            int order[8][3]);
+                            int order[8][3], bool msaa = false);
 // The same function built with AVX-512VL (setup_avx512vl.cpp; call only where
 // avx512Available()): identical results.
 unsigned setupTrianglesAvx512vl(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
-                                int order[8][3]);
+                                int order[8][3], bool msaa = false);
 
 // The shared part of every attribute plane of one triangle (lp_state_setup.c's dx01, dy20,
 // 1/area), from the float window coordinates with llvmpipe's half-pixel offset.

@@ -77,7 +77,7 @@ __m256i reduced(Wide e) {
 #endif
 
 unsigned PHONG_SETUP_TRIANGLES(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
-                               int order[8][3]) {
+                               int order[8][3], bool msaa) {
     const __m256i allOnes = _mm256_set1_epi32(-1);
     __m256 fx[3], fy[3], fz[3];
     for (int v = 0; v < 3; ++v) lanes(window, v, fx[v], fy[v], fz[v]);
@@ -112,12 +112,15 @@ unsigned PHONG_SETUP_TRIANGLES(const glm::vec4 (*window)[3], Cull cull, int widt
     const __m256i minY = _mm256_min_epi32(y[0], _mm256_min_epi32(y[1], y[2]));
     const __m256i maxY = _mm256_max_epi32(y[0], _mm256_max_epi32(y[1], y[2]));
     const __m256i roundUp = _mm256_set1_epi32(kFixedOne - 1), one = _mm256_set1_epi32(1), zero = _mm256_setzero_si256();
-    const __m256i bx0 = _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(minX, roundUp), kFixedOrder), zero);
-    const __m256i by0 = _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(minY, roundUp), kFixedOrder), zero);
+    // With 4× multisampling the bounds grow by the samples' reach (boundingBox's reach).
+    const __m256i reach = _mm256_set1_epi32(msaa ? kSampleReach : 0);
+    const __m256i up = _mm256_sub_epi32(roundUp, reach), down = _mm256_sub_epi32(reach, one);
+    const __m256i bx0 = _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(minX, up), kFixedOrder), zero);
+    const __m256i by0 = _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(minY, up), kFixedOrder), zero);
     const __m256i bx1 =
-        _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(maxX, one), kFixedOrder), _mm256_set1_epi32(width - 1));
+        _mm256_min_epi32(_mm256_srai_epi32(_mm256_add_epi32(maxX, down), kFixedOrder), _mm256_set1_epi32(width - 1));
     const __m256i by1 =
-        _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(maxY, one), kFixedOrder), _mm256_set1_epi32(height - 1));
+        _mm256_min_epi32(_mm256_srai_epi32(_mm256_add_epi32(maxY, down), kFixedOrder), _mm256_set1_epi32(height - 1));
     keep = _mm256_andnot_si256(_mm256_or_si256(_mm256_cmpgt_epi32(bx0, bx1), _mm256_cmpgt_epi32(by0, by1)), keep);
     if (_mm256_testz_si256(keep, keep)) return 0;
 
@@ -149,7 +152,8 @@ unsigned PHONG_SETUP_TRIANGLES(const glm::vec4 (*window)[3], Cull cull, int widt
     const __m256i w = _mm256_add_epi32(_mm256_sub_epi32(bx1, bx0), one),
                   h = _mm256_add_epi32(_mm256_sub_epi32(by1, by0), one);
     const __m256i pixels = _mm256_mullo_epi32(w, h);
-    const __m256i tested = _mm256_and_si256(keep, _mm256_cmpgt_epi32(_mm256_set1_epi32(17), pixels));
+    // With 4× none is rejected for missing every pixel centre (its samples may still be covered).
+    const __m256i tested = msaa ? zero : _mm256_and_si256(keep, _mm256_cmpgt_epi32(_mm256_set1_epi32(17), pixels));
     if (!_mm256_testz_si256(tested, tested)) {
         __m256i e[3], rowStart[3], sx[3], sy[3];
         for (int i = 0; i < 3; ++i) {
@@ -193,9 +197,9 @@ unsigned PHONG_SETUP_TRIANGLES(const glm::vec4 (*window)[3], Cull cull, int widt
     const __m256 dadx = _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(da01, dy20), _mm256_mul_ps(dy01, da20)), oneOverArea);
     const __m256 dady = _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(da20, dx01), _mm256_mul_ps(dx20, da01)), oneOverArea);
     const __m256 a0 = _mm256_sub_ps(fz[0], _mm256_add_ps(_mm256_mul_ps(dadx, px0), _mm256_mul_ps(dady, py0)));
-    const __m256i small =
-        _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(16 * kFixedOne), _mm256_sub_epi32(maxX, minX)),
-                         _mm256_cmpgt_epi32(_mm256_set1_epi32(16 * kFixedOne), _mm256_sub_epi32(maxY, minY)));
+    const __m256i smallLimit = _mm256_set1_epi32((msaa ? 15 : 16) * kFixedOne); // setup's kSmall
+    const __m256i small = _mm256_and_si256(_mm256_cmpgt_epi32(smallLimit, _mm256_sub_epi32(maxX, minX)),
+                                           _mm256_cmpgt_epi32(smallLimit, _mm256_sub_epi32(maxY, minY)));
 
     alignas(32) std::int32_t ex[3][8], ey[3][8], bounds[4][8], smallLanes[8], frontLanes[8];
     alignas(32) float za0[8], zdx[8], zdy[8];

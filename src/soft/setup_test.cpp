@@ -134,52 +134,53 @@ glm::vec4 randomVertex(std::mt19937& rng, glm::vec2 centre, float extent) {
     return v;
 }
 
-TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetup) {
+TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetupAt1xAnd4x) {
     if (!avx2Available()) GTEST_SKIP() << "this CPU has no AVX2: only the scalar setup runs";
     std::mt19937 rng(17);
     std::uniform_real_distribution<float> pos(-40.0f, 240.0f), pick(0.0f, 1.0f);
     const float extents[] = {0.6f, 1.5f, 3.0f, 8.0f, 30.0f, 400.0f};
     int kept = 0, tested = 0;
-    for (Cull cull : {Cull::None, Cull::Back, Cull::Front})
-        for (auto [width, height] : {std::pair{192, 160}, std::pair{1, 1}, std::pair{64, 7}})
-            for (int group = 0; group < 1500; ++group) {
-                glm::vec4 window[8][3];
-                for (auto& tri : window) {
-                    const glm::vec2 centre(pos(rng), pos(rng));
-                    const float extent = extents[std::size_t(rng() % 6)];
-                    for (glm::vec4& v : tri) v = randomVertex(rng, centre, extent);
-                    if (pick(rng) < 0.05f) tri[2] = tri[0];                          // zero area
-                    if (pick(rng) < 0.05f) tri[2] = tri[0] + 2.0f * (tri[1] - tri[0]); // collinear
-                }
-                SetupTriangle batch[8];
-                int batchOrder[8][3];
-                const unsigned bits = setupTrianglesAvx2(window, cull, width, height, batch, batchOrder);
-                if (avx512Available()) { // the AVX-512VL build of the same source: the same bytes
-                    SetupTriangle wide[8];
-                    int wideOrder[8][3];
-                    ASSERT_EQ(setupTrianglesAvx512vl(window, cull, width, height, wide, wideOrder), bits);
-                    int k = 0;
-                    for (int t = 0; t < 8; ++t)
-                        if ((bits >> t) & 1u) {
-                            ASSERT_TRUE(sameSetup(batch[k], batchOrder[t], wide[k], wideOrder[t])) << "group " << group;
-                            ++k;
-                        }
-                }
-                for (int t = 0; t < 8; ++t) {
-                    SetupTriangle one;
-                    int order[3];
-                    const bool keep = setupTriangle(window[t], cull, width, height, one, order);
-                    ASSERT_EQ(keep, ((bits >> t) & 1u) != 0) << "group " << group << " lane " << t;
-                    if (keep) {
-                        const int packed = __builtin_popcount(bits & ((1u << t) - 1u)); // kept lanes before t
-                        ASSERT_TRUE(sameSetup(one, order, batch[packed], batchOrder[t]))
-                            << "group " << group << " lane " << t;
+    for (bool msaa : {false, true}) // setupTriangle's results, and setupTriangleMsaa's
+        for (Cull cull : {Cull::None, Cull::Back, Cull::Front})
+            for (auto [width, height] : {std::pair{192, 160}, std::pair{1, 1}, std::pair{64, 7}})
+                for (int group = 0; group < 1500; ++group) {
+                    glm::vec4 window[8][3];
+                    for (auto& tri : window) {
+                        const glm::vec2 centre(pos(rng), pos(rng));
+                        const float extent = extents[std::size_t(rng() % 6)];
+                        for (glm::vec4& v : tri) v = randomVertex(rng, centre, extent);
+                        if (pick(rng) < 0.05f) tri[2] = tri[0];                          // zero area
+                        if (pick(rng) < 0.05f) tri[2] = tri[0] + 2.0f * (tri[1] - tri[0]); // collinear
                     }
-                    kept += keep;
-                    ++tested;
+                    SetupTriangle batch[8];
+                    int batchOrder[8][3];
+                    const unsigned bits = setupTrianglesAvx2(window, cull, width, height, batch, batchOrder, msaa);
+                    if (avx512Available()) { // the AVX-512VL build of the same source: the same bytes
+                        SetupTriangle wide[8];
+                        int wideOrder[8][3];
+                        ASSERT_EQ(setupTrianglesAvx512vl(window, cull, width, height, wide, wideOrder, msaa), bits);
+                        int k = 0;
+                        for (int t = 0; t < 8; ++t)
+                            if ((bits >> t) & 1u) {
+                                ASSERT_TRUE(sameSetup(batch[k], batchOrder[t], wide[k], wideOrder[t])) << "group " << group;
+                                ++k;
+                            }
+                    }
+                    for (int t = 0; t < 8; ++t) {
+                        SetupTriangle one;
+                        int order[3];
+                        const bool keep = (msaa ? setupTriangleMsaa : setupTriangle)(window[t], cull, width, height, one, order);
+                        ASSERT_EQ(keep, ((bits >> t) & 1u) != 0) << "group " << group << " lane " << t;
+                        if (keep) {
+                            const int packed = __builtin_popcount(bits & ((1u << t) - 1u)); // kept lanes before t
+                            ASSERT_TRUE(sameSetup(one, order, batch[packed], batchOrder[t]))
+                                << "group " << group << " lane " << t;
+                        }
+                        kept += keep;
+                        ++tested;
+                    }
                 }
-            }
-    EXPECT_GT(kept, 3000) << tested; // plenty of kept triangles were compared, not only rejections
+    EXPECT_GT(kept, 6000) << tested; // plenty of kept triangles were compared, not only rejections
 }
 
 } // namespace
