@@ -22,20 +22,22 @@ std::uint32_t keep(const ClipVertex& v, VertexBuffer& clipped) {
 
 // Completes a set-up triangle in its chunk with its vertex references (in setup's order), and
 // notes its tile.
-void finishTriangle(const AssemblyInput& in, SetupTriangle& t, const int order[3], const std::uint32_t ref[3],
-                    std::uint32_t prim, TriangleChunk& chunk) {
+// Returns its tileOf entry.
+[[gnu::always_inline]] inline std::uint32_t finishTriangle(const AssemblyInput& in, SetupTriangle& t,
+                                                           const int order[3], const std::uint32_t ref[3],
+                                                           std::uint32_t prim) {
     for (int i = 0; i < 3; ++i) t.vertex[i] = ref[order[i]];
     t.primitive = prim;
     t.object = in.object;
     const int tx = t.minX >> kTileOrder, ty = t.minY >> kTileOrder;
     const bool oneTile = tx == (t.maxX >> kTileOrder) && ty == (t.maxY >> kTileOrder);
-    chunk.tileOf.push_back(oneTile ? std::uint32_t(ty * in.tilesX + tx) : kManyTiles);
+    return oneTile ? std::uint32_t(ty * in.tilesX + tx) : kManyTiles;
 }
 
 void keepTriangle(const AssemblyInput& in, const SetupTriangle& t, const int order[3], const std::uint32_t ref[3],
                   std::uint32_t prim, TriangleChunk& chunk) {
     chunk.triangles.push_back(t);
-    finishTriangle(in, chunk.triangles.back(), order, ref, prim, chunk);
+    chunk.tileOf.push_back(finishTriangle(in, chunk.triangles.back(), order, ref, prim));
 }
 
 void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std::uint32_t ref[3], std::uint32_t prim,
@@ -67,11 +69,17 @@ struct SetupBatch {
             SetupTriangle* t = chunk.triangles.data() + n;
             const unsigned kept = (avx512Available() ? setupTrianglesAvx512vl : setupTrianglesAvx2)(
                 window, in.cull, in.width, in.height, t, order, in.samples > 1);
+            // tileOf grows once per batch and is written by index: a push_back per triangle
+            // kept finishTriangle out of line, its capacity test and end pointer in memory.
+            const unsigned keptCount = unsigned(__builtin_popcount(kept));
+            const std::size_t m = chunk.tileOf.size();
+            chunk.tileOf.resize(m + keptCount);
+            std::uint32_t* tile = chunk.tileOf.data() + m;
             for (unsigned bits = kept; bits; bits &= bits - 1, ++t) {
                 const int lane = __builtin_ctz(bits);
-                finishTriangle(in, *t, order[lane], ref[lane], prim[lane], chunk);
+                *tile++ = finishTriangle(in, *t, order[lane], ref[lane], prim[lane]);
             }
-            chunk.triangles.resize(n + unsigned(__builtin_popcount(kept)));
+            chunk.triangles.resize(n + keptCount);
         } else {
             for (int t = 0; t < count; ++t) setupAndKeep(in, window[t], ref[t], prim[t], chunk);
         }
