@@ -56,6 +56,18 @@ template <class F, class Get> inline F planeAt(const QuadBatch<F>& b, const Pixe
         const Plane& plane = get(*b.in[0]);
         return lanes<F>(plane.a0) + lanes<F>(plane.dadx) * p.xs + lanes<F>(plane.dady) * p.ys;
     }
+#if defined(PHONG_SIMD_AVX512)
+    if constexpr (kQuads<F> == 4) {
+        // Quad q's plane into 128-bit lane q, then each term broadcast within its lane: 3 inserts
+        // and 3 in-lane shuffles instead of a transpose (8) and 3 cross-lane permutes.
+        __m512 r = _mm512_castps128_ps512(_mm_loadu_ps(&get(*b.in[0]).a0));
+        r = _mm512_insertf32x4(r, _mm_loadu_ps(&get(*b.in[1]).a0), 1);
+        r = _mm512_insertf32x4(r, _mm_loadu_ps(&get(*b.in[2]).a0), 2);
+        r = _mm512_insertf32x4(r, _mm_loadu_ps(&get(*b.in[3]).a0), 3);
+        return F(_mm512_permute_ps(r, 0x00)) + F(_mm512_permute_ps(r, 0x55)) * p.xs +
+               F(_mm512_permute_ps(r, 0xAA)) * p.ys;
+    }
+#endif
     __m128 r[4];
     for (int q = 0; q < 4; ++q) r[q] = _mm_loadu_ps(&get(*b.in[q < kQuads<F> ? q : 0]).a0);
     _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]); // r[0]: each quad's a0, r[1]: dadx, r[2]: dady
