@@ -75,18 +75,6 @@ void storeJobs(__m512i pixels16, const FragmentStage::QuadJob jobs[4], int count
 
 } // namespace
 
-void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[8], int count,
-                           const Framebuffer& fb) {
-    if (count <= 4) return storeJobs(shadeRgba8(frame, batchOf(jobs, count)), jobs, count, fb);
-    // Two batches side by side: each one's chains (normalize, pow, the sampler) overlap the
-    // other's, as the spans' do (shadeSpans).
-    const fragment::QuadBatch<simd::F16> batch[2] = {batchOf(jobs, 4), batchOf(jobs + 4, count - 4)};
-    simd::Vec3<simd::F16> c[2];
-    fragment::shadeColours(frame, batch, c);
-    storeJobs(rgba8(c[0]), jobs, 4, fb);
-    storeJobs(rgba8(c[1]), jobs + 4, count - 4, fb);
-}
-
 namespace {
 
 fragment::QuadBatch<simd::F16> spanBatch(const FragmentStage::Interpolants& in, int x, int y) {
@@ -140,6 +128,31 @@ void shadeSpans(const FrameShading& frame, const FragmentStage::Interpolants& in
 }
 
 } // namespace
+
+void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[8], int count,
+                           const Framebuffer& fb) {
+    const ObjectShading& o = frame.objects[jobs[0].in->object];
+    if (texelIsPixel(frame, o)) { // the sampler's RGBA8 as it is, as the spans' (shadeSpans)
+        alignas(64) std::uint32_t rgba[32];
+        if (count <= 4) {
+            const fragment::QuadBatch<simd::F16> batch[1] = {batchOf(jobs, count)};
+            spanTexels<1>(*o.colourMap.texture, batch, rgba);
+            return storeJobs(_mm512_load_si512(rgba), jobs, count, fb);
+        }
+        const fragment::QuadBatch<simd::F16> batch[2] = {batchOf(jobs, 4), batchOf(jobs + 4, count - 4)};
+        spanTexels<2>(*o.colourMap.texture, batch, rgba);
+        storeJobs(_mm512_load_si512(rgba), jobs, 4, fb);
+        return storeJobs(_mm512_load_si512(rgba + 16), jobs + 4, count - 4, fb);
+    }
+    if (count <= 4) return storeJobs(shadeRgba8(frame, batchOf(jobs, count)), jobs, count, fb);
+    // Two batches side by side: each one's chains (normalize, pow, the sampler) overlap the
+    // other's, as the spans' do (shadeSpans).
+    const fragment::QuadBatch<simd::F16> batch[2] = {batchOf(jobs, 4), batchOf(jobs + 4, count - 4)};
+    simd::Vec3<simd::F16> c[2];
+    fragment::shadeColours(frame, batch, c);
+    storeJobs(rgba8(c[0]), jobs, 4, fb);
+    storeJobs(rgba8(c[1]), jobs + 4, count - 4, fb);
+}
 
 void shadeSpansAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y, int count,
                       const Framebuffer& fb) {
