@@ -84,6 +84,13 @@ double largestValue(Type t) {
     }
 }
 
+// Whether integer type `t` holds v: an ASCII number is checked as a binary one is by its size
+// (a count or an index of 2e31 would not fit the integers it is converted to).
+bool holds(Type t, double v) {
+    const bool isSigned = t == Type::Int8 || t == Type::Int16 || t == Type::Int32;
+    return v <= largestValue(t) && v >= (isSigned ? -largestValue(t) - 1.0 : 0.0);
+}
+
 struct Property {
     std::string name;
     Type type = Type::Float32;
@@ -135,7 +142,7 @@ class Values {
         double value = 0.0;
         auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
         if (ec != std::errc() || end != token.data() + token.size() || !std::isfinite(value) ||
-            (isInteger(t) && value != std::floor(value)))
+            (isInteger(t) && (value != std::floor(value) || !holds(t, value))))
             throw error("bad value '" + std::string(token) + "' in " + what);
         return value;
     }
@@ -403,7 +410,7 @@ class PlyReader {
             throw values_.error(what + " has " + std::to_string(items.size()) + " corners (at least 3)");
         polygon.clear();
         for (double x : items) {
-            if (x < 0.0 || x >= double(mesh_.positions.size()))
+            if (x < 0.0 || x >= double(mesh_.positions.size())) // x is an int or uint (the header's rule)
                 throw values_.error("vertex index " + std::to_string(std::int64_t(x)) + " in " + what +
                                     " out of range (" + std::to_string(mesh_.positions.size()) + " vertices)");
             polygon.push_back(mesh_.positions[std::size_t(x)]);

@@ -128,7 +128,12 @@ TEST(LoadPly, DamageIsAnErrorNamingWhere) {
     std::string badValue = text;
     badValue.replace(badValue.find("1.000000 0.000000 0.000000"), 8, "1.0x0000");
     std::string binary = binaryPly(false);
+    // ASCII integers beyond their type's range (the fuzzer's 2e31 reached a cast to an integer).
+    std::string hugeIndex = text.substr(0, text.size() - 10) + "4 0 1 2 2e31\n";
+    std::string hugeCount = text.substr(0, text.size() - 10) + "300 0 1 2\n";
     const Case cases[] = {
+        {hugeIndex, ":20: bad value '2e31' in face 0"},
+        {hugeCount, ":20: bad value '300' in face 0"},
         {"plx\n", ":1: not a PLY file (expected 'ply')"},
         {"ply\nelement vertex 1\nproperty float x\nend_header\n", ":2: the header has no 'format' line"},
         {"ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\nend_header\n", ":4: unknown property type 'half'"},
