@@ -107,13 +107,13 @@ if(PHONG_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# Sanitizer builds only (the asan preset): a no-op dlclose() in every executable, so that
-# Mesa's DRI driver stays mapped until LeakSanitizer's check at exit (the reason is in
-# cmake/sanitizer_no_dlclose.cpp). Never in a release build.
-option(PHONG_NO_DLCLOSE "Link a no-op dlclose() into every executable (sanitizer builds only)" OFF)
-if(PHONG_NO_DLCLOSE)
-  add_library(phong_no_dlclose OBJECT ${CMAKE_SOURCE_DIR}/cmake/sanitizer_no_dlclose.cpp)
-  target_link_libraries(phong_no_dlclose PRIVATE phong_warnings)
+# Sanitizer builds only (the asan preset): in every executable a no-op dlclose(), so that
+# Mesa's DRI driver stays mapped until LeakSanitizer's check at exit, and AddressSanitizer's
+# default options (the reasons are in cmake/sanitizer_hooks.cpp). Never in a release build.
+option(PHONG_SANITIZER_HOOKS "Link cmake/sanitizer_hooks.cpp into every executable (sanitizer builds only)" OFF)
+if(PHONG_SANITIZER_HOOKS)
+  add_library(phong_sanitizer_hooks OBJECT ${CMAKE_SOURCE_DIR}/cmake/sanitizer_hooks.cpp)
+  target_link_libraries(phong_sanitizer_hooks PRIVATE phong_warnings)
   # phong_executables(DIR OUT): every executable target defined in DIR or below it.
   function(phong_executables dir out)
     set(found)
@@ -133,7 +133,7 @@ if(PHONG_NO_DLCLOSE)
   endfunction()
   phong_executables(${CMAKE_SOURCE_DIR} executables)
   foreach(target IN LISTS executables)
-    target_link_libraries(${target} PRIVATE phong_no_dlclose)
+    target_link_libraries(${target} PRIVATE phong_sanitizer_hooks)
     target_link_options(${target} PRIVATE -Wl,--export-dynamic-symbol=dlclose)
   endforeach()
 endif()

@@ -40,15 +40,15 @@ golden: build
 
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset: clang,
 # one build for these tests and for the fuzzers below). Leak detection is on, with no
-# suppressions: the build's no-op dlclose() (cmake/sanitizer_no_dlclose.cpp) keeps Mesa's
-# driver mapped until LeakSanitizer's check at exit. A test whose only failure is LeakSanitizer's
-# own tracer crashing at exit (not a leak) is rerun once: scripts/ctest-sanitized.sh.
+# suppressions: the build's no-op dlclose() keeps Mesa's driver mapped until LeakSanitizer's
+# check at exit, and its default options turn off a misreading of dynamic TLS that crashed
+# LeakSanitizer's tracer (cmake/sanitizer_hooks.cpp).
 SAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 asan-test: deps
 	cmake --preset asan
 	cmake --build build/asan -j$(JOBS)
-	$(SAN_ENV) scripts/ctest-sanitized.sh build/asan -j$(JOBS) --output-on-failure --timeout 900
+	$(SAN_ENV) ctest --test-dir build/asan -j$(JOBS) --output-on-failure --timeout 900
 
 # libFuzzer targets (fuzz/, in the asan preset's build): each runs FUZZ_SECONDS on its seed
 # corpus fuzz/corpus/NAME. After `make asan-test` nothing is left to build.
