@@ -198,7 +198,12 @@ void FragmentStage::shade(const FrameShading& frame, const Framebuffer& fb, cons
 void FragmentStage::flushPending(const FrameShading& frame, const Framebuffer& fb) {
     if (pendingCount_ == 0) return;
     if (batch_ == 4) {
-        shadeStoreQuadsAvx512(frame, pending_, pendingCount_, fb);
+        if (packsAvx512(frame, pending_[0].in->object)) {
+            if (!packed_) packed_ = std::make_unique<PackedFragments>();
+            packQuadsAvx512(frame, pending_, pendingCount_, *packed_, fb);
+        } else {
+            shadeStoreQuadsAvx512(frame, pending_, pendingCount_, fb);
+        }
         pendingCount_ = 0;
         return;
     }
@@ -268,6 +273,7 @@ void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTri
         else fillBackground(fb, tileX, tileY + ly, w, 2);
     }
     flushPending(frame, fb);
+    if (packed_) drainPackedAvx512(frame, *packed_, fb);
 }
 
 } // namespace phong::soft

@@ -23,6 +23,7 @@
 #include <phong/renderer.hpp>
 #include <phong/scene.hpp>
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -70,6 +71,23 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
 struct TileTriangle {
     const SetupTriangle* triangle;
     const TriangleChunk* chunk;
+};
+
+// AVX-512 (fragment_stage_avx512.cpp): the covered pixels of quads of one object, packed 16 to
+// a vector. Quads are interpolated, and their LOD found, 4 at a time as before (every pixel of
+// a quad, helper pixels included); only the covered ones go on, packed, to the rest of the
+// shader (normalize, the lights, the sampler's filtering, the stores), so a quad's uncovered
+// pixels cost nothing there: on ~20-pixel triangles 39 % of the quads' lanes, on ~1-pixel ones
+// 73 % (docs/design-notes.md, "Packed fragments"). Each value goes through the same operations
+// as in a quad, so every pixel is bit for bit what the quad path makes of it.
+struct PackedFragments {
+    static constexpr int kValues = 14;   // s, t, n (3), v (3), worldPos (3), v_colour (3)
+    static constexpr int kCapacity = 64; // < 32 waiting + 16 packed + 16 written past the last
+    alignas(64) float value[kValues][kCapacity] = {};
+    alignas(64) std::int32_t level[3][kCapacity] = {}, weight[3][kCapacity] = {}; // per map: the quad's mip
+    alignas(64) std::int32_t pixel[kCapacity] = {}; // index of the pixel in the Image (row-major, top row first)
+    int count = 0;
+    std::uint16_t object = 0;
 };
 
 // Per-thread scratch: the interpolant planes of the tile's triangles, built when a triangle
@@ -130,6 +148,7 @@ private:
     std::vector<Interpolants> cache_;
     std::vector<std::uint32_t> slot_; // per triangle of the tile: 1 + its slot in cache_, 0 until seen
     std::uint32_t slots_ = 0;
+    std::unique_ptr<PackedFragments> packed_; // AVX-512: made on first use
     QuadJob pending_[8]; // quads of one object waiting for a full batch (2 batches with AVX-512)
     int pendingCount_ = 0;
     int batch_ = 1;      // quads per shader call: 1, 2 or 4

@@ -162,4 +162,221 @@ void shadeSpansAvx512(const FrameShading& frame, const FragmentStage::Interpolan
     if (count) shadeSpans<1>(frame, in, x, y, fb);
 }
 
+// ---- Packed fragments (PackedFragments, fragment_stage.hpp) ----------------------------------
+
+namespace {
+
+using simd::F16;
+using simd::Vec3;
+using Packed = PackedFragments;
+enum : int { kS = 0, kT = 1, kN = 2, kV = 5, kWorld = 8, kColour = 11 };
+
+bool lit(const FrameShading& frame) {
+    return frame.shading == Shading::Fragment || frame.shading == Shading::Flat;
+}
+
+// Whether a light reads worldPos: a point or spot light, or one that casts a shadow.
+bool readsWorldPos(const FrameShading& frame) {
+    for (const ShadingLight& l : frame.lights)
+        if (l.light.type != LightType::Directional || l.shadow) return true;
+    return false;
+}
+
+const MapShading& mapOf(const ObjectShading& o, int m) {
+    return m == 0 ? o.colourMap : m == 1 ? o.specularMap : o.emissiveMap;
+}
+
+// The lanes of `mask`, packed, stored from `at` (16 floats written: the packed ones, then zeros).
+void packTo(float* at, __mmask16 mask, F16 v) { _mm512_storeu_ps(at, _mm512_maskz_compress_ps(mask, v)); }
+void packTo(std::int32_t* at, __mmask16 mask, __m512i v) {
+    _mm512_storeu_si512(at, _mm512_maskz_compress_epi32(mask, v));
+}
+void packTo(float* const at[3], int offset, __mmask16 mask, const Vec3<F16>& v) {
+    packTo(at[0] + offset, mask, v.x), packTo(at[1] + offset, mask, v.y), packTo(at[2] + offset, mask, v.z);
+}
+
+Vec3<F16> loadVec3(const Packed& p, int value, int row) {
+    return {simd::load(p.value[value] + 16 * row, F16{}), simd::load(p.value[value + 1] + 16 * row, F16{}),
+            simd::load(p.value[value + 2] + 16 * row, F16{})};
+}
+
+// texture(map, v_texCoord).rgb of packed row `row`, each lane at its quad's mip (the quad's
+// texel(), fragment_shader.hpp).
+Vec3<F16> packedTexel(const MapShading& map, int m, const Packed& p, int row) {
+    if (!map.texture) return simd::lanes3<F16>(map.constant);
+    detail::QuadsRgb c;
+    detail::sampleLanesAvx512(*map.texture, p.value[kS] + 16 * row, p.value[kT] + 16 * row, p.level[m] + 16 * row,
+                              p.weight[m] + 16 * row, c);
+    return {simd::load(c.r, F16{}), simd::load(c.g, F16{}), simd::load(c.b, F16{})};
+}
+
+// md of a packed row: diffuseColour (fragment_shader.hpp).
+Vec3<F16> packedDiffuse(const ObjectShading& o, const Packed& p, int row) {
+    Vec3<F16> md = packedTexel(o.colourMap, 0, p, row) * simd::lanes3<F16>(o.material.diffuse);
+    if (o.vertexColours) md = md * loadVec3(p, kColour, row);
+    return md;
+}
+
+// litColours (fragment_shader.hpp) of N packed rows: the same phases, the same operations on
+// each lane. n arrives with normalSign applied before normalize (−x · s = −(x · s) exactly).
+template <int N>
+PHONG_ALWAYS_INLINE void packedLitColours(const FrameShading& frame, const ObjectShading& o, const Packed& p,
+                                          Vec3<F16> (&out)[N]) {
+    const Material& mat = o.material;
+    const bool any = !frame.lights.empty();
+    const bool firstOnly = frame.lights.size() == 1 && !frame.lights[0].shadow;
+    const bool world = readsWorldPos(frame);
+    Vec3<F16> n[N], v[N], worldPos[N];
+    quad::LightFactors<F16> first[N];
+    for (int k = 0; k < N; ++k) {
+        Vec3<F16> nk = loadVec3(p, kN, k);
+        if (frame.shading != Shading::Flat) nk = simd::normalize(nk);
+        nk = simd::opaque(nk);
+        const Vec3<F16> vk = simd::opaque(simd::normalize(loadVec3(p, kV, k)));
+        const Vec3<F16> worldPosK = world ? simd::opaque(loadVec3(p, kWorld, k)) : simd::lanes3<F16>(glm::vec3(0.0f));
+        if (any) first[k] = quad::lightFactors(frame.lights[0], nk, vk, worldPosK, mat.shininess, frame.blinn);
+        if (!firstOnly) n[k] = nk, v[k] = vk, worldPos[k] = worldPosK;
+    }
+    for (int k = 0; k < N; ++k) {
+        const Vec3<F16> md = simd::opaque(packedDiffuse(o, p, k));
+        const Vec3<F16> ms = simd::opaque(packedTexel(o.specularMap, 1, p, k).x * simd::lanes3<F16>(mat.specular));
+        const Vec3<F16> me = simd::opaque(packedTexel(o.emissiveMap, 2, p, k) * simd::lanes3<F16>(mat.emissive));
+        quad::SurfaceColours<F16> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
+        quad::Terms<F16> t =
+            firstOnly ? quad::firstLightTerms(first[k], m, frame.lights[0])
+                      : quad::sumTerms(any ? &first[k] : nullptr, n[k], v[k], worldPos[k], m, frame.lights);
+        out[k] = simd::opaque(t.diffuse) + simd::opaque(t.specular) + simd::lanes3<F16>(t.ambient) +
+                 simd::opaque(t.emissive);
+    }
+}
+
+// Lanes [0, count) of a packed row's RGBA8 into their pixels.
+void storePacked(__m512i rgba, const std::int32_t* pixel, int count, const Framebuffer& fb) {
+    alignas(64) std::uint32_t c[16];
+    _mm512_store_si512(c, rgba);
+    std::uint32_t* image = reinterpret_cast<std::uint32_t*>(fb.image->pixels.data());
+    for (int i = 0; i < count; ++i) image[pixel[i]] = c[i];
+}
+
+// Shades rows [0, N) of the packed pixels, `count` of them (16 · (N − 1) < count ≤ 16 · N).
+template <int N> void shadePacked(const FrameShading& frame, Packed& p, int count, const Framebuffer& fb) {
+    const ObjectShading& o = frame.objects[p.object];
+    if (texelIsPixel(frame, o)) {
+        for (int k = 0; k < N; ++k) {
+            alignas(64) std::uint32_t rgba[16];
+            detail::sampleLanesRgba8Avx512(*o.colourMap.texture, p.value[kS] + 16 * k, p.value[kT] + 16 * k,
+                                           p.level[0] + 16 * k, p.weight[0] + 16 * k, rgba);
+            storePacked(_mm512_load_si512(rgba), p.pixel + 16 * k, std::min(count - 16 * k, 16), fb);
+        }
+        return;
+    }
+    Vec3<F16> c[N];
+    if (lit(frame)) packedLitColours<N>(frame, o, p, c);
+    else
+        for (int k = 0; k < N; ++k) c[k] = packedDiffuse(o, p, k); // Shading::None: unlitColour
+    for (int k = 0; k < N; ++k) storePacked(rgba8(c[k]), p.pixel + 16 * k, std::min(count - 16 * k, 16), fb);
+}
+
+// Shades every pixel waiting.
+void drain(const FrameShading& frame, Packed& p, const Framebuffer& fb) {
+    if (p.count > 16) shadePacked<2>(frame, p, p.count, fb);
+    else if (p.count > 0) shadePacked<1>(frame, p, p.count, fb);
+    p.count = 0;
+}
+
+// Moves pixels [from, count) to the front.
+void shiftDown(Packed& p, int from) {
+    const int left = p.count - from; // < 16
+    for (auto& row : p.value) _mm512_storeu_ps(row, _mm512_loadu_ps(row + from));
+    for (int m = 0; m < 3; ++m) {
+        _mm512_storeu_si512(p.level[m], _mm512_loadu_si512(p.level[m] + from));
+        _mm512_storeu_si512(p.weight[m], _mm512_loadu_si512(p.weight[m] + from));
+    }
+    _mm512_storeu_si512(p.pixel, _mm512_loadu_si512(p.pixel + from));
+    p.count = left;
+}
+
+// Packs the covered pixels of up to 4 jobs (one batch).
+void packBatch(const FrameShading& frame, const ObjectShading& o, const FragmentStage::QuadJob* jobs, int count,
+               Packed& p, const Framebuffer& fb) {
+    const Image& img = *fb.image;
+    unsigned mask = 0;
+    for (int q = 0; q < count; ++q) {
+        unsigned m = jobs[q].lanes; // nothing past an odd-sized image's last column or row
+        if (jobs[q].x + 1 >= img.width) m &= ~0xAu;
+        if (jobs[q].y + 1 >= img.height) m &= ~0xCu;
+        mask |= m << (4 * q);
+    }
+    if (!mask) return;
+    const __mmask16 lanes = __mmask16(mask);
+    const int at = p.count;
+    const fragment::QuadBatch<F16> b = batchOf(jobs, count);
+    const fragment::Pixels<F16> px = fragment::pixelsOf(b);
+    const F16 s = fragment::varyingAt(b, px, varying::uv), t = fragment::varyingAt(b, px, varying::uv + 1);
+    packTo(p.value[kS] + at, lanes, s);
+    packTo(p.value[kT] + at, lanes, t);
+    const bool isLit = lit(frame);
+    alignas(64) float ss[16], ts[16];
+    simd::store(ss, s), simd::store(ts, t);
+    for (int m = 0; m < (isLit ? 3 : 1); ++m)
+        if (const Texture* texture = mapOf(o, m).texture) {
+            alignas(64) std::int32_t level[16], weight[16];
+            detail::quadMipAvx512(*texture, ss, ts, level, weight);
+            packTo(p.level[m] + at, lanes, _mm512_load_si512(level));
+            packTo(p.weight[m] + at, lanes, _mm512_load_si512(weight));
+        }
+    float* const n[3] = {p.value[kN], p.value[kN + 1], p.value[kN + 2]};
+    float* const v[3] = {p.value[kV], p.value[kV + 1], p.value[kV + 2]};
+    float* const w[3] = {p.value[kWorld], p.value[kWorld + 1], p.value[kWorld + 2]};
+    float* const c[3] = {p.value[kColour], p.value[kColour + 1], p.value[kColour + 2]};
+    if (isLit) {
+        Vec3<F16> normal = frame.shading == Shading::Flat ? fragment::flatNormalOf(b)
+                                                          : fragment::vec3At(b, px, varying::normal);
+        if (o.twoSided) normal = fragment::normalSign(b, true) * normal;
+        packTo(n, at, lanes, normal);
+        packTo(v, at, lanes, fragment::vec3At(b, px, varying::view));
+        if (readsWorldPos(frame)) packTo(w, at, lanes, fragment::vec3At(b, px, varying::worldPos));
+    }
+    if (o.vertexColours) packTo(c, at, lanes, fragment::vec3At(b, px, varying::colour));
+    // Pixel i of quad q is (x + (i & 1), y + (i >> 1)) in GL window coordinates; rows of the
+    // Image go top first.
+    const __m512i perQuad = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+    const __m512i x = _mm512_add_epi32(_mm512_permutexvar_epi32(perQuad, _mm512_castsi128_si512(b.x)),
+                                       _mm512_setr_epi32(0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1));
+    const __m512i y = _mm512_add_epi32(_mm512_permutexvar_epi32(perQuad, _mm512_castsi128_si512(b.y)),
+                                       _mm512_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1));
+    const __m512i row = _mm512_sub_epi32(_mm512_set1_epi32(img.height - 1), y);
+    packTo(p.pixel + at, lanes, _mm512_add_epi32(_mm512_mullo_epi32(row, _mm512_set1_epi32(img.width)), x));
+    p.count += __builtin_popcount(mask);
+}
+
+} // namespace
+
+bool packsAvx512(const FrameShading& frame, std::uint16_t object) {
+    if (frame.shading == Shading::Vertex) return false;
+    const ObjectShading& o = frame.objects[object];
+    for (int m = 0; m < 3; ++m)
+        if (const Texture* texture = mapOf(o, m).texture; texture && !detail::packedLanesServe(*texture)) return false;
+    return true;
+}
+
+void packQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[8], int count,
+                     PackedFragments& packed, const Framebuffer& fb) {
+    const std::uint16_t object = jobs[0].in->object;
+    if (packed.count && packed.object != object) drain(frame, packed, fb);
+    packed.object = object;
+    const ObjectShading& o = frame.objects[object];
+    for (int first = 0; first < count; first += 4) {
+        packBatch(frame, o, jobs + first, std::min(count - first, 4), packed, fb);
+        if (packed.count >= 32) {
+            shadePacked<2>(frame, packed, 32, fb);
+            shiftDown(packed, 32);
+        }
+    }
+}
+
+void drainPackedAvx512(const FrameShading& frame, PackedFragments& packed, const Framebuffer& fb) {
+    drain(frame, packed, fb);
+}
+
 } // namespace phong::soft

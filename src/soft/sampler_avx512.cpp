@@ -243,7 +243,10 @@ namespace {
 
 // Level 0 (level1 unused), or level0 and level1 blended by `weight`: RGBA8 per 32-bit lane
 // (pixels 0..3 of each quad in order). The LevelLanes are built in place, never copied: a copy
-// reloads their scalar `base` within a vector, which stalls store forwarding.
+// reloads their scalar `base` within a vector, which stalls store forwarding. `PerLane`: the
+// weight may differ within a quad's 4 lanes (packed lanes, each from its own quad), else it is
+// the quad's in all four.
+template <bool PerLane = false>
 [[gnu::always_inline]] inline __m512i filterLevels(const Texture& texture, const LevelLanes& level0, const LevelLanes& level1, __m512i weight,
                      __m512 s16, __m512 t16) {
     __m512i lo, hi;
@@ -253,9 +256,16 @@ namespace {
         // (a + ((b − a)·0 + 128) >> 8 = a), as the AVX2 sampler, which skips the blend then.
         __m512i lo1, hi1;
         bilinear(texture, level1, s16, t16, lo1, hi1);
-        const __m512i w7 = _mm512_or_si512(_mm512_slli_epi32(weight, 7), _mm512_slli_epi32(weight, 23));
-        lo = lerp16(lo, lo1, w7);
-        hi = lerp16(hi, hi1, w7);
+        if constexpr (PerLane) {
+            __m512i wLo, wHi;
+            broadcastWeights(weight, wLo, wHi);
+            lo = lerp16(lo, lo1, wLo);
+            hi = lerp16(hi, hi1, wHi);
+        } else {
+            const __m512i w7 = _mm512_or_si512(_mm512_slli_epi32(weight, 7), _mm512_slli_epi32(weight, 23));
+            lo = lerp16(lo, lo1, w7);
+            hi = lerp16(hi, hi1, w7);
+        }
     }
     return _mm512_packus_epi16(lo, hi);
 }
@@ -266,6 +276,7 @@ bool vectorFilter(const Texture& texture) {
 }
 
 // packedTexels of a trilinear texture whose quads' levels are `mip`.
+template <bool PerLane = false>
 [[gnu::always_inline]] inline bool trilinearTexels(const Texture& texture, const MipLanes& mip, __m512 s16, __m512 t16,
                                                    __m512i& rgba) {
     const int first = _mm_cvtsi128_si32(_mm512_castsi512_si128(mip.level0));
@@ -273,14 +284,15 @@ bool vectorFilter(const Texture& texture) {
     // A quad of weight > 0 blends level0 with level0 + 1; the others use level0 alone (the
     // blend with weight 0 is the identity, so level0 + 1, or the last level, serves them).
     if (!_mm512_cmpneq_epi32_mask(mip.level0, _mm512_set1_epi32(first))) {
-        rgba = filterLevels(texture, oneLevel(texture.levels[std::size_t(first)]),
-                            oneLevel(texture.levels[std::size_t(std::min(first + 1, last))]), mip.weight, s16, t16);
+        rgba = filterLevels<PerLane>(texture, oneLevel(texture.levels[std::size_t(first)]),
+                                     oneLevel(texture.levels[std::size_t(std::min(first + 1, last))]), mip.weight, s16,
+                                     t16);
         return true;
     }
     if (last >= 16) return false;
     // The quads straddle a level step: each lane on its own level.
     const __m512i next = _mm512_min_epi32(_mm512_add_epi32(mip.level0, _mm512_set1_epi32(1)), _mm512_set1_epi32(last));
-    rgba = filterLevels(texture, levelsAt(texture, mip.level0), levelsAt(texture, next), mip.weight, s16, t16);
+    rgba = filterLevels<PerLane>(texture, levelsAt(texture, mip.level0), levelsAt(texture, next), mip.weight, s16, t16);
     return true;
 }
 
@@ -369,6 +381,56 @@ void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float*
         else
             eachQuadRgba8(texture, s + 16 * k, t + 16 * k, out + 16 * k);
     }
+}
+
+} // namespace phong::soft::detail
+
+namespace phong::soft::detail {
+
+bool packedLanesServe(const Texture& texture) {
+    return vectorFilter(texture) && texture.levels.size() <= 16;
+}
+
+void quadMipAvx512(const Texture& texture, const float* s, const float* t, std::int32_t level0[16],
+                   std::int32_t weight[16]) {
+    if (texture.filter != Filter::Trilinear) { // one level, no blend
+        _mm512_storeu_si512(level0, _mm512_setzero_si512());
+        _mm512_storeu_si512(weight, _mm512_setzero_si512());
+        return;
+    }
+    const MipLanes mip = mipLanes(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t));
+    _mm512_storeu_si512(level0, mip.level0);
+    _mm512_storeu_si512(weight, mip.weight);
+}
+
+namespace {
+
+// The texels of 16 lanes that each bring their quad's level and weight (quadMipAvx512).
+__m512i laneTexels(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
+                   const std::int32_t* weight) {
+    const __m512 s16 = _mm512_loadu_ps(s), t16 = _mm512_loadu_ps(t);
+    const MipLanes mip{_mm512_loadu_si512(level0), _mm512_loadu_si512(weight)};
+    if (texture.filter != Filter::Trilinear)
+        return filterLevels(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
+                            s16, t16);
+    __m512i rgba;
+    trilinearTexels<true>(texture, mip, s16, t16, rgba); // packedLanesServe: ≤ 16 levels, never false
+    return rgba;
+}
+
+} // namespace
+
+void sampleLanesAvx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
+                       const std::int32_t* weight, QuadsRgb& out) {
+    const __m512i rgba = laneTexels(texture, s, t, level0, weight);
+    _mm512_storeu_ps(out.r, channel(rgba, 0));
+    _mm512_storeu_ps(out.g, channel(rgba, 8));
+    _mm512_storeu_ps(out.b, channel(rgba, 16));
+}
+
+void sampleLanesRgba8Avx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
+                            const std::int32_t* weight, std::uint32_t out[16]) {
+    storeRgba8(laneTexels(texture, s, t, level0, weight), out);
 }
 
 } // namespace phong::soft::detail

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace phong {
@@ -180,6 +182,77 @@ TEST(SoftRenderer, Avx512AndAvx2ImagesAreByteIdentical) {
             soft::forceAvx2ForTesting(false);
             EXPECT_EQ(avx512.pixels, avx2.pixels) << int(shading) << " blinn " << blinn;
         }
+}
+
+// The AVX-512 fragment stage packs the covered pixels of quads 16 to a vector (PackedFragments,
+// fragment_stage.hpp); AVX2 shades whole quads. Both must give the same bytes wherever packing
+// can go wrong: each map with its own LOD (specular and emissive maps of other sizes), a
+// bilinear map and a Nearest one (not packed) beside trilinear ones, vertex colours, two-sided
+// lighting, shadows and a spot light (worldPos), Shading::None with a colour factor, objects
+// alternating within a tile (pixels of one object waiting while another's are packed), and
+// an odd image size (quads past the last column and row).
+TEST(SoftRenderer, PackedFragmentsShadeAsWholeQuadsDo) {
+    if (!soft::avx512Available()) GTEST_SKIP() << "no AVX-512 on this CPU: nothing is packed";
+#if defined(__clang__)
+    GTEST_SKIP() << "byte identity across SIMD widths is a property of the GCC build";
+#endif
+    Scene scene = topDownScene();
+    scene.camera.eye = {5.0f, 12.0f, 10.0f};
+    auto filtered = [](Filter filter, int size) {
+        auto texture = std::make_shared<Texture>(*brickTexture());
+        texture->filter = filter;
+        if (size != texture->width()) *texture = Texture::fromImage(texture->levels[std::size_t(std::log2(512 / size))]);
+        texture->filter = filter;
+        return std::shared_ptr<const Texture>(texture);
+    };
+    Object teapot;
+    teapot.mesh = std::make_shared<Mesh>(makeTeapot(6));
+    teapot.material.diffuseMap = brickTexture();
+    teapot.material.specularMap = filtered(Filter::Trilinear, 64);
+    teapot.material.emissiveMap = filtered(Filter::Trilinear, 128);
+    teapot.material.emissive = glm::vec3(0.2f, 0.1f, 0.0f);
+    teapot.material.specular = glm::vec3(0.6f);
+    teapot.material.shininess = 20.0f;
+    Object coloured; // a second, smaller teapot with vertex colours and a bilinear map
+    auto mesh = std::make_shared<Mesh>(makeTeapot(4));
+    for (std::size_t i = 0; i < mesh->positions.size(); ++i)
+        mesh->colours.push_back(glm::vec3(0.5f + 0.5f * std::sin(float(i)), 0.7f, 0.5f + 0.5f * std::cos(float(i))));
+    coloured.mesh = mesh;
+    coloured.material.diffuseMap = filtered(Filter::Bilinear, 128);
+    coloured.world = glm::translate(glm::scale(glm::mat4(1.0f), glm::vec3(0.5f)), glm::vec3(4.0f, 1.0f, 3.0f));
+    Object nearest = planeObject(12.0f, -1.0f, {0.8f, 0.9f, 1.0f}); // not packed: Nearest
+    nearest.material.diffuseMap = filtered(Filter::Nearest, 64);
+    Object grid = planeObject(3.0f, -0.5f, {1.0f, 0.6f, 0.4f}); // small triangles, alternating with the teapot's
+    grid.mesh = std::make_shared<Mesh>(makeSphere(2.5f, 40, 80));
+    grid.world = glm::translate(glm::mat4(1.0f), glm::vec3(-3.0f, 1.0f, 2.0f));
+    grid.material.diffuseMap = brickTexture();
+    scene.objects = {nearest, teapot, coloured, grid};
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = {1.0f, 9.0f, 2.0f};
+    spot.spotDirection = {-0.1f, -1.0f, -0.2f};
+    spot.cosInner = 0.8f, spot.cosOuter = 0.6f;
+    spot.castsShadow = true;
+    scene.lights = {Light{}, spot};
+    for (Shading shading : {Shading::Fragment, Shading::None, Shading::Flat})
+        for (bool twoSided : {false, true}) {
+            RenderOptions options;
+            options.width = 257, options.height = 191, options.threads = 2, options.shading = shading;
+            options.twoSided = twoSided;
+            Image avx512 = makeSoftRenderer()->render(scene, options);
+            soft::forceAvx2ForTesting(true);
+            Image avx2 = makeSoftRenderer()->render(scene, options);
+            soft::forceAvx2ForTesting(false);
+            EXPECT_EQ(avx512.pixels, avx2.pixels) << int(shading) << " two-sided " << twoSided;
+        }
+    scene.objects[1].material.diffuse = {0.5f, 0.8f, 1.0f}; // None: md = texel × factor, not the texel
+    RenderOptions none;
+    none.width = 256, none.height = 192, none.shading = Shading::None;
+    Image avx512 = makeSoftRenderer()->render(scene, none);
+    soft::forceAvx2ForTesting(true);
+    Image avx2 = makeSoftRenderer()->render(scene, none);
+    soft::forceAvx2ForTesting(false);
+    EXPECT_EQ(avx512.pixels, avx2.pixels);
 }
 
 } // namespace
