@@ -100,13 +100,13 @@ void storePlane(Plane* out, __m128 row, bool last) {
     _mm_store_ss(p + 2, _mm_movehl_ps(row, row));
 }
 
-void makeAttributePlanes(const PlaneSetup& s, const VertexRef v[3], int stride, Plane out[varying::max]) {
+void makeAttributePlanes(const PlaneSetup& s, const VertexRef v[3], int first, int stride, Plane out[varying::max]) {
     const __m128 w[3] = {_mm_set1_ps(v[0].position->window.w), _mm_set1_ps(v[1].position->window.w),
                          _mm_set1_ps(v[2].position->window.w)};
     const __m128 dx01 = _mm_set1_ps(s.dx01), dy01 = _mm_set1_ps(s.dy01), dx20 = _mm_set1_ps(s.dx20),
                  dy20 = _mm_set1_ps(s.dy20), oneOverArea = _mm_set1_ps(s.oneOverArea), x0 = _mm_set1_ps(s.x0),
                  y0 = _mm_set1_ps(s.y0);
-    for (int k = 0; k < stride; k += 4) {
+    for (int k = first; k < stride; k += 4) {
         const __m128 a0 = _mm_mul_ps(varyingGroup(v[0].varyings, k, stride), w[0]);
         const __m128 a1 = _mm_mul_ps(varyingGroup(v[1].varyings, k, stride), w[1]);
         const __m128 a2 = _mm_mul_ps(varyingGroup(v[2].varyings, k, stride), w[2]);
@@ -132,6 +132,14 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
         f.objects.push_back(objectShading(scene.objects[i], vertices[i], *meshes[i], options));
     for (const Light& light : scene.lights)
         f.lights.push_back({light, glm::normalize(light.direction), glm::normalize(light.spotDirection)});
+    // worldPos: point and spot lights, and shadows (their maps are attached after this, so any
+    // light that may cast one counts).
+    bool worldPos = false;
+    for (const Light& light : scene.lights)
+        worldPos = worldPos || light.type != LightType::Directional || light.castsShadow || options.shadows;
+    if (f.shading == Shading::Fragment) f.firstVarying = worldPos ? 0 : varying::normal;
+    else if (f.shading == Shading::Flat) f.firstVarying = worldPos ? 0 : varying::view;
+    else f.firstVarying = varying::uv;
     return f;
 }
 
@@ -174,7 +182,7 @@ const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShadin
     const glm::vec4 &w0 = v[0].position->window, &w1 = v[1].position->window, &w2 = v[2].position->window;
     PlaneSetup s = planeSetup(w0, w1, w2);
     in.oneOverW = makePlane(s, w0.w, w1.w, w2.w);
-    makeAttributePlanes(s, v, o.vertices->stride, in.attribute);
+    makeAttributePlanes(s, v, frame.firstVarying, o.vertices->stride, in.attribute);
     in.front = tri.front != 0;
     in.object = tri.object;
     if (frame.shading == Shading::Flat) in.flatNormal = flatNormalOf(o, tri.primitive);

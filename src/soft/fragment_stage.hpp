@@ -62,6 +62,10 @@ struct FrameShading {
     std::vector<ShadingLight> lights;
     Shading shading = Shading::Fragment;
     bool blinn = false; // SpecularModel::Blinn (sidedness is per object: ObjectShading::twoSided)
+    // The first varying the shader reads: the interpolant planes before it are never made (v_worldPos
+    // where no light needs it, v_normal in flat shading, all but v_texCoord and after in Vertex
+    // and None). The shader may still evaluate them (litColours' worldPos): stale, unused values.
+    int firstVarying = 0;
 };
 
 FrameShading frameShading(const Scene& scene, const RenderOptions& options, std::span<const VertexBuffer> vertices,
