@@ -51,7 +51,7 @@ template <class F, class Value> inline F perQuadOf(const QuadBatch<F>& b, Value 
 // A plane per quad (get(interpolants) picks it), evaluated at that quad's 4 pixel centres.
 // Quads of several triangles: each plane's a0, dadx, dady (and the float after it, which
 // Interpolants always has: another plane, flatNormal or tail) loaded as one vector and transposed.
-template <class F, class Get> inline F planeAt(const QuadBatch<F>& b, const Pixels<F>& p, Get get) {
+template <class F, class Get> PHONG_ALWAYS_INLINE F planeAt(const QuadBatch<F>& b, const Pixels<F>& p, Get get) {
     if (b.oneTriangle || kQuads<F> == 1) {
         const Plane& plane = get(*b.in[0]);
         return lanes<F>(plane.a0) + lanes<F>(plane.dadx) * p.xs + lanes<F>(plane.dady) * p.ys;
@@ -75,11 +75,11 @@ template <class F, class Get> inline F planeAt(const QuadBatch<F>& b, const Pixe
 }
 
 // A varying, perspective-correct: (a/w)(x, y) · w.
-template <class F> inline F varyingAt(const QuadBatch<F>& b, const Pixels<F>& p, int at) {
+template <class F> PHONG_ALWAYS_INLINE F varyingAt(const QuadBatch<F>& b, const Pixels<F>& p, int at) {
     return planeAt(b, p, [at](const Interpolants& in) -> const Plane& { return in.attribute[at]; }) * p.w;
 }
 
-template <class F> inline Vec3<F> vec3At(const QuadBatch<F>& b, const Pixels<F>& p, int at) {
+template <class F> PHONG_ALWAYS_INLINE Vec3<F> vec3At(const QuadBatch<F>& b, const Pixels<F>& p, int at) {
     return {varyingAt(b, p, at), varyingAt(b, p, at + 1), varyingAt(b, p, at + 2)};
 }
 
@@ -98,7 +98,7 @@ template <class F> inline Vec3<F> sideVec3At(const QuadBatch<F>& b, const Pixels
 inline constexpr float kQuadDx[16] = {0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1};
 inline constexpr float kQuadDy[16] = {0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1};
 
-template <class F> inline Pixels<F> pixelsOf(const QuadBatch<F>& b) {
+template <class F> PHONG_ALWAYS_INLINE Pixels<F> pixelsOf(const QuadBatch<F>& b) {
     Pixels<F> p;
     p.xs = perQuadLanes(F4(_mm_cvtepi32_ps(b.x)), F{}) + load(kQuadDx, F{});
     p.ys = perQuadLanes(F4(_mm_cvtepi32_ps(b.y)), F{}) + load(kQuadDy, F{});

@@ -77,12 +77,12 @@ void storeJobs(__m512i pixels16, const FragmentStage::QuadJob jobs[4], int count
 
 namespace {
 
-fragment::QuadBatch<simd::F16> spanBatch(const FragmentStage::Interpolants& in, int x, int y) {
+PHONG_ALWAYS_INLINE fragment::QuadBatch<simd::F16> spanBatch(const FragmentStage::Interpolants& in, int x, int y) {
     return {{&in, &in, &in, &in}, _mm_setr_epi32(x, x + 2, x + 4, x + 6), _mm_set1_epi32(y), true};
 }
 
 // The span's 16 pixels (RGBA8) into its 8×2 pixels from (x, y).
-void storeSpan(__m512i rgba, int x, int y, const Framebuffer& fb) {
+PHONG_ALWAYS_INLINE void storeSpan(__m512i rgba, int x, int y, const Framebuffer& fb) {
     // Lanes are quad pixels (x, y), (x+1, y), (x, y+1), (x+1, y+1) of 4 quads: rows apart.
     rgba = _mm512_permutexvar_epi32(_mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15), rgba);
     Image& img = *fb.image;
