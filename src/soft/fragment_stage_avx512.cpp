@@ -318,13 +318,6 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
     const bool isLit = lit(frame);
     alignas(64) float ss[16], ts[16];
     simd::store(ss, s), simd::store(ts, t);
-    for (int m = 0; m < (isLit ? 3 : 1); ++m)
-        if (const Texture* texture = mapOf(o, m).texture) {
-            alignas(64) std::int32_t level[16], weight[16];
-            detail::quadMipAvx512(*texture, ss, ts, level, weight);
-            packTo(p.level[m] + at, lanes, _mm512_load_si512(level));
-            packTo(p.weight[m] + at, lanes, _mm512_load_si512(weight));
-        }
     float* const n[3] = {p.value[kN], p.value[kN + 1], p.value[kN + 2]};
     float* const v[3] = {p.value[kV], p.value[kV + 1], p.value[kV + 2]};
     float* const w[3] = {p.value[kWorld], p.value[kWorld + 1], p.value[kWorld + 2]};
@@ -347,6 +340,15 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
                                        _mm512_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1));
     const __m512i row = _mm512_sub_epi32(_mm512_set1_epi32(img.height - 1), y);
     packTo(p.pixel + at, lanes, _mm512_add_epi32(_mm512_mullo_epi32(row, _mm512_set1_epi32(img.width)), x));
+    // The maps' mip levels last: each is a call into the sampler's file, across which no vector
+    // stays in a register (the ABI saves none), so nothing of the above waits on the stack.
+    for (int m = 0; m < (isLit ? 3 : 1); ++m)
+        if (const Texture* texture = mapOf(o, m).texture) {
+            alignas(64) std::int32_t level[16], weight[16];
+            detail::quadMipAvx512(*texture, ss, ts, level, weight);
+            packTo(p.level[m] + at, lanes, _mm512_load_si512(level));
+            packTo(p.weight[m] + at, lanes, _mm512_load_si512(weight));
+        }
     p.count += __builtin_popcount(mask);
 }
 
