@@ -33,9 +33,7 @@ template <class F> struct QuadBatch {
 };
 
 // The pixel centres of the batch's quads, and 1/(1/w) there.
-template <class F> struct Pixels {
-    F xs, ys, w;
-};
+template <class F> struct Pixels { F xs, ys, w; };
 
 // A value per quad (value(interpolants) picks it) in each quad's 4 lanes, built in registers.
 template <class F, class Value> inline F perQuadOf(const QuadBatch<F>& b, Value value) {
@@ -84,13 +82,16 @@ template <class F> PHONG_ALWAYS_INLINE Vec3<F> vec3At(const QuadBatch<F>& b, con
 }
 
 // Vertex lighting's v_d or v_s — or, on a back face with twoSided, v_dBack or v_sBack.
-template <class F> inline Vec3<F> sideVec3At(const QuadBatch<F>& b, const Pixels<F>& p, bool twoSided, int front, int back) {
+template <class F>
+inline Vec3<F> sideVec3At(const QuadBatch<F>& b, const Pixels<F>& p, bool twoSided, int front, int back) {
     Vec3<F> r;
     F* out[3] = {&r.x, &r.y, &r.z};
     for (int k = 0; k < 3; ++k)
-        *out[k] = planeAt(b, p, [&](const Interpolants& in) -> const Plane& {
-                      return in.attribute[(twoSided && !in.front ? back : front) + k];
-                  }) * p.w;
+        *out[k] = planeAt(b, p,
+                          [&](const Interpolants& in) -> const Plane& {
+                              return in.attribute[(twoSided && !in.front ? back : front) + k];
+                          }) *
+                  p.w;
     return r;
 }
 
@@ -184,8 +185,7 @@ PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShadi
     for (int k = 0; k < N; ++k) {
         const Pixels<F> pk = pixelsOf(b[k]);
         uvS[k] = varyingAt(b[k], pk, varying::uv), uvT[k] = varyingAt(b[k], pk, varying::uv + 1);
-        Vec3<F> nk =
-            frame.shading == Shading::Flat ? flatNormalOf(b[k]) : normalize(vec3At(b[k], pk, varying::normal));
+        Vec3<F> nk = frame.shading == Shading::Flat ? flatNormalOf(b[k]) : normalize(vec3At(b[k], pk, varying::normal));
         nk = opaque(normalSign(b[k], o.twoSided) * nk);
         const Vec3<F> vk = opaque(normalize(vec3At(b[k], pk, varying::view)));
         const Vec3<F> worldPosK = opaque(vec3At(b[k], pk, varying::worldPos));
@@ -198,9 +198,9 @@ PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShadi
         const Vec3<F> ms = opaque(texel(o.specularMap, uvS[k], uvT[k]).x * lanes3<F>(mat.specular));
         const Vec3<F> me = opaque(texel(o.emissiveMap, uvS[k], uvT[k]) * lanes3<F>(mat.emissive));
         quad::SurfaceColours<F> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
-        quad::Terms<F> t =
-            firstOnly ? quad::firstLightTerms(first[k], m, frame.lights[0])
-                      : quad::sumTerms(any ? &first[k] : nullptr, n[k], v[k], worldPos[k], m, frame.lights);
+        quad::Terms<F> t = firstOnly
+                               ? quad::firstLightTerms(first[k], m, frame.lights[0])
+                               : quad::sumTerms(any ? &first[k] : nullptr, n[k], v[k], worldPos[k], m, frame.lights);
         out[k] = opaque(t.diffuse) + opaque(t.specular) + lanes3<F>(t.ambient) + opaque(t.emissive); // Terms::colour
     }
 }
@@ -245,7 +245,8 @@ template <class F> inline void shadeQuads(const FrameShading& frame, const QuadB
     store(r, colour.x);
     store(g, colour.y);
     store(bl, colour.z);
-    for (int q = 0; q < kQuads<F>; ++q) out[q] = {_mm_loadu_ps(r + 4 * q), _mm_loadu_ps(g + 4 * q), _mm_loadu_ps(bl + 4 * q)};
+    for (int q = 0; q < kQuads<F>; ++q)
+        out[q] = {_mm_loadu_ps(r + 4 * q), _mm_loadu_ps(g + 4 * q), _mm_loadu_ps(bl + 4 * q)};
 }
 
 } // namespace PHONG_SIMD_ISA

@@ -4,11 +4,10 @@
 // whole 8×2 spans with AVX-512 (fragment_stage_avx512.cpp), where the CPU has them.
 #include "soft/fragment_stage.hpp"
 
-#include "soft/fragment_shader.hpp"
-#include "soft/setup.hpp"
-
 #include "shading/faces.hpp"
 #include "shading/phong.hpp"
+#include "soft/fragment_shader.hpp"
+#include "soft/setup.hpp"
 
 #include <phong/error.hpp>
 
@@ -137,9 +136,12 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
     bool worldPos = false;
     for (const Light& light : scene.lights)
         worldPos = worldPos || light.type != LightType::Directional || light.castsShadow || options.shadows;
-    if (f.shading == Shading::Fragment) f.firstVarying = worldPos ? 0 : varying::normal;
-    else if (f.shading == Shading::Flat) f.firstVarying = worldPos ? 0 : varying::view;
-    else f.firstVarying = varying::uv;
+    if (f.shading == Shading::Fragment)
+        f.firstVarying = worldPos ? 0 : varying::normal;
+    else if (f.shading == Shading::Flat)
+        f.firstVarying = worldPos ? 0 : varying::view;
+    else
+        f.firstVarying = varying::uv;
     return f;
 }
 
@@ -231,14 +233,16 @@ std::uint32_t FragmentStage::spanId(const TileBuffers& buffers, int lx, int ly) 
     __m128i same = _mm_and_si128(_mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0)), v),
                                  _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + 4)), v));
     same = _mm_and_si128(same, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize)), v));
-    same = _mm_and_si128(same, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize + 4)), v));
+    same = _mm_and_si128(same,
+                         _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0 + kTileSize + 4)), v));
     return _mm_movemask_epi8(same) == 0xFFFF ? id : 0;
 }
 
 // The quads of one tile row pair [ly, ly + 2): one job per triangle present in each quad, or
 // spans where a triangle covers 8×2 pixels whole (up to kSpansAtOnce of them shaded together).
 void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
-                                 const TileBuffers& buffers, int ly, int w, int tileX, int tileY, const Framebuffer& fb) {
+                                 const TileBuffers& buffers, int ly, int w, int tileX, int tileY,
+                                 const Framebuffer& fb) {
     const std::uint32_t* row0 = &buffers.id[ly * kTileSize];
     const std::uint32_t* row1 = row0 + kTileSize;
     // Spans only inside the image: both rows and all 8 columns (a 4×4 block may mark a row
@@ -277,8 +281,10 @@ void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTri
     if (!again) slot_.assign(triangles.size(), 0), slots_ = 0;
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     for (int ly = 0; ly < h; ly += 2) {
-        if (buffers.rowCovered[ly >> 1]) shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
-        else fillBackground(fb, tileX, tileY + ly, w, 2);
+        if (buffers.rowCovered[ly >> 1])
+            shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
+        else
+            fillBackground(fb, tileX, tileY + ly, w, 2);
     }
     flushPending(frame, fb);
     if (packed_) drainPackedAvx512(frame, *packed_, fb);

@@ -14,10 +14,10 @@
 // 4 quads and stored without per-quad masks, up to 4 spans side by side in one call.
 #pragma once
 
+#include "soft/framebuffer.hpp"
 #include "soft/pipeline.hpp"
 #include "soft/primitive_assembly.hpp"
 #include "soft/rasterizer.hpp"
-#include "soft/framebuffer.hpp"
 #include "soft/shadow_sampler.hpp"
 
 #include <phong/renderer.hpp>
@@ -32,8 +32,8 @@ namespace phong::soft {
 // A light as the fragment shader reads it, its directions normalized once.
 struct ShadingLight {
     Light light;
-    glm::vec3 l{0.0f};          // directional: normalize(direction)
-    glm::vec3 spotDir{0.0f};    // spot: normalize(spotDirection)
+    glm::vec3 l{0.0f};                 // directional: normalize(direction)
+    glm::vec3 spotDir{0.0f};           // spot: normalize(spotDirection)
     const ShadowMap* shadow = nullptr; // issue 17: its shadow map where it casts (shadow_map.hpp)
 };
 
@@ -97,7 +97,7 @@ struct PackedFragments {
 // Per-thread scratch: the interpolant planes of the tile's triangles, built when a triangle
 // is first seen in pass 2 (most triangles of a dense mesh are never visible).
 class FragmentStage {
-public:
+  public:
     // `again` (issue 17: MSAA's layers after the first): the same tile and triangles as the
     // previous call, whose interpolants are kept.
     void shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
@@ -136,7 +136,7 @@ public:
         unsigned lanes = 0;
     };
 
-private:
+  private:
     void shade(const FrameShading& frame, const Framebuffer& fb, const QuadJob& job);
     void flushPending(const FrameShading& frame, const Framebuffer& fb);
     void flushList(const FrameShading& frame, std::uint32_t* rgba); // shadeQuadList's batches
@@ -153,9 +153,9 @@ private:
     std::vector<std::uint32_t> slot_; // per triangle of the tile: 1 + its slot in cache_, 0 until seen
     std::uint32_t slots_ = 0;
     std::unique_ptr<PackedFragments> packed_; // AVX-512: made on first use
-    QuadJob pending_[8]; // quads of one object waiting for a full batch (2 batches with AVX-512)
+    QuadJob pending_[8];                      // quads of one object waiting for a full batch (2 batches with AVX-512)
     int pendingCount_ = 0;
-    int batch_ = 1;      // quads per shader call: 1, 2 or 4
+    int batch_ = 1; // quads per shader call: 1, 2 or 4
 };
 
 // The fragment shader for one quad of one triangle, SSE2 build (exposed for tests).

@@ -40,7 +40,9 @@ fragment::QuadBatch<simd::F16> batchOf(const FragmentStage::QuadJob jobs[4], int
     const FragmentStage::QuadJob& j1 = jobs[count > 1 ? 1 : 0];
     const FragmentStage::QuadJob& j2 = jobs[count > 2 ? 2 : 0];
     const FragmentStage::QuadJob& j3 = jobs[count > 3 ? 3 : 0];
-    return {{j0.in, j1.in, j2.in, j3.in}, _mm_setr_epi32(j0.x, j1.x, j2.x, j3.x), _mm_setr_epi32(j0.y, j1.y, j2.y, j3.y),
+    return {{j0.in, j1.in, j2.in, j3.in},
+            _mm_setr_epi32(j0.x, j1.x, j2.x, j3.x),
+            _mm_setr_epi32(j0.y, j1.y, j2.y, j3.y),
             j1.in == j0.in && j2.in == j0.in && j3.in == j0.in};
 }
 
@@ -171,9 +173,7 @@ using simd::Vec3;
 using Packed = PackedFragments;
 enum : int { kS = 0, kT = 1, kN = 2, kV = 5, kWorld = 8, kColour = 11 };
 
-bool lit(const FrameShading& frame) {
-    return frame.shading == Shading::Fragment || frame.shading == Shading::Flat;
-}
+bool lit(const FrameShading& frame) { return frame.shading == Shading::Fragment || frame.shading == Shading::Flat; }
 
 // Whether a light reads worldPos: a point or spot light, or one that casts a shadow.
 bool readsWorldPos(const FrameShading& frame) {
@@ -242,9 +242,9 @@ PHONG_ALWAYS_INLINE void packedLitColours(const FrameShading& frame, const Objec
         const Vec3<F16> ms = simd::opaque(packedTexel(o.specularMap, 1, p, k).x * simd::lanes3<F16>(mat.specular));
         const Vec3<F16> me = simd::opaque(packedTexel(o.emissiveMap, 2, p, k) * simd::lanes3<F16>(mat.emissive));
         quad::SurfaceColours<F16> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
-        quad::Terms<F16> t =
-            firstOnly ? quad::firstLightTerms(first[k], m, frame.lights[0])
-                      : quad::sumTerms(any ? &first[k] : nullptr, n[k], v[k], worldPos[k], m, frame.lights);
+        quad::Terms<F16> t = firstOnly
+                                 ? quad::firstLightTerms(first[k], m, frame.lights[0])
+                                 : quad::sumTerms(any ? &first[k] : nullptr, n[k], v[k], worldPos[k], m, frame.lights);
         out[k] = simd::opaque(t.diffuse) + simd::opaque(t.specular) + simd::lanes3<F16>(t.ambient) +
                  simd::opaque(t.emissive);
     }
@@ -271,7 +271,8 @@ template <int N> void shadePacked(const FrameShading& frame, Packed& p, int coun
         return;
     }
     Vec3<F16> c[N];
-    if (lit(frame)) packedLitColours<N>(frame, o, p, c);
+    if (lit(frame))
+        packedLitColours<N>(frame, o, p, c);
     else
         for (int k = 0; k < N; ++k) c[k] = packedDiffuse(o, p, k); // Shading::None: unlitColour
     for (int k = 0; k < N; ++k) storePacked(rgba8(c[k]), p.pixel + 16 * k, std::min(count - 16 * k, 16), fb);
@@ -279,8 +280,10 @@ template <int N> void shadePacked(const FrameShading& frame, Packed& p, int coun
 
 // Shades every pixel waiting.
 void drain(const FrameShading& frame, Packed& p, const Framebuffer& fb) {
-    if (p.count > 16) shadePacked<2>(frame, p, p.count, fb);
-    else if (p.count > 0) shadePacked<1>(frame, p, p.count, fb);
+    if (p.count > 16)
+        shadePacked<2>(frame, p, p.count, fb);
+    else if (p.count > 0)
+        shadePacked<1>(frame, p, p.count, fb);
     p.count = 0;
 }
 
@@ -323,8 +326,8 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
     float* const w[3] = {p.value[kWorld], p.value[kWorld + 1], p.value[kWorld + 2]};
     float* const c[3] = {p.value[kColour], p.value[kColour + 1], p.value[kColour + 2]};
     if (isLit) {
-        Vec3<F16> normal = frame.shading == Shading::Flat ? fragment::flatNormalOf(b)
-                                                          : fragment::vec3At(b, px, varying::normal);
+        Vec3<F16> normal =
+            frame.shading == Shading::Flat ? fragment::flatNormalOf(b) : fragment::vec3At(b, px, varying::normal);
         if (o.twoSided) normal = fragment::normalSign(b, true) * normal;
         packTo(n, at, lanes, normal);
         packTo(v, at, lanes, fragment::vec3At(b, px, varying::view));

@@ -81,8 +81,8 @@ struct LevelLanes {
 };
 
 LevelLanes oneLevel(const Image& level) {
-    return {level.pixels.data(), _mm512_set1_epi32(level.width), _mm512_set1_epi32(level.height),
-            _mm512_setzero_si512(), _mm512_setzero_si512(), level.width * level.height};
+    return {level.pixels.data(),    _mm512_set1_epi32(level.width), _mm512_set1_epi32(level.height),
+            _mm512_setzero_si512(), _mm512_setzero_si512(),         level.width * level.height};
 }
 
 // The byte addresses of texels `at` (texel offsets in each lane's level), 8 lanes per vector.
@@ -140,7 +140,8 @@ void texelAddresses(const LevelLanes& level, __m512i at, __m512i& lo, __m512i& h
 }
 
 // Bilinear filtering of 16 pixels: 8-bit RGBA in u16 lanes (lo, hi as above).
-[[gnu::always_inline]] inline void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& lo, __m512i& hi) {
+[[gnu::always_inline]] inline void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& lo,
+                                            __m512i& hi) {
     const __m512i row0 = _mm512_mullo_epi32(y.i0, level.width), row1 = _mm512_mullo_epi32(y.i1, level.width);
     __m512i v00, v01, v10, v11;
     if (_mm512_cmpeq_epi32_mask(x.i1, _mm512_add_epi32(x.i0, _mm512_set1_epi32(1))) == 0xFFFF) {
@@ -165,7 +166,8 @@ void texelAddresses(const LevelLanes& level, __m512i at, __m512i& lo, __m512i& h
     hi = lerp16(topHi, botHi, wyHi);
 }
 
-[[gnu::always_inline]] inline void bilinear(const Texture& texture, const LevelLanes& level, __m512 s, __m512 t, __m512i& lo, __m512i& hi) {
+[[gnu::always_inline]] inline void bilinear(const Texture& texture, const LevelLanes& level, __m512 s, __m512 t,
+                                            __m512i& lo, __m512i& hi) {
     const bool repeat = texture.wrap == Wrap::Repeat;
     const Axis16 x = linearAxis(s, level.width, repeat, lod::isPowerOfTwo(texture.width()));
     const Axis16 y = linearAxis(t, level.height, repeat, lod::isPowerOfTwo(texture.height()));
@@ -247,8 +249,8 @@ namespace {
 // weight may differ within a quad's 4 lanes (packed lanes, each from its own quad), else it is
 // the quad's in all four.
 template <bool PerLane = false>
-[[gnu::always_inline]] inline __m512i filterLevels(const Texture& texture, const LevelLanes& level0, const LevelLanes& level1, __m512i weight,
-                     __m512 s16, __m512 t16) {
+[[gnu::always_inline]] inline __m512i filterLevels(const Texture& texture, const LevelLanes& level0,
+                                                   const LevelLanes& level1, __m512i weight, __m512 s16, __m512 t16) {
     __m512i lo, hi;
     bilinear(texture, level0, s16, t16, lo, hi);
     if (_mm512_test_epi32_mask(weight, weight)) {
@@ -387,9 +389,7 @@ void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float*
 
 namespace phong::soft::detail {
 
-bool packedLanesServe(const Texture& texture) {
-    return vectorFilter(texture) && texture.levels.size() <= 16;
-}
+bool packedLanesServe(const Texture& texture) { return vectorFilter(texture) && texture.levels.size() <= 16; }
 
 void quadMipAvx512(const Texture& texture, const float* s, const float* t, std::int32_t level0[16],
                    std::int32_t weight[16]) {

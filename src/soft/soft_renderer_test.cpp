@@ -1,18 +1,18 @@
 // The soft back end end to end: depth order, determinism across thread counts, the exact
 // Phong value at a known pixel, odd image sizes, impossible requests, the SSE2 and AVX2
 // fragment shaders side by side, and the AVX-512 paths against the AVX2 ones.
-#include "shading/phong.hpp"
 #include "scene/assets.hpp"
+#include "shading/phong.hpp"
 #include "soft/fragment_stage.hpp"
 
 #include <phong/error.hpp>
 #include <phong/renderer.hpp>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include <glm/gtc/matrix_transform.hpp>
+#include <string>
 
 namespace phong {
 namespace {
@@ -63,7 +63,8 @@ TEST(SoftRenderer, ImagesAreByteIdenticalForAnyThreadCount) {
     scene.objects = {teapot};
     for (Shading shading : {Shading::Fragment, Shading::Vertex, Shading::Flat}) {
         Image one = render(scene, 200, 150, 1, shading);
-        for (int threads : {2, 3, 8}) EXPECT_EQ(render(scene, 200, 150, threads, shading).pixels, one.pixels) << threads;
+        for (int threads : {2, 3, 8})
+            EXPECT_EQ(render(scene, 200, 150, threads, shading).pixels, one.pixels) << threads;
     }
 }
 
@@ -89,7 +90,8 @@ TEST(SoftRenderer, SizesThatAreNotTileMultiplesHaveCleanEdges) {
         const std::uint8_t* ref = img.at(0, 0);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x)
-                for (int c = 0; c < 4; ++c) ASSERT_EQ(img.at(x, y)[c], ref[c]) << w << "x" << h << " at " << x << "," << y;
+                for (int c = 0; c < 4; ++c)
+                    ASSERT_EQ(img.at(x, y)[c], ref[c]) << w << "x" << h << " at " << x << "," << y;
         EXPECT_EQ(ref[3], 255);
     }
 }
@@ -120,7 +122,11 @@ TEST(SoftRenderer, DescriptionNamesSimdAndThreads) {
     r->render(scene, o);
     EXPECT_NE(r->description().find("soft: "), std::string::npos);
     EXPECT_NE(r->description().find("2 threads"), std::string::npos);
-    EXPECT_NE(r->description().find(soft::avx512Available() ? "avx512" : soft::avx2Available() ? "avx2" : "sse2"), std::string::npos) << r->description();
+    EXPECT_NE(r->description().find(soft::avx512Available() ? "avx512"
+                                    : soft::avx2Available() ? "avx2"
+                                                            : "sse2"),
+              std::string::npos)
+        << r->description();
 }
 
 // The AVX2 build fuses a·b + c; the SSE2 build rounds each step. Both must stay well inside
@@ -146,17 +152,32 @@ TEST(SoftRenderer, Sse2AndAvx2FragmentShadersAgree) {
     }
 }
 
-// The AVX-512 shader (4 quads, 8×2 spans) and sampler must give exactly the AVX2 build's
-// bytes: every shading mode, both specular models, two-sided back faces, a minified and a
-// magnified map, partial quads along the teapot's edges and whole spans across the plane.
-TEST(SoftRenderer, Avx512AndAvx2ImagesAreByteIdentical) {
-    if (!soft::avx512Available()) GTEST_SKIP() << "no AVX-512 on this CPU: the AVX2 paths run alone";
+// Why an AVX-512-against-AVX2 comparison cannot run here, or null.
+const char* noWidthComparison() {
+    if (!soft::avx512Available()) return "no AVX-512 on this CPU: the AVX2 paths run alone";
 #if defined(__clang__)
     // The two widths round alike because GCC contracts their multiply-adds into the same FMAs
     // (fragment_shader.hpp); clang (the sanitizer preset) contracts the Blinn path differently,
     // 1 LSB apart. The release build — GCC, what `make` builds — is the one this guards.
-    GTEST_SKIP() << "byte identity across SIMD widths is a property of the GCC build";
+    return "byte identity across SIMD widths is a property of the GCC build";
 #endif
+    return nullptr;
+}
+
+// The frame with the AVX-512 paths and with AVX2 only: the same bytes.
+void expectAvx512EqualsAvx2(const Scene& scene, const RenderOptions& options, const std::string& what) {
+    Image avx512 = makeSoftRenderer()->render(scene, options);
+    soft::forceAvx2ForTesting(true);
+    Image avx2 = makeSoftRenderer()->render(scene, options);
+    soft::forceAvx2ForTesting(false);
+    EXPECT_EQ(avx512.pixels, avx2.pixels) << what;
+}
+
+// The AVX-512 shader (4 quads, 8×2 spans) and sampler must give exactly the AVX2 build's
+// bytes: every shading mode, both specular models, two-sided back faces, a minified and a
+// magnified map, partial quads along the teapot's edges and whole spans across the plane.
+TEST(SoftRenderer, Avx512AndAvx2ImagesAreByteIdentical) {
+    if (const char* why = noWidthComparison()) GTEST_SKIP() << why;
     Scene scene = topDownScene();
     scene.camera.eye = {4.0f, 14.0f, 9.0f};
     Object teapot;
@@ -176,11 +197,8 @@ TEST(SoftRenderer, Avx512AndAvx2ImagesAreByteIdentical) {
             options.width = 256, options.height = 192, options.threads = 2, options.shading = shading;
             options.specular = blinn ? SpecularModel::Blinn : SpecularModel::Phong;
             options.twoSided = blinn;
-            Image avx512 = makeSoftRenderer()->render(scene, options);
-            soft::forceAvx2ForTesting(true);
-            Image avx2 = makeSoftRenderer()->render(scene, options);
-            soft::forceAvx2ForTesting(false);
-            EXPECT_EQ(avx512.pixels, avx2.pixels) << int(shading) << " blinn " << blinn;
+            expectAvx512EqualsAvx2(scene, options,
+                                   "shading " + std::to_string(int(shading)) + " blinn " + std::to_string(blinn));
         }
 }
 
@@ -192,16 +210,14 @@ TEST(SoftRenderer, Avx512AndAvx2ImagesAreByteIdentical) {
 // alternating within a tile (pixels of one object waiting while another's are packed), and
 // an odd image size (quads past the last column and row).
 TEST(SoftRenderer, PackedFragmentsShadeAsWholeQuadsDo) {
-    if (!soft::avx512Available()) GTEST_SKIP() << "no AVX-512 on this CPU: nothing is packed";
-#if defined(__clang__)
-    GTEST_SKIP() << "byte identity across SIMD widths is a property of the GCC build";
-#endif
+    if (const char* why = noWidthComparison()) GTEST_SKIP() << why;
     Scene scene = topDownScene();
     scene.camera.eye = {5.0f, 12.0f, 10.0f};
     auto filtered = [](Filter filter, int size) {
         auto texture = std::make_shared<Texture>(*brickTexture());
         texture->filter = filter;
-        if (size != texture->width()) *texture = Texture::fromImage(texture->levels[std::size_t(std::log2(512 / size))]);
+        if (size != texture->width())
+            *texture = Texture::fromImage(texture->levels[std::size_t(std::log2(512 / size))]);
         texture->filter = filter;
         return std::shared_ptr<const Texture>(texture);
     };
@@ -239,20 +255,13 @@ TEST(SoftRenderer, PackedFragmentsShadeAsWholeQuadsDo) {
             RenderOptions options;
             options.width = 257, options.height = 191, options.threads = 2, options.shading = shading;
             options.twoSided = twoSided;
-            Image avx512 = makeSoftRenderer()->render(scene, options);
-            soft::forceAvx2ForTesting(true);
-            Image avx2 = makeSoftRenderer()->render(scene, options);
-            soft::forceAvx2ForTesting(false);
-            EXPECT_EQ(avx512.pixels, avx2.pixels) << int(shading) << " two-sided " << twoSided;
+            expectAvx512EqualsAvx2(
+                scene, options, "shading " + std::to_string(int(shading)) + " two-sided " + std::to_string(twoSided));
         }
     scene.objects[1].material.diffuse = {0.5f, 0.8f, 1.0f}; // None: md = texel × factor, not the texel
     RenderOptions none;
     none.width = 256, none.height = 192, none.shading = Shading::None;
-    Image avx512 = makeSoftRenderer()->render(scene, none);
-    soft::forceAvx2ForTesting(true);
-    Image avx2 = makeSoftRenderer()->render(scene, none);
-    soft::forceAvx2ForTesting(false);
-    EXPECT_EQ(avx512.pixels, avx2.pixels);
+    expectAvx512EqualsAvx2(scene, none, "None with a colour factor");
 }
 
 } // namespace
