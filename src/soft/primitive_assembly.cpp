@@ -49,26 +49,34 @@ void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std:
     if (kept) keepTriangle(in, t, order, ref, prim, chunk);
 }
 
-// Unclipped triangles wait here in groups of 8 for the AVX2 setup (setup_avx2.cpp); a group
-// left short, or one that a clipped triangle interrupts, goes through the scalar setup, so
-// the chunk keeps its triangles in submission order either way.
+// Unclipped triangles wait here for the vector setup, in groups of 16 with AVX-512
+// (setup_avx512.cpp) or of 8 with AVX2 (setup_avx2.cpp). A group that a clipped triangle
+// interrupts, or the last one, goes through the vector setup too where it holds at least
+// kMinLanes triangles (AVX-512's lane mask leaves the rest out), else through the scalar
+// setup: the chunk keeps its triangles in submission order either way.
 struct SetupBatch {
-    glm::vec4 window[8][3];
-    std::uint32_t ref[8][3];
-    std::uint32_t prim[8];
+    static constexpr int kMinLanes = 4; // below this the scalar setup is quicker
+    explicit SetupBatch(bool avx512) : wide(avx512), size(avx512 ? 16 : 8) {}
+    const bool wide;
+    const int size;
+    glm::vec4 window[16][3] = {}; // the lanes from count on are read by the 16-lane setup, never kept
+    std::uint32_t ref[16][3];
+    std::uint32_t prim[16];
     int count = 0;
 
     void flush(const AssemblyInput& in, TriangleChunk& chunk) {
-        if (count == 8) {
-            // Setup writes the kept records straight into 8 unwritten places at the chunk's end:
+        if (count == size || (wide && count >= kMinLanes)) {
+            // Setup writes the kept records straight into unwritten places at the chunk's end:
             // copied from a stack array instead, each record was reloaded in 16-byte pieces
             // over its fields' narrower stores, failed store forwards that led assembly's time.
             const std::size_t n = chunk.triangles.size();
-            chunk.triangles.resize(n + 8);
-            int order[8][3];
+            chunk.triangles.resize(n + std::size_t(count));
+            int order[16][3];
             SetupTriangle* t = chunk.triangles.data() + n;
-            const unsigned kept = (avx512Available() ? setupTrianglesAvx512vl : setupTrianglesAvx2)(
-                window, in.cull, in.width, in.height, t, order, in.samples > 1);
+            const bool msaa = in.samples > 1;
+            const unsigned kept =
+                wide ? setupTrianglesAvx512(window, count, in.cull, in.width, in.height, t, order, msaa)
+                     : setupTrianglesAvx2(window, in.cull, in.width, in.height, t, order, msaa);
             // tileOf grows once per batch and is written by index: a push_back per triangle
             // kept finishTriangle out of line, its capacity test and end pointer in memory.
             const unsigned keptCount = unsigned(__builtin_popcount(kept));
@@ -120,7 +128,7 @@ void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t l
     const VertexBuffer& vb = *in.vertices;
     const std::vector<std::uint32_t>& indices = in.mesh->indices;
     const bool batched = avx2Available();
-    SetupBatch batch;
+    SetupBatch batch(avx512Available());
     for (std::size_t t = first; t < last; ++t) {
         const std::uint32_t idx[3] = {indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]};
         if (idx[0] >= vb.size() || idx[1] >= vb.size() || idx[2] >= vb.size()) [[unlikely]]
@@ -141,7 +149,7 @@ void assembleTriangles(const AssemblyInput& in, std::size_t first, std::size_t l
             batch.window[k][0] = a.window, batch.window[k][1] = b.window, batch.window[k][2] = c.window;
             for (int i = 0; i < 3; ++i) batch.ref[k][i] = idx[i];
             batch.prim[k] = std::uint32_t(t);
-            if (batch.count == 8) batch.flush(in, chunk);
+            if (batch.count == batch.size) batch.flush(in, chunk);
             continue;
         }
         const glm::vec4 window[3] = {a.window, b.window, c.window};

@@ -45,6 +45,13 @@ unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, 
 unsigned setupTrianglesAvx512vl(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
                                 int order[8][3], bool msaa = false);
 
+// setupTrianglesAvx2 for 16 triangles at once with AVX-512 (setup_avx512.cpp; call only where
+// avx512Available()): window holds 16 triangles, of which the first `count` (1 to 16) are set
+// up as setupTrianglesAvx2 would, bit i of the result and out and order as it gives them; the
+// lanes from `count` on are never kept.
+unsigned setupTrianglesAvx512(const glm::vec4 (*window)[3], int count, Cull cull, int width, int height,
+                              SetupTriangle out[16], int order[16][3], bool msaa = false);
+
 // The shared part of every attribute plane of one triangle (lp_state_setup.c's dx01, dy20,
 // 1/area), from the float window coordinates with llvmpipe's half-pixel offset.
 struct PlaneSetup {

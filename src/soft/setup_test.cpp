@@ -70,7 +70,8 @@ TEST(SetupFillRule, TriangleFansAroundRandomCentresCoverEachPixelOnce) {
             float a = 2.0f * 3.14159265f * (float(i) + 0.3f * float(fan % 3)) / float(spokes);
             ring.push_back(onGrid(glm::vec2(kSize * 0.5f) + 200.0f * glm::vec2(std::cos(a), std::sin(a))));
         }
-        for (int i = 0; i < spokes; ++i) tris.insert(tris.end(), {centre, ring[std::size_t(i)], ring[std::size_t((i + 1) % spokes)]});
+        for (int i = 0; i < spokes; ++i)
+            tris.insert(tris.end(), {centre, ring[std::size_t(i)], ring[std::size_t((i + 1) % spokes)]});
         CoverageGrid g = coverageOfWindow(tris, kSize, kSize);
         for (int y = 0; y < kSize; ++y)
             for (int x = 0; x < kSize; ++x) ASSERT_EQ(g.at(x, y), 1) << "fan " << fan << " pixel " << x << "," << y;
@@ -95,7 +96,8 @@ TEST(SetupFillRule, LeftAndBottomEdgesAreInclusive) {
     std::vector<glm::vec2> quad = {{2.5f, 2.5f}, {6.5f, 2.5f}, {6.5f, 6.5f}, {2.5f, 2.5f}, {6.5f, 6.5f}, {2.5f, 6.5f}};
     CoverageGrid g = coverageOfWindow(quad, kSize, kSize);
     for (int y = 0; y < 10; ++y)
-        for (int x = 0; x < 10; ++x) EXPECT_EQ(g.at(x, y), (x >= 2 && x <= 5 && y >= 2 && y <= 5) ? 1 : 0) << x << "," << y;
+        for (int x = 0; x < 10; ++x)
+            EXPECT_EQ(g.at(x, y), (x >= 2 && x <= 5 && y >= 2 && y <= 5) ? 1 : 0) << x << "," << y;
 }
 
 TEST(SetupCull, BackAndFrontFollowCounterClockwiseInWindowCoordinates) {
@@ -127,31 +129,39 @@ glm::vec4 randomVertex(std::mt19937& rng, glm::vec2 centre, float extent) {
     std::uniform_real_distribution<float> offset(-extent, extent), depth(-0.2f, 1.2f), pick(0.0f, 1.0f);
     glm::vec4 v(centre.x + offset(rng), centre.y + offset(rng), depth(rng), 1.0f);
     const float p = pick(rng);
-    if (p < 0.01f) v.x = std::numeric_limits<float>::quiet_NaN();
-    else if (p < 0.02f) v.y = std::numeric_limits<float>::infinity();
-    else if (p < 0.03f) v.x = 20000.0f;
-    else if (p < 0.04f) v.y = -70.0f;
+    if (p < 0.01f)
+        v.x = std::numeric_limits<float>::quiet_NaN();
+    else if (p < 0.02f)
+        v.y = std::numeric_limits<float>::infinity();
+    else if (p < 0.03f)
+        v.x = 20000.0f;
+    else if (p < 0.04f)
+        v.y = -70.0f;
     return v;
+}
+
+// One triangle of randomVertex's, sometimes of zero area or collinear, around a random centre
+// in and beyond a 192 × 160 framebuffer.
+void randomTriangle(std::mt19937& rng, glm::vec4 tri[3]) {
+    std::uniform_real_distribution<float> pos(-40.0f, 240.0f), pick(0.0f, 1.0f);
+    const float extents[] = {0.6f, 1.5f, 3.0f, 8.0f, 30.0f, 400.0f};
+    const glm::vec2 centre(pos(rng), pos(rng));
+    const float extent = extents[std::size_t(rng() % 6)];
+    for (int i = 0; i < 3; ++i) tri[i] = randomVertex(rng, centre, extent);
+    if (pick(rng) < 0.05f) tri[2] = tri[0];                            // zero area
+    if (pick(rng) < 0.05f) tri[2] = tri[0] + 2.0f * (tri[1] - tri[0]); // collinear
 }
 
 TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetupAt1xAnd4x) {
     if (!avx2Available()) GTEST_SKIP() << "this CPU has no AVX2: only the scalar setup runs";
     std::mt19937 rng(17);
-    std::uniform_real_distribution<float> pos(-40.0f, 240.0f), pick(0.0f, 1.0f);
-    const float extents[] = {0.6f, 1.5f, 3.0f, 8.0f, 30.0f, 400.0f};
     int kept = 0, tested = 0;
     for (bool msaa : {false, true}) // setupTriangle's results, and setupTriangleMsaa's
         for (Cull cull : {Cull::None, Cull::Back, Cull::Front})
             for (auto [width, height] : {std::pair{192, 160}, std::pair{1, 1}, std::pair{64, 7}})
                 for (int group = 0; group < 1500; ++group) {
                     glm::vec4 window[8][3];
-                    for (auto& tri : window) {
-                        const glm::vec2 centre(pos(rng), pos(rng));
-                        const float extent = extents[std::size_t(rng() % 6)];
-                        for (glm::vec4& v : tri) v = randomVertex(rng, centre, extent);
-                        if (pick(rng) < 0.05f) tri[2] = tri[0];                          // zero area
-                        if (pick(rng) < 0.05f) tri[2] = tri[0] + 2.0f * (tri[1] - tri[0]); // collinear
-                    }
+                    for (auto& tri : window) randomTriangle(rng, tri);
                     SetupTriangle batch[8];
                     int batchOrder[8][3];
                     const unsigned bits = setupTrianglesAvx2(window, cull, width, height, batch, batchOrder, msaa);
@@ -162,14 +172,16 @@ TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetupAt1xAnd4x) {
                         int k = 0;
                         for (int t = 0; t < 8; ++t)
                             if ((bits >> t) & 1u) {
-                                ASSERT_TRUE(sameSetup(batch[k], batchOrder[t], wide[k], wideOrder[t])) << "group " << group;
+                                ASSERT_TRUE(sameSetup(batch[k], batchOrder[t], wide[k], wideOrder[t]))
+                                    << "group " << group;
                                 ++k;
                             }
                     }
                     for (int t = 0; t < 8; ++t) {
                         SetupTriangle one;
                         int order[3];
-                        const bool keep = (msaa ? setupTriangleMsaa : setupTriangle)(window[t], cull, width, height, one, order);
+                        const bool keep =
+                            (msaa ? setupTriangleMsaa : setupTriangle)(window[t], cull, width, height, one, order);
                         ASSERT_EQ(keep, ((bits >> t) & 1u) != 0) << "group " << group << " lane " << t;
                         if (keep) {
                             const int packed = __builtin_popcount(bits & ((1u << t) - 1u)); // kept lanes before t
@@ -181,6 +193,49 @@ TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetupAt1xAnd4x) {
                     }
                 }
     EXPECT_GT(kept, 6000) << tested; // plenty of kept triangles were compared, not only rejections
+}
+
+// The 16-lane setup on full and partial groups (count 1–16: the lanes past it hold triangles
+// that would be kept, and must not be).
+TEST(SetupAvx512, SixteenAtOnceSetsUpExactlyAsTheScalarSetupAt1xAnd4x) {
+    if (!avx512Available()) GTEST_SKIP() << "this CPU has no AVX-512: the 16-lane setup never runs";
+    std::mt19937 rng(23);
+    const glm::vec4 inside[3] = {{-5, -5, 0.5f, 1}, {60, -5, 0.5f, 1}, {-5, 60, 0.5f, 1}}; // front, kept in all sizes
+    int kept = 0, tested = 0;
+    for (bool msaa : {false, true})
+        for (Cull cull : {Cull::None, Cull::Back, Cull::Front})
+            for (auto [width, height] : {std::pair{192, 160}, std::pair{1, 1}, std::pair{64, 7}})
+                for (int group = 0; group < 800; ++group) {
+                    const int count = group % 4 == 3 ? 1 + int(rng() % 16) : 16;
+                    glm::vec4 window[16][3];
+                    for (int t = 0; t < 16; ++t) {
+                        if (t < count)
+                            randomTriangle(rng, window[t]);
+                        else
+                            for (int i = 0; i < 3; ++i)
+                                window[t][i] = inside[cull == Cull::Front ? 2 - i : i]; // not culled
+                    }
+                    SetupTriangle batch[16];
+                    int batchOrder[16][3];
+                    const unsigned bits =
+                        setupTrianglesAvx512(window, count, cull, width, height, batch, batchOrder, msaa);
+                    ASSERT_EQ(bits >> count, 0u) << "group " << group;
+                    for (int t = 0; t < count; ++t) {
+                        SetupTriangle one;
+                        int order[3];
+                        const bool keep =
+                            (msaa ? setupTriangleMsaa : setupTriangle)(window[t], cull, width, height, one, order);
+                        ASSERT_EQ(keep, ((bits >> t) & 1u) != 0) << "group " << group << " lane " << t;
+                        if (keep) {
+                            const int packed = __builtin_popcount(bits & ((1u << t) - 1u)); // kept lanes before t
+                            ASSERT_TRUE(sameSetup(one, order, batch[packed], batchOrder[t]))
+                                << "group " << group << " lane " << t;
+                        }
+                        kept += keep;
+                        ++tested;
+                    }
+                }
+    EXPECT_GT(kept, 8000) << tested; // plenty of kept triangles were compared, not only rejections
 }
 
 } // namespace
