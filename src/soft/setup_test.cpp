@@ -70,8 +70,7 @@ TEST(SetupFillRule, TriangleFansAroundRandomCentresCoverEachPixelOnce) {
             float a = 2.0f * 3.14159265f * (float(i) + 0.3f * float(fan % 3)) / float(spokes);
             ring.push_back(onGrid(glm::vec2(kSize * 0.5f) + 200.0f * glm::vec2(std::cos(a), std::sin(a))));
         }
-        for (int i = 0; i < spokes; ++i)
-            tris.insert(tris.end(), {centre, ring[std::size_t(i)], ring[std::size_t((i + 1) % spokes)]});
+        for (int i = 0; i < spokes; ++i) tris.insert(tris.end(), {centre, ring[std::size_t(i)], ring[std::size_t((i + 1) % spokes)]});
         CoverageGrid g = coverageOfWindow(tris, kSize, kSize);
         for (int y = 0; y < kSize; ++y)
             for (int x = 0; x < kSize; ++x) ASSERT_EQ(g.at(x, y), 1) << "fan " << fan << " pixel " << x << "," << y;
@@ -96,8 +95,7 @@ TEST(SetupFillRule, LeftAndBottomEdgesAreInclusive) {
     std::vector<glm::vec2> quad = {{2.5f, 2.5f}, {6.5f, 2.5f}, {6.5f, 6.5f}, {2.5f, 2.5f}, {6.5f, 6.5f}, {2.5f, 6.5f}};
     CoverageGrid g = coverageOfWindow(quad, kSize, kSize);
     for (int y = 0; y < 10; ++y)
-        for (int x = 0; x < 10; ++x)
-            EXPECT_EQ(g.at(x, y), (x >= 2 && x <= 5 && y >= 2 && y <= 5) ? 1 : 0) << x << "," << y;
+        for (int x = 0; x < 10; ++x) EXPECT_EQ(g.at(x, y), (x >= 2 && x <= 5 && y >= 2 && y <= 5) ? 1 : 0) << x << "," << y;
 }
 
 TEST(SetupCull, BackAndFrontFollowCounterClockwiseInWindowCoordinates) {
@@ -129,14 +127,10 @@ glm::vec4 randomVertex(std::mt19937& rng, glm::vec2 centre, float extent) {
     std::uniform_real_distribution<float> offset(-extent, extent), depth(-0.2f, 1.2f), pick(0.0f, 1.0f);
     glm::vec4 v(centre.x + offset(rng), centre.y + offset(rng), depth(rng), 1.0f);
     const float p = pick(rng);
-    if (p < 0.01f)
-        v.x = std::numeric_limits<float>::quiet_NaN();
-    else if (p < 0.02f)
-        v.y = std::numeric_limits<float>::infinity();
-    else if (p < 0.03f)
-        v.x = 20000.0f;
-    else if (p < 0.04f)
-        v.y = -70.0f;
+    if (p < 0.01f) v.x = std::numeric_limits<float>::quiet_NaN();
+    else if (p < 0.02f) v.y = std::numeric_limits<float>::infinity();
+    else if (p < 0.03f) v.x = 20000.0f;
+    else if (p < 0.04f) v.y = -70.0f;
     return v;
 }
 
@@ -150,6 +144,23 @@ void randomTriangle(std::mt19937& rng, glm::vec4 tri[3]) {
     for (int i = 0; i < 3; ++i) tri[i] = randomVertex(rng, centre, extent);
     if (pick(rng) < 0.05f) tri[2] = tri[0];                            // zero area
     if (pick(rng) < 0.05f) tri[2] = tri[0] + 2.0f * (tri[1] - tri[0]); // collinear
+}
+
+// A batch's result against the scalar setup of each of its first `count` triangles: the same
+// kept set, and each kept one's record, packed in lane order, and vertex order.
+void expectScalarSetup(const glm::vec4 (*window)[3], int count, unsigned bits, const SetupTriangle* batch,
+                       const int (*batchOrder)[3], Cull cull, int width, int height, bool msaa, int& kept) {
+    for (int t = 0; t < count; ++t) {
+        SetupTriangle one;
+        int order[3];
+        const bool keep = (msaa ? setupTriangleMsaa : setupTriangle)(window[t], cull, width, height, one, order);
+        ASSERT_EQ(keep, ((bits >> t) & 1u) != 0) << "lane " << t;
+        if (keep) {
+            const int packed = __builtin_popcount(bits & ((1u << t) - 1u)); // kept lanes before t
+            ASSERT_TRUE(sameSetup(one, order, batch[packed], batchOrder[t])) << "lane " << t;
+        }
+        kept += keep;
+    }
 }
 
 TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetupAt1xAnd4x) {
@@ -172,25 +183,13 @@ TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetupAt1xAnd4x) {
                         int k = 0;
                         for (int t = 0; t < 8; ++t)
                             if ((bits >> t) & 1u) {
-                                ASSERT_TRUE(sameSetup(batch[k], batchOrder[t], wide[k], wideOrder[t]))
-                                    << "group " << group;
+                                ASSERT_TRUE(sameSetup(batch[k], batchOrder[t], wide[k], wideOrder[t])) << "group " << group;
                                 ++k;
                             }
                     }
-                    for (int t = 0; t < 8; ++t) {
-                        SetupTriangle one;
-                        int order[3];
-                        const bool keep =
-                            (msaa ? setupTriangleMsaa : setupTriangle)(window[t], cull, width, height, one, order);
-                        ASSERT_EQ(keep, ((bits >> t) & 1u) != 0) << "group " << group << " lane " << t;
-                        if (keep) {
-                            const int packed = __builtin_popcount(bits & ((1u << t) - 1u)); // kept lanes before t
-                            ASSERT_TRUE(sameSetup(one, order, batch[packed], batchOrder[t]))
-                                << "group " << group << " lane " << t;
-                        }
-                        kept += keep;
-                        ++tested;
-                    }
+                    expectScalarSetup(window, 8, bits, batch, batchOrder, cull, width, height, msaa, kept);
+                    ASSERT_FALSE(HasFatalFailure()) << "group " << group;
+                    tested += 8;
                 }
     EXPECT_GT(kept, 6000) << tested; // plenty of kept triangles were compared, not only rejections
 }
@@ -220,20 +219,9 @@ TEST(SetupAvx512, SixteenAtOnceSetsUpExactlyAsTheScalarSetupAt1xAnd4x) {
                     const unsigned bits =
                         setupTrianglesAvx512(window, count, cull, width, height, batch, batchOrder, msaa);
                     ASSERT_EQ(bits >> count, 0u) << "group " << group;
-                    for (int t = 0; t < count; ++t) {
-                        SetupTriangle one;
-                        int order[3];
-                        const bool keep =
-                            (msaa ? setupTriangleMsaa : setupTriangle)(window[t], cull, width, height, one, order);
-                        ASSERT_EQ(keep, ((bits >> t) & 1u) != 0) << "group " << group << " lane " << t;
-                        if (keep) {
-                            const int packed = __builtin_popcount(bits & ((1u << t) - 1u)); // kept lanes before t
-                            ASSERT_TRUE(sameSetup(one, order, batch[packed], batchOrder[t]))
-                                << "group " << group << " lane " << t;
-                        }
-                        kept += keep;
-                        ++tested;
-                    }
+                    expectScalarSetup(window, count, bits, batch, batchOrder, cull, width, height, msaa, kept);
+                    ASSERT_FALSE(HasFatalFailure()) << "group " << group;
+                    tested += count;
                 }
     EXPECT_GT(kept, 8000) << tested; // plenty of kept triangles were compared, not only rejections
 }
