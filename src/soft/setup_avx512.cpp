@@ -21,6 +21,8 @@
 #error "setup_avx512.cpp must be compiled with the AVX-512 flags"
 #endif
 
+#include <cstddef>
+#include <cstring>
 #include <immintrin.h>
 
 namespace phong::soft {
@@ -75,10 +77,63 @@ __m512i reduced(Wide e) {
         _mm512_cvttpd_epi32(_mm512_roundscale_pd(_mm512_mul_pd(_mm512_sub_pd(e.hi, one), scale), kFloor));
     return _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
 }
-void store(std::int64_t out[16], Wide w) { // exact: integral and below 2^63
-    _mm512_storeu_si512(out, _mm512_cvttpd_epi64(w.lo));
-    _mm512_storeu_si512(out + 8, _mm512_cvttpd_epi64(w.hi));
-}
+
+// A record's first 64 bytes, {c, dcdx, dcdy} of each edge and {z plane, minX, minY}, lie in
+// 16-byte pieces; each kept record is written with 4 such stores and 2 more (maxX and maxY,
+// front and small) where field by field took 15: stores into the chunk's fresh memory, which
+// the 16 lanes' setup had come to wait on.
+static_assert(sizeof(EdgeFunction) == 16 && offsetof(SetupTriangle, minX) == offsetof(SetupTriangle, z) + 12 &&
+              offsetof(SetupTriangle, maxX) == offsetof(SetupTriangle, z) + 16);
+struct Records {
+    alignas(64) std::int64_t edges[3][16][2]; // [edge][lane]: c, dcdx | dcdy << 32
+    alignas(64) std::int32_t head[4][16];     // [lane & 3]: lanes 0–3 of lane >> 2's z, minX | minY << 16
+    alignas(64) std::int32_t tail[16];        // maxX | maxY << 16
+
+    void build(const __m512i dcdx[3], const __m512i dcdy[3], const Wide c[3], __m512 a0, __m512 dadx, __m512 dady,
+               __m512i bx0, __m512i by0, __m512i bx1, __m512i by1) {
+        const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0),
+                      second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
+        for (int i = 0; i < 3; ++i) {
+            const __m512i dx = _mm512_slli_epi32(dcdx[i], kFixedOrder), dy = _mm512_slli_epi32(dcdy[i], kFixedOrder);
+            for (int half = 0; half < 2; ++half) {
+                const __m256i dxh = half ? _mm512_extracti64x4_epi64(dx, 1) : _mm512_castsi512_si256(dx);
+                const __m256i dyh = half ? _mm512_extracti64x4_epi64(dy, 1) : _mm512_castsi512_si256(dy);
+                const __m512i pairs =
+                    _mm512_or_si512(_mm512_cvtepu32_epi64(dxh), _mm512_slli_epi64(_mm512_cvtepu32_epi64(dyh), 32));
+                const __m512i cs = _mm512_cvttpd_epi64(half ? c[i].hi : c[i].lo); // exact: integral, below 2^63
+                _mm512_store_si512(edges[i][8 * half], _mm512_permutex2var_epi64(cs, first, pairs));
+                _mm512_store_si512(edges[i][8 * half + 4], _mm512_permutex2var_epi64(cs, second, pairs));
+            }
+        }
+        const __m512i low = _mm512_set1_epi32(0xFFFF);
+        const __m512 minXY =
+            _mm512_castsi512_ps(_mm512_or_si512(_mm512_and_si512(bx0, low), _mm512_slli_epi32(by0, 16)));
+        _mm512_store_si512(tail, _mm512_or_si512(_mm512_and_si512(bx1, low), _mm512_slli_epi32(by1, 16)));
+        // 4×4 transposes within 128-bit lanes: head[k]'s lane j is the record of lane 4j + k.
+        const __m512 a01 = _mm512_unpacklo_ps(a0, dadx), a23 = _mm512_unpacklo_ps(dady, minXY);
+        const __m512 b01 = _mm512_unpackhi_ps(a0, dadx), b23 = _mm512_unpackhi_ps(dady, minXY);
+        const auto pd = [](__m512 v) { return _mm512_castps_pd(v); };
+        _mm512_store_pd(head[0], _mm512_unpacklo_pd(pd(a01), pd(a23)));
+        _mm512_store_pd(head[1], _mm512_unpackhi_pd(pd(a01), pd(a23)));
+        _mm512_store_pd(head[2], _mm512_unpacklo_pd(pd(b01), pd(b23)));
+        _mm512_store_pd(head[3], _mm512_unpackhi_pd(pd(b01), pd(b23)));
+    }
+
+    // The kept lanes' records at out[0], out[1], … and their vertex orders.
+    void write(unsigned keep, unsigned front, unsigned small, SetupTriangle* out, int order[16][3]) const {
+        for (unsigned bits = keep; bits; bits &= bits - 1, ++out) {
+            const int t = __builtin_ctz(bits);
+            auto* bytes = reinterpret_cast<unsigned char*>(out);
+            for (int i = 0; i < 3; ++i) std::memcpy(&out->edge[i], edges[i][t], 16);
+            std::memcpy(bytes + offsetof(SetupTriangle, z), &head[t & 3][4 * (t >> 2)], 16);
+            std::memcpy(bytes + offsetof(SetupTriangle, maxX), &tail[t], 4);
+            const int isFront = (front >> t) & 1;
+            out->front = std::uint8_t(isFront);
+            out->small = std::uint8_t((small >> t) & 1u);
+            order[t][0] = isFront, order[t][1] = 1 - isFront, order[t][2] = 2;
+        }
+    }
+};
 
 // The lanes whose bounds of at most 16 pixels hold a pixel centre the triangle covers
 // (setup.cpp: coversAPixelCentre), every lane stepping its own w × h pixels in row order.
@@ -203,29 +258,9 @@ unsigned setupTrianglesAvx512(const glm::vec4 (*window)[3], int count, Cull cull
     const unsigned small = _mm512_cmplt_epi32_mask(_mm512_sub_epi32(maxX, minX), smallLimit) &
                            _mm512_cmplt_epi32_mask(_mm512_sub_epi32(maxY, minY), smallLimit);
 
-    alignas(64) std::int32_t ex[3][16], ey[3][16], bounds[4][16];
-    alignas(64) std::int64_t cs[3][16];
-    alignas(64) float za0[16], zdx[16], zdy[16];
-    for (int i = 0; i < 3; ++i) {
-        _mm512_store_si512(ex[i], _mm512_slli_epi32(dcdx[i], kFixedOrder));
-        _mm512_store_si512(ey[i], _mm512_slli_epi32(dcdy[i], kFixedOrder));
-        store(cs[i], c[i]);
-    }
-    _mm512_store_si512(bounds[0], bx0), _mm512_store_si512(bounds[1], by0);
-    _mm512_store_si512(bounds[2], bx1), _mm512_store_si512(bounds[3], by1);
-    _mm512_store_ps(za0, a0), _mm512_store_ps(zdx, dadx), _mm512_store_ps(zdy, dady);
-    SetupTriangle* s = out;
-    for (unsigned bits = keep; bits; bits &= bits - 1, ++s) {
-        const int t = __builtin_ctz(bits);
-        for (int i = 0; i < 3; ++i) s->edge[i] = {cs[i][t], ex[i][t], ey[i][t]};
-        s->z = {za0[t], zdx[t], zdy[t]};
-        s->minX = std::int16_t(bounds[0][t]), s->minY = std::int16_t(bounds[1][t]);
-        s->maxX = std::int16_t(bounds[2][t]), s->maxY = std::int16_t(bounds[3][t]);
-        const int isFront = (front >> t) & 1;
-        s->front = std::uint8_t(isFront);
-        s->small = std::uint8_t((small >> t) & 1u);
-        order[t][0] = isFront, order[t][1] = 1 - isFront, order[t][2] = 2;
-    }
+    Records records;
+    records.build(dcdx, dcdy, c, a0, dadx, dady, bx0, by0, bx1, by1);
+    records.write(keep, front, small, out, order);
     return keep;
 }
 
