@@ -40,10 +40,6 @@ bool setupTriangleMsaa(const glm::vec4 window[3], Cull cull, int width, int heig
 // by setupTriangle. With msaa, likewise exactly what setupTriangleMsaa gives.
 unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
                             int order[8][3], bool msaa = false);
-// The same function built with AVX-512VL (setup_avx512vl.cpp; call only where
-// avx512Available()): identical results.
-unsigned setupTrianglesAvx512vl(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
-                                int order[8][3], bool msaa = false);
 
 // setupTrianglesAvx2 for 16 triangles at once with AVX-512 (setup_avx512.cpp; call only where
 // avx512Available()): window holds 16 triangles, of which the first `count` (1 to 16) are set

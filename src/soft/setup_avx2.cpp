@@ -71,13 +71,8 @@ __m256i reduced(Wide e) {
 
 } // namespace
 
-// setup_avx512vl.cpp builds this same function again, named setupTrianglesAvx512vl.
-#ifndef PHONG_SETUP_TRIANGLES
-#define PHONG_SETUP_TRIANGLES setupTrianglesAvx2
-#endif
-
-unsigned PHONG_SETUP_TRIANGLES(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
-                               int order[8][3], bool msaa) {
+unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, int height, SetupTriangle out[8],
+                            int order[8][3], bool msaa) {
     const __m256i allOnes = _mm256_set1_epi32(-1);
     __m256 fx[3], fy[3], fz[3];
     for (int v = 0; v < 3; ++v) lanes(window, v, fx[v], fy[v], fz[v]);

@@ -176,17 +176,6 @@ TEST(SetupAvx2, EightAtOnceSetsUpExactlyAsTheScalarSetupAt1xAnd4x) {
                     SetupTriangle batch[8];
                     int batchOrder[8][3];
                     const unsigned bits = setupTrianglesAvx2(window, cull, width, height, batch, batchOrder, msaa);
-                    if (avx512Available()) { // the AVX-512VL build of the same source: the same bytes
-                        SetupTriangle wide[8];
-                        int wideOrder[8][3];
-                        ASSERT_EQ(setupTrianglesAvx512vl(window, cull, width, height, wide, wideOrder, msaa), bits);
-                        int k = 0;
-                        for (int t = 0; t < 8; ++t)
-                            if ((bits >> t) & 1u) {
-                                ASSERT_TRUE(sameSetup(batch[k], batchOrder[t], wide[k], wideOrder[t])) << "group " << group;
-                                ++k;
-                            }
-                    }
                     expectScalarSetup(window, 8, bits, batch, batchOrder, cull, width, height, msaa, kept);
                     ASSERT_FALSE(HasFatalFailure()) << "group " << group;
                     tested += 8;
