@@ -13,6 +13,7 @@
 // A dense mesh spends a fifth of its frame in setup: per triangle mostly branches and 64-bit
 // arithmetic, which lanes share here.
 #include "soft/setup.hpp"
+#include "soft/setup_lanes.hpp"
 
 #if !defined(__AVX2__)
 #error "setup_avx2.cpp must be compiled with -mavx2"
@@ -183,15 +184,7 @@ unsigned setupTrianglesAvx2(const glm::vec4 (*window)[3], Cull cull, int width, 
     if (!kept) return 0;
 
     // The z plane (planeSetup, makePlane) from the float vertices in drawing order.
-    const __m256 px0 = _mm256_sub_ps(fx[0], half), py0 = _mm256_sub_ps(fy[0], half);
-    const __m256 dx01 = _mm256_sub_ps(fx[0], fx[1]), dy01 = _mm256_sub_ps(fy[0], fy[1]);
-    const __m256 dx20 = _mm256_sub_ps(fx[2], fx[0]), dy20 = _mm256_sub_ps(fy[2], fy[0]);
-    const __m256 oneOverArea =
-        _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sub_ps(_mm256_mul_ps(dx01, dy20), _mm256_mul_ps(dx20, dy01)));
-    const __m256 da01 = _mm256_sub_ps(fz[0], fz[1]), da20 = _mm256_sub_ps(fz[2], fz[0]);
-    const __m256 dadx = _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(da01, dy20), _mm256_mul_ps(dy01, da20)), oneOverArea);
-    const __m256 dady = _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(da20, dx01), _mm256_mul_ps(dx20, da01)), oneOverArea);
-    const __m256 a0 = _mm256_sub_ps(fz[0], _mm256_add_ps(_mm256_mul_ps(dadx, px0), _mm256_mul_ps(dady, py0)));
+    const auto [a0, dadx, dady] = zPlaneLanes(fx, fy, fz);
     const __m256i smallLimit = _mm256_set1_epi32((msaa ? 15 : 16) * kFixedOne); // setup's kSmall
     const __m256i small = _mm256_and_si256(_mm256_cmpgt_epi32(smallLimit, _mm256_sub_epi32(maxX, minX)),
                                            _mm256_cmpgt_epi32(smallLimit, _mm256_sub_epi32(maxY, minY)));

@@ -16,6 +16,7 @@
 // A dense mesh spent ~12 % of its frame in the 8-lane setup: 16 lanes halve the vector
 // instructions and the per-batch branches; lane masks replace AVX2's blends and movemasks.
 #include "soft/setup.hpp"
+#include "soft/setup_lanes.hpp"
 
 #if !defined(__AVX512F__) || !defined(__AVX512DQ__)
 #error "setup_avx512.cpp must be compiled with the AVX-512 flags"
@@ -44,6 +45,16 @@ void lanes(const glm::vec4 (*window)[3], int vertex, __m512& x, __m512& y, __m51
     x = _mm512_shuffle_ps(xy01, xy23, _MM_SHUFFLE(1, 0, 1, 0));
     y = _mm512_shuffle_ps(xy01, xy23, _MM_SHUFFLE(3, 2, 3, 2));
     z = _mm512_shuffle_ps(zw01, zw23, _MM_SHUFFLE(1, 0, 1, 0));
+}
+
+// Vertices 0 and 1 of v swapped in the lanes of `mask`.
+void swapWhere(__mmask16 mask, __m512i v[3]) {
+    const __m512i v0 = _mm512_mask_blend_epi32(mask, v[0], v[1]);
+    v[1] = _mm512_mask_blend_epi32(mask, v[1], v[0]), v[0] = v0;
+}
+void swapWhere(__mmask16 mask, __m512 v[3]) {
+    const __m512 v0 = _mm512_mask_blend_ps(mask, v[0], v[1]);
+    v[1] = _mm512_mask_blend_ps(mask, v[1], v[0]), v[0] = v0;
 }
 
 // Exact int32 × int32 products and their differences, 8 lanes at a time in doubles.
@@ -215,13 +226,7 @@ unsigned setupTrianglesAvx512(const glm::vec4 (*window)[3], int count, Cull cull
     if (!keep) return 0;
 
     // A front face is drawn as (v1, v0, v2): swap lanes' vertices 0 and 1.
-    const __m512i sx0 = _mm512_mask_blend_epi32(front, x[0], x[1]), sx1 = _mm512_mask_blend_epi32(front, x[1], x[0]);
-    const __m512i sy0 = _mm512_mask_blend_epi32(front, y[0], y[1]), sy1 = _mm512_mask_blend_epi32(front, y[1], y[0]);
-    x[0] = sx0, x[1] = sx1, y[0] = sy0, y[1] = sy1;
-    const __m512 wx0 = _mm512_mask_blend_ps(front, fx[0], fx[1]), wx1 = _mm512_mask_blend_ps(front, fx[1], fx[0]);
-    const __m512 wy0 = _mm512_mask_blend_ps(front, fy[0], fy[1]), wy1 = _mm512_mask_blend_ps(front, fy[1], fy[0]);
-    const __m512 wz0 = _mm512_mask_blend_ps(front, fz[0], fz[1]), wz1 = _mm512_mask_blend_ps(front, fz[1], fz[0]);
-    fx[0] = wx0, fx[1] = wx1, fy[0] = wy0, fy[1] = wy1, fz[0] = wz0, fz[1] = wz1;
+    swapWhere(front, x), swapWhere(front, y), swapWhere(front, fx), swapWhere(front, fy), swapWhere(front, fz);
 
     // Edge functions (edgeFunction): dcdx, dcdy, and c with the inclusive edges' + 1.
     __m512i dcdx[3], dcdy[3];
@@ -245,15 +250,7 @@ unsigned setupTrianglesAvx512(const glm::vec4 (*window)[3], int count, Cull cull
     if (!keep) return 0;
 
     // The z plane (planeSetup, makePlane) from the float vertices in drawing order.
-    const __m512 px0 = _mm512_sub_ps(fx[0], half), py0 = _mm512_sub_ps(fy[0], half);
-    const __m512 dx01 = _mm512_sub_ps(fx[0], fx[1]), dy01 = _mm512_sub_ps(fy[0], fy[1]);
-    const __m512 dx20 = _mm512_sub_ps(fx[2], fx[0]), dy20 = _mm512_sub_ps(fy[2], fy[0]);
-    const __m512 oneOverArea =
-        _mm512_div_ps(_mm512_set1_ps(1.0f), _mm512_sub_ps(_mm512_mul_ps(dx01, dy20), _mm512_mul_ps(dx20, dy01)));
-    const __m512 da01 = _mm512_sub_ps(fz[0], fz[1]), da20 = _mm512_sub_ps(fz[2], fz[0]);
-    const __m512 dadx = _mm512_mul_ps(_mm512_sub_ps(_mm512_mul_ps(da01, dy20), _mm512_mul_ps(dy01, da20)), oneOverArea);
-    const __m512 dady = _mm512_mul_ps(_mm512_sub_ps(_mm512_mul_ps(da20, dx01), _mm512_mul_ps(dx20, da01)), oneOverArea);
-    const __m512 a0 = _mm512_sub_ps(fz[0], _mm512_add_ps(_mm512_mul_ps(dadx, px0), _mm512_mul_ps(dady, py0)));
+    const auto [a0, dadx, dady] = zPlaneLanes(fx, fy, fz);
     const __m512i smallLimit = _mm512_set1_epi32((msaa ? 15 : 16) * kFixedOne); // setup's kSmall
     const unsigned small = _mm512_cmplt_epi32_mask(_mm512_sub_epi32(maxX, minX), smallLimit) &
                            _mm512_cmplt_epi32_mask(_mm512_sub_epi32(maxY, minY), smallLimit);
