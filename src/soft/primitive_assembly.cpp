@@ -50,12 +50,14 @@ void setupAndKeep(const AssemblyInput& in, const glm::vec4 window[3], const std:
 }
 
 // Unclipped triangles wait here for the vector setup, in groups of 16 with AVX-512
-// (setup_avx512.cpp) or of 8 with AVX2 (setup_avx2.cpp). A group that a clipped triangle
-// interrupts, or the last one, goes through the vector setup too where it holds at least
-// kMinLanes triangles (AVX-512's lane mask leaves the rest out), else through the scalar
-// setup: the chunk keeps its triangles in submission order either way.
+// (setup_avx512.cpp) or of 8 with AVX2 (setup_avx2.cpp). With AVX-512 a group that a clipped
+// triangle cuts short, or the last one, still goes through the 16 lanes (the lane mask leaves
+// the rest out) where it holds at least kMinLanes triangles; other short groups go through the
+// scalar setup. The chunk keeps its triangles in submission order either way.
 struct SetupBatch {
-    static constexpr int kMinLanes = 4; // below this the scalar setup is quicker
+    // Fewer go one by one (a guess, not measured: short groups are rare in the meshes that
+    // spend their time here).
+    static constexpr int kMinLanes = 4;
     explicit SetupBatch(bool avx512) : wide(avx512), size(avx512 ? 16 : 8) {}
     const bool wide;
     const int size;

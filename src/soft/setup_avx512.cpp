@@ -90,9 +90,9 @@ __m512i reduced(Wide e) {
 }
 
 // A record's first 64 bytes, {c, dcdx, dcdy} of each edge and {z plane, minX, minY}, lie in
-// 16-byte pieces; each kept record is written with 4 such stores and 2 more (maxX and maxY,
-// front and small) where field by field took 15: stores into the chunk's fresh memory, which
-// the 16 lanes' setup had come to wait on.
+// 16-byte pieces; each kept record is written with 4 such stores and 3 more (maxX and maxY,
+// front, small) instead of one a field or pair of fields: stores into the chunk's fresh
+// memory, which the 16 lanes' setup spends much of its time waiting on.
 static_assert(sizeof(EdgeFunction) == 16 && offsetof(SetupTriangle, minX) == offsetof(SetupTriangle, z) + 12 &&
               offsetof(SetupTriangle, maxX) == offsetof(SetupTriangle, z) + 16);
 struct Records {
