@@ -120,6 +120,41 @@ void makeAttributePlanes(const PlaneSetup& s, const VertexRef v[3], int first, i
     }
 }
 
+// makeAttributePlanes with AVX2 (no FMA: nothing can be contracted), 8 varyings at a time where 8
+// are left, the same operations lane by lane, so the same bits; the rest 4 at a time as above.
+// (Fragment shading's 8 varyings from v_normal are one group, not two; with buildAvx2 below the
+// 1-pixel grid's frame is ~3 % shorter: docs/design-notes.md, "interpolant planes".)
+__attribute__((target("avx2"))) void makeAttributePlanesAvx2(const PlaneSetup& s, const VertexRef v[3], int first,
+                                                             int stride, Plane out[varying::max]) {
+    const __m256 w[3] = {_mm256_set1_ps(v[0].position->window.w), _mm256_set1_ps(v[1].position->window.w),
+                         _mm256_set1_ps(v[2].position->window.w)};
+    const __m256 dx01 = _mm256_set1_ps(s.dx01), dy01 = _mm256_set1_ps(s.dy01), dx20 = _mm256_set1_ps(s.dx20),
+                 dy20 = _mm256_set1_ps(s.dy20), oneOverArea = _mm256_set1_ps(s.oneOverArea), x0 = _mm256_set1_ps(s.x0),
+                 y0 = _mm256_set1_ps(s.y0);
+    int k = first;
+    for (; k + 8 <= stride; k += 8) {
+        const __m256 a0 = _mm256_mul_ps(_mm256_loadu_ps(v[0].varyings + k), w[0]);
+        const __m256 a1 = _mm256_mul_ps(_mm256_loadu_ps(v[1].varyings + k), w[1]);
+        const __m256 a2 = _mm256_mul_ps(_mm256_loadu_ps(v[2].varyings + k), w[2]);
+        const __m256 da01 = _mm256_sub_ps(a0, a1), da20 = _mm256_sub_ps(a2, a0);
+        const __m256 dadx =
+            _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(da01, dy20), _mm256_mul_ps(dy01, da20)), oneOverArea);
+        const __m256 dady =
+            _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(da20, dx01), _mm256_mul_ps(dx20, da01)), oneOverArea);
+        const __m256 a0Plane = _mm256_sub_ps(a0, _mm256_add_ps(_mm256_mul_ps(dadx, x0), _mm256_mul_ps(dady, y0)));
+        // In-lane 4×4 transposes: row i holds plane k + i low, k + 4 + i high.
+        const __m256 zero = _mm256_setzero_ps();
+        const __m256 t0 = _mm256_unpacklo_ps(a0Plane, dadx), t1 = _mm256_unpackhi_ps(a0Plane, dadx);
+        const __m256 t2 = _mm256_unpacklo_ps(dady, zero), t3 = _mm256_unpackhi_ps(dady, zero);
+        const __m256 rows[4] = {_mm256_shuffle_ps(t0, t2, 0x44), _mm256_shuffle_ps(t0, t2, 0xEE),
+                                _mm256_shuffle_ps(t1, t3, 0x44), _mm256_shuffle_ps(t1, t3, 0xEE)};
+        for (int i = 0; i < 4; ++i) storePlane(&out[k + i], _mm256_castps256_ps128(rows[i]), false);
+        for (int i = 0; i < 4; ++i)
+            storePlane(&out[k + 4 + i], _mm256_extractf128_ps(rows[i], 1), k + 4 + i + 1 == stride);
+    }
+    if (k < stride) makeAttributePlanes(s, v, k, stride, out);
+}
+
 } // namespace
 
 FrameShading frameShading(const Scene& scene, const RenderOptions& options, std::span<const VertexBuffer> vertices,
@@ -171,12 +206,13 @@ bool avx512Available() {
 
 void forceAvx2ForTesting(bool force) { forcedAvx2 = force; }
 
-const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShading& frame, const TileTriangle& t,
-                                                               std::uint32_t index) {
-    std::uint32_t& slot = slot_[index];
-    if (slot) return cache_[slot - 1];
-    slot = ++slots_;
-    Interpolants& in = cache_[slot - 1];
+namespace {
+
+// A triangle's interpolants, built twice below: for SSE2 machines, and with AVX2 (VEX-encoded,
+// so fewer register copies, and makeAttributePlanesAvx2 inlined) where avx2Available().
+template <bool kAvx2>
+[[gnu::always_inline]] inline void buildInterpolants(const FrameShading& frame, const TileTriangle& t,
+                                                     FragmentStage::Interpolants& in) {
     const SetupTriangle& tri = *t.triangle;
     const ObjectShading& o = frame.objects[tri.object];
     VertexRef v[3];
@@ -184,10 +220,33 @@ const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShadin
     const glm::vec4 &w0 = v[0].position->window, &w1 = v[1].position->window, &w2 = v[2].position->window;
     PlaneSetup s = planeSetup(w0, w1, w2);
     in.oneOverW = makePlane(s, w0.w, w1.w, w2.w);
-    makeAttributePlanes(s, v, frame.firstVarying, o.vertices->stride, in.attribute);
+    if constexpr (kAvx2)
+        makeAttributePlanesAvx2(s, v, frame.firstVarying, o.vertices->stride, in.attribute);
+    else
+        makeAttributePlanes(s, v, frame.firstVarying, o.vertices->stride, in.attribute);
     in.front = tri.front != 0;
     in.object = tri.object;
     if (frame.shading == Shading::Flat) in.flatNormal = flatNormalOf(o, tri.primitive);
+}
+
+void buildSse2(const FrameShading& frame, const TileTriangle& t, FragmentStage::Interpolants& in) {
+    buildInterpolants<false>(frame, t, in);
+}
+
+__attribute__((target("avx2"))) void buildAvx2(const FrameShading& frame, const TileTriangle& t,
+                                               FragmentStage::Interpolants& in) {
+    buildInterpolants<true>(frame, t, in);
+}
+
+} // namespace
+
+const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShading& frame, const TileTriangle& t,
+                                                               std::uint32_t index) {
+    std::uint32_t& slot = slot_[index];
+    if (slot) return cache_[slot - 1];
+    slot = ++slots_;
+    Interpolants& in = cache_[slot - 1];
+    (batch_ > 1 ? buildAvx2 : buildSse2)(frame, t, in); // batch_ > 1: avx2Available()
     return in;
 }
 
