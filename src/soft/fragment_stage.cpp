@@ -188,7 +188,7 @@ QuadColour shadeQuad(const FrameShading& frame, const FragmentStage::Interpolant
 }
 
 namespace {
-std::atomic<bool> forcedSse2{false}, forcedAvx2{false};
+std::atomic<bool> forcedSse2{false}, forcedAvx2{false}, forcedSse2Planes{false};
 }
 
 bool avx2Available() {
@@ -205,6 +205,8 @@ bool avx512Available() {
 }
 
 void forceAvx2ForTesting(bool force) { forcedAvx2 = force; }
+
+void forceSse2PlanesForTesting(bool force) { forcedSse2Planes = force; }
 
 namespace {
 
@@ -246,7 +248,8 @@ const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShadin
     if (slot) return cache_[slot - 1];
     slot = ++slots_;
     Interpolants& in = cache_[slot - 1];
-    (batch_ > 1 ? buildAvx2 : buildSse2)(frame, t, in); // batch_ > 1: avx2Available()
+    const bool avx2 = batch_ > 1 && !forcedSse2Planes.load(std::memory_order_relaxed); // batch_ > 1: avx2Available()
+    (avx2 ? buildAvx2 : buildSse2)(frame, t, in);
     return in;
 }
 

@@ -171,5 +171,8 @@ void forceSse2ForTesting(bool force);
 bool avx512Available();
 // For tests that compare the AVX-512 and AVX2 paths: true turns AVX-512 off.
 void forceAvx2ForTesting(bool force);
+// For the test that the AVX2 interpolant planes are the SSE2 ones bit for bit: true builds them
+// with SSE2 while the shader stays as it is.
+void forceSse2PlanesForTesting(bool force);
 
 } // namespace phong::soft
