@@ -123,7 +123,7 @@ void makeAttributePlanes(const PlaneSetup& s, const VertexRef v[3], int first, i
 // makeAttributePlanes with AVX2 (no FMA: nothing can be contracted), 8 varyings at a time where 8
 // are left, the same operations lane by lane, so the same bits; the rest 4 at a time as above.
 // (Fragment shading's 8 varyings from v_normal are one group, not two; with buildAvx2 below the
-// 1-pixel grid's frame is ~3 % shorter: docs/design-notes.md, "interpolant planes".)
+// 1-pixel grid's frame is 2–6 % shorter: docs/design-notes.md, "interpolant planes".)
 __attribute__((target("avx2"))) void makeAttributePlanesAvx2(const PlaneSetup& s, const VertexRef v[3], int first,
                                                              int stride, Plane out[varying::max]) {
     const __m256 w[3] = {_mm256_set1_ps(v[0].position->window.w), _mm256_set1_ps(v[1].position->window.w),
