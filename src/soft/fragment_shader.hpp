@@ -267,13 +267,14 @@ void shadeStoreQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJ
 // Packed fragments (PackedFragments, fragment_stage.hpp), AVX-512 only. packsAvx512: whether the
 // object's quads go that way (Fragment, Flat or None shading, every map a texture the packed
 // sampler serves or none). packQuadsAvx512: interpolates the first `count` (1 to 8) jobs, all of
-// that object, packs their covered pixels and shades and stores every full pair of 16-lane rows;
-// pixels of another object still waiting are shaded first. drainPackedAvx512: shades and stores
-// what is left (at the end of a tile).
+// that object, packs their covered pixels and shades and stores every full pair of 16-lane rows,
+// into the image, or with `msaaList` (--msaa 4) into that colour list at 4 · job.pair + pixel;
+// pixels of another object or for another target still waiting are shaded first. drainPackedAvx512: shades and stores
+// what is left (at the end of a tile, or of an --msaa 4 list).
 bool packsAvx512(const FrameShading& frame, std::uint16_t object);
 void packQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[8], int count,
-                     PackedFragments& packed, const Framebuffer& fb);
-void drainPackedAvx512(const FrameShading& frame, PackedFragments& packed, const Framebuffer& fb);
+                     PackedFragments& packed, const Framebuffer& fb, std::uint32_t* msaaList = nullptr);
+void drainPackedAvx512(const FrameShading& frame, PackedFragments& packed);
 // The same colours returned instead of stored (issue 17, MSAA's quad list): rgba[4q + i] =
 // pixel i of quad q (storeQuad's lane order), RGBA8 with alpha 255, all 4 pixels of each quad.
 void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[4], int count,

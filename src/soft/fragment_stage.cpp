@@ -349,7 +349,7 @@ void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTri
             fillBackground(fb, tileX, tileY + ly, w, 2);
     }
     flushPending(frame, fb);
-    if (packed_) drainPackedAvx512(frame, *packed_, fb);
+    if (packed_) drainPackedAvx512(frame, *packed_);
 }
 
 } // namespace phong::soft

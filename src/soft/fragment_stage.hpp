@@ -89,9 +89,12 @@ struct PackedFragments {
     static constexpr int kCapacity = 64; // < 32 waiting + 16 packed + 16 written past the last
     alignas(64) float value[kValues][kCapacity] = {};
     alignas(64) std::int32_t level[3][kCapacity] = {}, weight[3][kCapacity] = {}; // per map: the quad's mip
-    alignas(64) std::int32_t pixel[kCapacity] = {}; // index of the pixel in the Image (row-major, top row first)
+    alignas(64) std::int32_t pixel[kCapacity] = {}; // where each pixel's RGBA8 goes: target[pixel]
     int count = 0;
     std::uint16_t object = 0;
+    // The Image's pixels (index: row-major, top row first), or --msaa 4's colour list (index:
+    // 4 · pair + pixel, FragmentStage::shadeQuadList).
+    std::uint32_t* target = nullptr;
 };
 
 // Per-thread scratch: the interpolant planes of the tile's triangles, built when a triangle
@@ -108,9 +111,11 @@ class FragmentStage {
     struct MsaaQuad {
         std::uint32_t id;
         int x, y;
+        unsigned lanes = 0xF; // the pixels some sample of which the triangle holds
     };
-    // Shades all 4 pixels of each MsaaQuad (the helper pixels too) into rgba[4j + i], pixel i in
-    // storeQuad's lane order, as RGBA8 with the framebuffer's conversion. `rgba` has room for
+    // Shades the pixels of each MsaaQuad into rgba[4j + i], pixel i in storeQuad's lane order, as
+    // RGBA8 with the framebuffer's conversion: at least those of its `lanes` (with AVX-512 only
+    // those, packed; otherwise all 4, the helper pixels too). `rgba` has room for
     // 4 · (quads.size() + 3) values: a short last batch writes 4 quads' worth.
     void shadeQuadList(const FrameShading& frame, std::span<const TileTriangle> triangles,
                        std::span<const MsaaQuad> quads, std::uint32_t* rgba);
@@ -134,12 +139,14 @@ class FragmentStage {
         const Interpolants* in = nullptr;
         int x = 0, y = 0;
         unsigned lanes = 0;
+        std::int32_t pair = -1; // --msaa 4: the MsaaQuad's index in shadeQuadList's list
     };
 
   private:
     void shade(const FrameShading& frame, const Framebuffer& fb, const QuadJob& job);
     void flushPending(const FrameShading& frame, const Framebuffer& fb);
-    void flushList(const FrameShading& frame, std::uint32_t* rgba); // shadeQuadList's batches
+    // shadeQuadList's batches: `list` its colours, `rgba` the pending batch's first.
+    void flushList(const FrameShading& frame, std::uint32_t* list, std::uint32_t* rgba);
     // The id of the triangle that covers all 8×2 pixels from tile-local (lx, ly), else 0.
     static std::uint32_t spanId(const TileBuffers& buffers, int lx, int ly);
     void shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,

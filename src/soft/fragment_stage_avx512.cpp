@@ -250,23 +250,22 @@ PHONG_ALWAYS_INLINE void packedLitColours(const FrameShading& frame, const Objec
     }
 }
 
-// Lanes [0, count) of a packed row's RGBA8 into their pixels.
-void storePacked(__m512i rgba, const std::int32_t* pixel, int count, const Framebuffer& fb) {
+// Lanes [0, count) of a packed row's RGBA8 into their places.
+void storePacked(__m512i rgba, const std::int32_t* pixel, int count, std::uint32_t* target) {
     alignas(64) std::uint32_t c[16];
     _mm512_store_si512(c, rgba);
-    std::uint32_t* image = reinterpret_cast<std::uint32_t*>(fb.image->pixels.data());
-    for (int i = 0; i < count; ++i) image[pixel[i]] = c[i];
+    for (int i = 0; i < count; ++i) target[pixel[i]] = c[i];
 }
 
 // Shades rows [0, N) of the packed pixels, `count` of them (16 · (N − 1) < count ≤ 16 · N).
-template <int N> void shadePacked(const FrameShading& frame, Packed& p, int count, const Framebuffer& fb) {
+template <int N> void shadePacked(const FrameShading& frame, Packed& p, int count) {
     const ObjectShading& o = frame.objects[p.object];
     if (texelIsPixel(frame, o)) {
         for (int k = 0; k < N; ++k) {
             alignas(64) std::uint32_t rgba[16];
             detail::sampleLanesRgba8Avx512(*o.colourMap.texture, p.value[kS] + 16 * k, p.value[kT] + 16 * k,
                                            p.level[0] + 16 * k, p.weight[0] + 16 * k, rgba);
-            storePacked(_mm512_load_si512(rgba), p.pixel + 16 * k, std::min(count - 16 * k, 16), fb);
+            storePacked(_mm512_load_si512(rgba), p.pixel + 16 * k, std::min(count - 16 * k, 16), p.target);
         }
         return;
     }
@@ -275,15 +274,15 @@ template <int N> void shadePacked(const FrameShading& frame, Packed& p, int coun
         packedLitColours<N>(frame, o, p, c);
     else
         for (int k = 0; k < N; ++k) c[k] = packedDiffuse(o, p, k); // Shading::None: unlitColour
-    for (int k = 0; k < N; ++k) storePacked(rgba8(c[k]), p.pixel + 16 * k, std::min(count - 16 * k, 16), fb);
+    for (int k = 0; k < N; ++k) storePacked(rgba8(c[k]), p.pixel + 16 * k, std::min(count - 16 * k, 16), p.target);
 }
 
 // Shades every pixel waiting.
-void drain(const FrameShading& frame, Packed& p, const Framebuffer& fb) {
+void drain(const FrameShading& frame, Packed& p) {
     if (p.count > 16)
-        shadePacked<2>(frame, p, p.count, fb);
+        shadePacked<2>(frame, p, p.count);
     else if (p.count > 0)
-        shadePacked<1>(frame, p, p.count, fb);
+        shadePacked<1>(frame, p, p.count);
     p.count = 0;
 }
 
@@ -299,15 +298,15 @@ void shiftDown(Packed& p, int from) {
     p.count = left;
 }
 
-// Packs the covered pixels of up to 4 jobs (one batch).
+// Packs the covered pixels of up to 4 jobs (one batch): into the image `img`, or, where it is
+// null, into the --msaa 4 colour list (whose resolve stores only the pixels inside the image).
 void packBatch(const FrameShading& frame, const ObjectShading& o, const FragmentStage::QuadJob* jobs, int count,
-               Packed& p, const Framebuffer& fb) {
-    const Image& img = *fb.image;
+               Packed& p, const Image* img) {
     unsigned mask = 0;
     for (int q = 0; q < count; ++q) {
         unsigned m = jobs[q].lanes; // nothing past an odd-sized image's last column or row
-        if (jobs[q].x + 1 >= img.width) m &= ~0xAu;
-        if (jobs[q].y + 1 >= img.height) m &= ~0xCu;
+        if (img && jobs[q].x + 1 >= img->width) m &= ~0xAu;
+        if (img && jobs[q].y + 1 >= img->height) m &= ~0xCu;
         mask |= m << (4 * q);
     }
     if (!mask) return;
@@ -341,8 +340,19 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
                                        _mm512_setr_epi32(0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1));
     const __m512i y = _mm512_add_epi32(_mm512_permutexvar_epi32(perQuad, _mm512_castsi128_si512(b.y)),
                                        _mm512_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1));
-    const __m512i row = _mm512_sub_epi32(_mm512_set1_epi32(img.height - 1), y);
-    packTo(p.pixel + at, lanes, _mm512_add_epi32(_mm512_mullo_epi32(row, _mm512_set1_epi32(img.width)), x));
+    if (!img) { // --msaa 4: pair q's pixel i at 4 · pair + i of the colour list
+        const FragmentStage::QuadJob& j1 = jobs[count > 1 ? 1 : 0];
+        const FragmentStage::QuadJob& j2 = jobs[count > 2 ? 2 : 0];
+        const FragmentStage::QuadJob& j3 = jobs[count > 3 ? 3 : 0];
+        const __m512i pair = _mm512_permutexvar_epi32(
+            perQuad, _mm512_castsi128_si512(_mm_setr_epi32(jobs[0].pair, j1.pair, j2.pair, j3.pair)));
+        packTo(p.pixel + at, lanes,
+               _mm512_add_epi32(_mm512_slli_epi32(pair, 2), _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0,
+                                                                               1, 2, 3)));
+    } else {
+        const __m512i row = _mm512_sub_epi32(_mm512_set1_epi32(img->height - 1), y);
+        packTo(p.pixel + at, lanes, _mm512_add_epi32(_mm512_mullo_epi32(row, _mm512_set1_epi32(img->width)), x));
+    }
     // The maps' mip levels last: each is a call into the sampler's file, across which no vector
     // stays in a register (the ABI saves none), so nothing of the above waits on the stack.
     for (int m = 0; m < (isLit ? 3 : 1); ++m)
@@ -366,22 +376,24 @@ bool packsAvx512(const FrameShading& frame, std::uint16_t object) {
 }
 
 void packQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jobs[8], int count,
-                     PackedFragments& packed, const Framebuffer& fb) {
+                     PackedFragments& packed, const Framebuffer& fb, std::uint32_t* msaaList) {
     const std::uint16_t object = jobs[0].in->object;
-    if (packed.count && packed.object != object) drain(frame, packed, fb);
+    std::uint32_t* target = msaaList ? msaaList : reinterpret_cast<std::uint32_t*>(fb.image->pixels.data());
+    if (packed.count && (packed.object != object || packed.target != target)) drain(frame, packed);
     packed.object = object;
+    packed.target = target;
     const ObjectShading& o = frame.objects[object];
     for (int first = 0; first < count; first += 4) {
-        packBatch(frame, o, jobs + first, std::min(count - first, 4), packed, fb);
+        packBatch(frame, o, jobs + first, std::min(count - first, 4), packed, msaaList ? nullptr : fb.image);
         if (packed.count >= 32) {
-            shadePacked<2>(frame, packed, 32, fb);
+            shadePacked<2>(frame, packed, 32);
             shiftDown(packed, 32);
         }
     }
 }
 
-void drainPackedAvx512(const FrameShading& frame, PackedFragments& packed, const Framebuffer& fb) {
-    drain(frame, packed, fb);
+void drainPackedAvx512(const FrameShading& frame, PackedFragments& packed) {
+    drain(frame, packed);
 }
 
 } // namespace phong::soft

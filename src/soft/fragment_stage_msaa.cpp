@@ -25,9 +25,15 @@ void packQuadColour(const QuadColour& c, std::uint32_t rgba[4]) {
 
 } // namespace
 
-void FragmentStage::flushList(const FrameShading& frame, std::uint32_t* rgba) {
+void FragmentStage::flushList(const FrameShading& frame, std::uint32_t* list, std::uint32_t* rgba) {
     if (pendingCount_ == 0) return;
-    if (batch_ == 4) {
+    bool whole = true; // every pixel of every pending quad wanted: nothing to pack away
+    for (int q = 0; q < pendingCount_; ++q) whole = whole && pending_[q].lanes == 0xF;
+    if (batch_ == 4 && !whole && packsAvx512(frame, pending_[0].in->object)) {
+        // Only the pixels whose samples hold the triangle: the resolve reads no other.
+        if (!packed_) packed_ = std::make_unique<PackedFragments>();
+        packQuadsAvx512(frame, pending_, pendingCount_, *packed_, Framebuffer{}, list);
+    } else if (batch_ == 4) {
         shadeQuadsAvx512(frame, pending_, pendingCount_, rgba); // a short batch writes 4 quads too
     } else if (batch_ == 2) {
         const QuadJob& second = pending_[pendingCount_ > 1 ? 1 : 0];
@@ -53,14 +59,15 @@ void FragmentStage::shadeQuadList(const FrameShading& frame, std::span<const Til
         const MsaaQuad& q = quads[j];
         const Interpolants& in = interpolants(frame, triangles[q.id - 1], q.id - 1);
         if (pendingCount_ > 0 && pending_[0].in->object != in.object) {
-            flushList(frame, rgba + 4 * first);
+            flushList(frame, rgba, rgba + 4 * first);
             first = j;
         }
         if (pendingCount_ == 0) first = j;
-        pending_[pendingCount_++] = {&in, q.x, q.y, 0xF};
-        if (pendingCount_ == batch_) flushList(frame, rgba + 4 * first);
+        pending_[pendingCount_++] = {&in, q.x, q.y, q.lanes, std::int32_t(j)};
+        if (pendingCount_ == batch_) flushList(frame, rgba, rgba + 4 * first);
     }
-    flushList(frame, rgba + 4 * first);
+    flushList(frame, rgba, rgba + 4 * first);
+    if (packed_) drainPackedAvx512(frame, *packed_);
 }
 
 } // namespace phong::soft

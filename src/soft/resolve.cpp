@@ -102,8 +102,10 @@ void MsaaTile::listQuad(int lx, int ly, const Framebuffer& fb) {
     Quad q{std::uint8_t(lx), std::uint8_t(ly), false, 0, first};
     for (unsigned open = ~samplesHolding(ids, _mm_setzero_si128()) & 0xFFFFu; open; ++q.count) {
         const std::uint32_t id = bySample[__builtin_ctz(open)];
-        pairs_.push_back({id, x, y});
-        open &= ~samplesHolding(ids, _mm_set1_epi32(std::int32_t(id)));
+        const unsigned held = samplesHolding(ids, _mm_set1_epi32(std::int32_t(id)));
+        const unsigned pixels = (held | held >> 4 | held >> 8 | held >> 12) & 0xFu; // bit i: pixel i
+        pairs_.push_back({id, x, y, pixels});
+        open &= ~held;
     }
     quads_.push_back(q);
 }
