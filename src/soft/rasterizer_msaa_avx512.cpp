@@ -76,6 +76,9 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
         const int pair0 = ly >> 1, pair1 = std::min((ly + 1) >> 1, kTileSize / 2 - 1);
         const __m512 zy =
             _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(y), row)));
+        // Each sample's coverage of the row pair, kept in registers and marked once after the
+        // groups (a byte's read-modify-write per sample and group was a chain through memory).
+        __mmask16 covered[kMsaaSamples] = {};
         for (int g = 0; g < groups; ++g) {
             const __m512i reach =
                 _mm512_or_si512(_mm512_or_si512(_mm512_add_epi32(e0, maxDelta[0]), _mm512_add_epi32(e1, maxDelta[1])),
@@ -90,8 +93,7 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
                         _mm512_add_epi32(e2, delta[2][s]));
                     const __mmask16 inside = _mm512_mask_cmpge_epi32_mask(rows, all, none);
                     TileBuffers& sb = b.sample[s];
-                    sb.rowCovered[pair0] |= std::uint8_t((inside & 0x00FF) != 0);
-                    sb.rowCovered[pair1] |= std::uint8_t((inside & 0xFF00) != 0);
+                    covered[s] = __mmask16(covered[s] | inside);
                     __m512 z = _mm512_add_ps(zx[g][s], zy);
                     z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
                     const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
@@ -104,6 +106,10 @@ void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, 
             e0 = _mm512_add_epi32(e0, stepGroup[0]);
             e1 = _mm512_add_epi32(e1, stepGroup[1]);
             e2 = _mm512_add_epi32(e2, stepGroup[2]);
+        }
+        for (int s = 0; s < kMsaaSamples; ++s) {
+            b.sample[s].rowCovered[pair0] |= std::uint8_t((covered[s] & 0x00FF) != 0);
+            b.sample[s].rowCovered[pair1] |= std::uint8_t((covered[s] & 0xFF00) != 0);
         }
         for (int i = 0; i < 3; ++i) edge[i] = _mm512_add_epi32(edge[i], stepRows[i]);
     }
