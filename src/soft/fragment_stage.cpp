@@ -168,13 +168,13 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
         f.lights.push_back({light, glm::normalize(light.direction), glm::normalize(light.spotDirection)});
     // worldPos: point and spot lights, and shadows (their maps are attached after this, so any
     // light that may cast one counts).
-    bool worldPos = false;
+    f.worldPos = false;
     for (const Light& light : scene.lights)
-        worldPos = worldPos || light.type != LightType::Directional || light.castsShadow || options.shadows;
+        f.worldPos = f.worldPos || light.type != LightType::Directional || light.castsShadow || options.shadows;
     if (f.shading == Shading::Fragment)
-        f.firstVarying = worldPos ? 0 : varying::normal;
+        f.firstVarying = f.worldPos ? 0 : varying::normal;
     else if (f.shading == Shading::Flat)
-        f.firstVarying = worldPos ? 0 : varying::view;
+        f.firstVarying = f.worldPos ? 0 : varying::view;
     else
         f.firstVarying = varying::uv;
     return f;
