@@ -168,13 +168,13 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
         f.lights.push_back({light, glm::normalize(light.direction), glm::normalize(light.spotDirection)});
     // worldPos: point and spot lights, and shadows (their maps are attached after this, so any
     // light that may cast one counts).
-    f.worldPos = false;
+    bool worldPos = false;
     for (const Light& light : scene.lights)
-        f.worldPos = f.worldPos || light.type != LightType::Directional || light.castsShadow || options.shadows;
+        worldPos = worldPos || light.type != LightType::Directional || light.castsShadow || options.shadows;
     if (f.shading == Shading::Fragment)
-        f.firstVarying = f.worldPos ? 0 : varying::normal;
+        f.firstVarying = worldPos ? 0 : varying::normal;
     else if (f.shading == Shading::Flat)
-        f.firstVarying = f.worldPos ? 0 : varying::view;
+        f.firstVarying = worldPos ? 0 : varying::view;
     else
         f.firstVarying = varying::uv;
     return f;

@@ -66,8 +66,6 @@ struct FrameShading {
     // where no light needs it, v_normal in flat shading, all but v_texCoord and after in Vertex
     // and None). The shader may still evaluate them (litColours' worldPos): stale, unused values.
     int firstVarying = 0;
-    // Whether a light may read v_worldPos: a point or spot light, or one that may cast a shadow.
-    bool worldPos = true;
 };
 
 FrameShading frameShading(const Scene& scene, const RenderOptions& options, std::span<const VertexBuffer> vertices,

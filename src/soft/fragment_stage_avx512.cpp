@@ -175,6 +175,13 @@ enum : int { kS = 0, kT = 1, kN = 2, kV = 5, kWorld = 8, kColour = 11 };
 
 bool lit(const FrameShading& frame) { return frame.shading == Shading::Fragment || frame.shading == Shading::Flat; }
 
+// Whether a light reads worldPos: a point or spot light, or one that casts a shadow.
+bool readsWorldPos(const FrameShading& frame) {
+    for (const ShadingLight& l : frame.lights)
+        if (l.light.type != LightType::Directional || l.shadow) return true;
+    return false;
+}
+
 const MapShading& mapOf(const ObjectShading& o, int m) {
     return m == 0 ? o.colourMap : m == 1 ? o.specularMap : o.emissiveMap;
 }
@@ -218,7 +225,7 @@ PHONG_ALWAYS_INLINE void packedLitColours(const FrameShading& frame, const Objec
     const Material& mat = o.material;
     const bool any = !frame.lights.empty();
     const bool firstOnly = frame.lights.size() == 1 && !frame.lights[0].shadow;
-    const bool world = frame.worldPos; // else lanes of 0: no light reads them
+    const bool world = readsWorldPos(frame);
     Vec3<F16> n[N], v[N], worldPos[N];
     quad::LightFactors<F16> first[N];
     for (int k = 0; k < N; ++k) {
@@ -323,12 +330,16 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
         if (o.twoSided) normal = fragment::normalSign(b, true) * normal;
         packTo(n, at, lanes, normal);
         packTo(v, at, lanes, fragment::vec3At(b, px, varying::view));
-        if (frame.worldPos) packTo(w, at, lanes, fragment::vec3At(b, px, varying::worldPos));
+        if (readsWorldPos(frame)) packTo(w, at, lanes, fragment::vec3At(b, px, varying::worldPos));
     }
     if (o.vertexColours) packTo(c, at, lanes, fragment::vec3At(b, px, varying::colour));
     // Pixel i of quad q is (x + (i & 1), y + (i >> 1)) in GL window coordinates; rows of the
     // Image go top first.
     const __m512i perQuad = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+    const __m512i x = _mm512_add_epi32(_mm512_permutexvar_epi32(perQuad, _mm512_castsi128_si512(b.x)),
+                                       _mm512_setr_epi32(0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1));
+    const __m512i y = _mm512_add_epi32(_mm512_permutexvar_epi32(perQuad, _mm512_castsi128_si512(b.y)),
+                                       _mm512_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1));
     if (!img) { // --msaa 4: pair q's pixel i at 4 · pair + i of the colour list
         const FragmentStage::QuadJob& j1 = jobs[count > 1 ? 1 : 0];
         const FragmentStage::QuadJob& j2 = jobs[count > 2 ? 2 : 0];
@@ -336,13 +347,9 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
         const __m512i pair = _mm512_permutexvar_epi32(
             perQuad, _mm512_castsi128_si512(_mm_setr_epi32(jobs[0].pair, j1.pair, j2.pair, j3.pair)));
         packTo(p.pixel + at, lanes,
-               _mm512_add_epi32(_mm512_slli_epi32(pair, 2),
-                                _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3)));
+               _mm512_add_epi32(_mm512_slli_epi32(pair, 2), _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0,
+                                                                               1, 2, 3)));
     } else {
-        const __m512i x = _mm512_add_epi32(_mm512_permutexvar_epi32(perQuad, _mm512_castsi128_si512(b.x)),
-                                           _mm512_setr_epi32(0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1));
-        const __m512i y = _mm512_add_epi32(_mm512_permutexvar_epi32(perQuad, _mm512_castsi128_si512(b.y)),
-                                           _mm512_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1));
         const __m512i row = _mm512_sub_epi32(_mm512_set1_epi32(img->height - 1), y);
         packTo(p.pixel + at, lanes, _mm512_add_epi32(_mm512_mullo_epi32(row, _mm512_set1_epi32(img->width)), x));
     }
@@ -385,6 +392,8 @@ void packQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob job
     }
 }
 
-void drainPackedAvx512(const FrameShading& frame, PackedFragments& packed) { drain(frame, packed); }
+void drainPackedAvx512(const FrameShading& frame, PackedFragments& packed) {
+    drain(frame, packed);
+}
 
 } // namespace phong::soft
