@@ -335,12 +335,12 @@ void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const Tile
 }
 
 void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles,
-                              const TileBuffers& buffers, int tileX, int tileY, const Framebuffer& fb, bool again) {
+                              const TileBuffers& buffers, int tileX, int tileY, const Framebuffer& fb) {
     const Image& img = *fb.image;
     int w = std::min(kTileSize, img.width - tileX), h = std::min(kTileSize, img.height - tileY);
     if (triangles.empty()) return fillBackground(fb, tileX, tileY, w, h);
     cache_.resize(std::max(cache_.size(), triangles.size()));
-    if (!again) slot_.assign(triangles.size(), 0), slots_ = 0;
+    slot_.assign(triangles.size(), 0), slots_ = 0;
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     for (int ly = 0; ly < h; ly += 2) {
         if (buffers.rowCovered[ly >> 1])

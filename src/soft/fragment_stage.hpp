@@ -101,10 +101,8 @@ struct PackedFragments {
 // is first seen in pass 2 (most triangles of a dense mesh are never visible).
 class FragmentStage {
   public:
-    // `again` (issue 17: MSAA's layers after the first): the same tile and triangles as the
-    // previous call, whose interpolants are kept.
     void shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
-                   int tileX, int tileY, const Framebuffer& fb, bool again = false);
+                   int tileX, int tileY, const Framebuffer& fb);
 
     // Issue 17, --msaa 4 (fragment_stage_msaa.cpp): a triangle present in a quad, the quad at
     // (x, y) (GL window coordinates, even) and its triangle triangles[id − 1].
@@ -116,7 +114,8 @@ class FragmentStage {
     // Shades the pixels of each MsaaQuad into rgba[4j + i], pixel i in storeQuad's lane order, as
     // RGBA8 with the framebuffer's conversion: at least those of its `lanes` (with AVX-512 only
     // those, packed; otherwise all 4, the helper pixels too). `rgba` has room for
-    // 4 · (quads.size() + 3) values: a short last batch writes 4 quads' worth.
+    // 4 · (quads.size() + 3) values: a short last batch writes 4 quads' worth. Called after
+    // shadeTile on the same tile and triangles, whose interpolants it reuses.
     void shadeQuadList(const FrameShading& frame, std::span<const TileTriangle> triangles,
                        std::span<const MsaaQuad> quads, std::uint32_t* rgba);
 

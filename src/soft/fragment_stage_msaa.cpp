@@ -50,9 +50,6 @@ void FragmentStage::flushList(const FrameShading& frame, std::uint32_t* list, st
 
 void FragmentStage::shadeQuadList(const FrameShading& frame, std::span<const TileTriangle> triangles,
                                   std::span<const MsaaQuad> quads, std::uint32_t* rgba) {
-    cache_.resize(std::max(cache_.size(), triangles.size()));
-    slot_.assign(triangles.size(), 0), slots_ = 0;
-    batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     pendingCount_ = 0;
     std::size_t first = 0; // the first pending quad's index in `quads`
     for (std::size_t j = 0; j < quads.size(); ++j) {

@@ -1,6 +1,8 @@
 // Multisample shading by (quad, triangle) pairs, and llvmpipe's resolve (see resolve.hpp).
 #include "soft/resolve.hpp"
 
+#include "soft/frame_stats.hpp"
+
 #include <algorithm>
 #include <cstring>
 
@@ -35,27 +37,40 @@ __m128i resolveQuad(const __m128i bySample[kMsaaSamples]) {
     return _mm_packus_epi16(_mm_packs_epi32(v[0], v[1]), _mm_packs_epi32(v[2], v[3]));
 }
 
-namespace {
-
-// Whether any sample's rasterizer marked row pair `pair` (a superset of where ids are set).
-bool anySampleCovers(const MsaaTileBuffers& b, int pair) {
-    for (const TileBuffers& s : b.sample)
-        if (s.rowCovered[pair]) return true;
-    return false;
+void mergeSamples(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uint64_t mixed[kTileSize / 2]) {
+    if (avx512Available()) return detail::mergeSamplesAvx512(b, h, merged, mixed);
+    for (int pair = 0; pair < kTileSize / 2; ++pair) {
+        mixed[pair] = 0;
+        merged.rowCovered[pair] = 0;
+        const int first = 2 * pair * kTileSize, last = first + 2 * kTileSize;
+        if (2 * pair >= h || !anySampleCovers(b, pair)) continue;
+        std::uint64_t differ = 0;
+        for (int i = first; i < last; ++i) {
+            const std::uint32_t id = b.sample[0].id[i];
+            const bool same = b.sample[1].id[i] == id && b.sample[2].id[i] == id && b.sample[3].id[i] == id;
+            differ |= std::uint64_t(!same) << (i % kTileSize);
+        }
+        mixed[pair] = mixedQuads(differ);
+        bool any = false;
+        for (int i = first; i < last; ++i) {
+            merged.id[i] = (mixed[pair] >> (i % kTileSize)) & 1 ? 0 : b.sample[0].id[i];
+            any = any || merged.id[i] != 0;
+        }
+        merged.rowCovered[pair] = any;
+    }
 }
 
+namespace {
+
 // The 4 sample ids of each pixel of the quad at (lx, ly), pixel i in the fragment stage's
-// lane order, as one vector per sample; true when all 16 are the same id.
-bool quadIds(const MsaaTileBuffers& b, int lx, int ly, __m128i ids[kMsaaSamples]) {
+// lane order, as one vector per sample.
+void quadIds(const MsaaTileBuffers& b, int lx, int ly, __m128i ids[kMsaaSamples]) {
     const std::size_t at = std::size_t(ly * kTileSize + lx);
-    __m128i same = _mm_set1_epi32(-1);
     for (int s = 0; s < kMsaaSamples; ++s) {
         const __m128i row0 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at]));
         const __m128i row1 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at + kTileSize]));
         ids[s] = _mm_unpacklo_epi64(row0, row1);
-        same = _mm_and_si128(same, _mm_cmpeq_epi32(ids[s], _mm_shuffle_epi32(ids[0], 0)));
     }
-    return _mm_movemask_epi8(same) == 0xFFFF;
 }
 
 // Bit 4s + i: sample s of pixel i holds `id`.
@@ -84,72 +99,72 @@ void storeQuadPixels(const Framebuffer& fb, int x, int y, __m128i pixels) {
 
 } // namespace
 
-// The quad at tile-local (lx, ly): background, or its triangles by first appearance (sample by
-// sample, pixel by pixel), one pair each.
-void MsaaTile::listQuad(int lx, int ly, const Framebuffer& fb) {
+// The mixed quad at tile-local (lx, ly): its triangles by first appearance (sample by sample,
+// pixel by pixel), one pair each.
+void MsaaTile::listQuad(int lx, int ly) {
     const int x = tileX_ + lx, y = tileY_ + ly;
-    __m128i ids[kMsaaSamples];
-    const std::uint32_t first = std::uint32_t(pairs_.size());
-    if (quadIds(samples, lx, ly, ids)) {
-        const std::uint32_t id = std::uint32_t(_mm_cvtsi128_si32(ids[0]));
-        if (id == 0) return storeBackground(fb, x, y, 0xF);
-        quads_.push_back({std::uint8_t(lx), std::uint8_t(ly), true, 1, first});
-        pairs_.push_back({id, x, y});
-        return;
+    const std::size_t first = pairs_.size();
+    if (avx512Available()) {
+        detail::listQuadAvx512(samples, lx, ly, x, y, pairs_);
+    } else {
+        __m128i ids[kMsaaSamples];
+        quadIds(samples, lx, ly, ids);
+        alignas(16) std::uint32_t bySample[kMsaaSamples * 4];
+        for (int s = 0; s < kMsaaSamples; ++s) _mm_store_si128(reinterpret_cast<__m128i*>(&bySample[4 * s]), ids[s]);
+        for (unsigned open = ~samplesHolding(ids, _mm_setzero_si128()) & 0xFFFFu; open;) {
+            const std::uint32_t id = bySample[__builtin_ctz(open)];
+            const unsigned held = samplesHolding(ids, _mm_set1_epi32(std::int32_t(id)));
+            pairs_.push_back({id, x, y, (held | held >> 4 | held >> 8 | held >> 12) & 0xFu}); // bit i: pixel i
+            open &= ~held;
+        }
     }
-    alignas(16) std::uint32_t bySample[kMsaaSamples * 4];
-    for (int s = 0; s < kMsaaSamples; ++s) _mm_store_si128(reinterpret_cast<__m128i*>(&bySample[4 * s]), ids[s]);
-    Quad q{std::uint8_t(lx), std::uint8_t(ly), false, 0, first};
-    for (unsigned open = ~samplesHolding(ids, _mm_setzero_si128()) & 0xFFFFu; open; ++q.count) {
-        const std::uint32_t id = bySample[__builtin_ctz(open)];
-        const unsigned held = samplesHolding(ids, _mm_set1_epi32(std::int32_t(id)));
-        const unsigned pixels = (held | held >> 4 | held >> 8 | held >> 12) & 0xFu; // bit i: pixel i
-        pairs_.push_back({id, x, y, pixels});
-        open &= ~held;
-    }
-    quads_.push_back(q);
+    quads_.push_back({std::uint8_t(lx), std::uint8_t(ly), std::uint16_t(pairs_.size() - first), std::uint32_t(first)});
 }
 
 // Each sample takes its pair's colour at its pixel (or the background), and the 4 average.
 void MsaaTile::resolve(const Quad& q, const Framebuffer& fb) const {
     const std::uint32_t* colour = &colours_[4 * std::size_t(q.first)];
-    __m128i pixels = _mm_loadu_si128(reinterpret_cast<const __m128i*>(colour));
-    if (!q.whole) {
-        __m128i ids[kMsaaSamples], bySample[kMsaaSamples];
-        quadIds(samples, q.lx, q.ly, ids);
-        std::int32_t background;
-        std::memcpy(&background, fb.background, 4);
-        for (__m128i& c : bySample) c = _mm_set1_epi32(background);
-        for (int k = 0; k < q.count; ++k) {
-            const __m128i id = _mm_set1_epi32(std::int32_t(pairs_[q.first + std::size_t(k)].id));
-            const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(colour + 4 * k));
-            for (int s = 0; s < kMsaaSamples; ++s) {
-                const __m128i mine = _mm_cmpeq_epi32(ids[s], id);
-                bySample[s] = _mm_or_si128(_mm_and_si128(mine, c), _mm_andnot_si128(mine, bySample[s]));
-            }
+    std::uint32_t background;
+    std::memcpy(&background, fb.background, 4);
+    if (avx512Available())
+        return storeQuadPixels(fb, tileX_ + q.lx, tileY_ + q.ly,
+                               detail::resolveQuadAvx512(samples, q.lx, q.ly, &pairs_[q.first], colour, q.count,
+                                                         background));
+    __m128i ids[kMsaaSamples], bySample[kMsaaSamples];
+    quadIds(samples, q.lx, q.ly, ids);
+    for (__m128i& c : bySample) c = _mm_set1_epi32(std::int32_t(background));
+    for (int k = 0; k < q.count; ++k) {
+        const __m128i id = _mm_set1_epi32(std::int32_t(pairs_[q.first + std::size_t(k)].id));
+        const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(colour + 4 * k));
+        for (int s = 0; s < kMsaaSamples; ++s) {
+            const __m128i mine = _mm_cmpeq_epi32(ids[s], id);
+            bySample[s] = _mm_or_si128(_mm_and_si128(mine, c), _mm_andnot_si128(mine, bySample[s]));
         }
-        pixels = resolveQuad(bySample);
     }
-    storeQuadPixels(fb, tileX_ + q.lx, tileY_ + q.ly, pixels);
+    storeQuadPixels(fb, tileX_ + q.lx, tileY_ + q.ly, resolveQuad(bySample));
 }
 
-void MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameShading& frame,
-                               std::span<const TileTriangle> triangles, int tileX, int tileY, const Framebuffer& fb) {
-    const Image& img = *fb.image;
+std::uint32_t MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameShading& frame,
+                                        std::span<const TileTriangle> triangles, int tileX, int tileY,
+                                        const Framebuffer& fb) {
     tileX_ = tileX, tileY_ = tileY;
-    const int w = std::min(kTileSize, img.width - tileX), h = std::min(kTileSize, img.height - tileY);
+    const int h = std::min(kTileSize, fb.image->height - tileY);
+    mergeSamples(samples, h, merged_, mixed_);
+    fragments.shadeTile(frame, triangles, merged_, tileX, tileY, fb); // and the background of mixed quads
+    std::uint32_t shaded = coveredPixels(merged_);
+
     quads_.clear();
     pairs_.clear();
-    for (int ly = 0; ly < h; ly += 2) {
-        if (!anySampleCovers(samples, ly >> 1)) {
-            fillBackground(fb, tileX, tileY + ly, w, 2);
-            continue;
-        }
-        for (int lx = 0; lx < w; lx += 2) listQuad(lx, ly, fb);
-    }
+    for (int pair = 0; pair < kTileSize / 2; ++pair)
+        for (std::uint64_t quads = mixed_[pair] & 0x5555555555555555u; quads; quads &= quads - 1)
+            listQuad(__builtin_ctzll(quads), 2 * pair);
+    if (pairs_.empty()) return shaded;
+    constexpr std::uint8_t kPixels[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4}; // popcount of `lanes`
+    for (const FragmentStage::MsaaQuad& p : pairs_) shaded += kPixels[p.lanes];
     colours_.resize(4 * (pairs_.size() + 3)); // shadeQuadList's room for a short last batch
     fragments.shadeQuadList(frame, triangles, pairs_, colours_.data());
     for (const Quad& q : quads_) resolve(q, fb);
+    return shaded;
 }
 
 } // namespace phong::soft

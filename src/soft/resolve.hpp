@@ -8,11 +8,15 @@
 // u · float(1/255)), adds them in sample order to 0, multiplies by 1/4 and is written like any
 // fragment (clamp, · 255, round to nearest even).
 //
-// In each 2×2 quad the distinct triangles its 16 samples hold make one (quad, triangle) pair
+// Most of a tile's quads hold one triangle (or none) at all 4 samples of each pixel: those go
+// through the single-sample fragment stage as they are, from a merged id buffer (mergeSamples),
+// spans and packed fragments included, straight into the image — exactly their resolve, since
+// 4 · u/255 · ¼ rounds back to u for every u, and a triangle's colour at a pixel depends only on
+// the pixel, its quad's place and the triangle. In the other quads ("mixed": silhouettes and
+// shared edges) the distinct triangles their 16 samples hold make one (quad, triangle) pair
 // each — shaded once, as in a GPU's quad, by the fragment stage's list (shadeQuadList) into a
-// colour per pair and pixel. The resolve then gives each sample the colour of its pair (or the
-// background) and averages them. A quad whose 16 samples hold one triangle takes its colours
-// as they are, which is exactly their resolve (4 · u/255 · ¼ rounds back to u for every u).
+// colour per pair and pixel; the resolve gives each sample the colour of its pair (or the
+// background) and averages them.
 #pragma once
 
 #include "soft/fragment_stage.hpp"
@@ -29,28 +33,59 @@ std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]);
 // pixel (RGBA8, a 32-bit lane per pixel); the result, the resolved pixels in the same lanes.
 __m128i resolveQuad(const __m128i bySample[kMsaaSamples]);
 
+// Whether any sample's rasterizer marked row pair `pair` (a superset of where ids are set).
+inline bool anySampleCovers(const MsaaTileBuffers& b, int pair) {
+    bool any = false;
+    for (const TileBuffers& s : b.sample) any = any || s.rowCovered[pair];
+    return any;
+}
+
+// The columns of a row pair's quads that have a pixel whose samples differ: from `differ`'s bit
+// x (pixel x of either row), bits x & ~1 and x | 1.
+inline std::uint64_t mixedQuads(std::uint64_t differ) {
+    const std::uint64_t even = (differ | differ >> 1) & 0x5555555555555555u;
+    return even | even << 1;
+}
+
+// Pass 2's split of a 4× tile's first `h` rows by quads: the quads whose pixels' samples agree
+// go into `merged`, a single-sample tile, as the id every sample of each pixel holds (0: none),
+// the mixed quads as id 0; rowCovered where any id is not 0; mixed[pair] (row pair), the
+// mixed quads' columns (mixedQuads). Row pairs no sample's rasterizer marked are not read, nor
+// written but for rowCovered and mixed (0).
+void mergeSamples(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uint64_t mixed[kTileSize / 2]);
+
+namespace detail { // resolve_avx512.cpp: call only where avx512Available()
+void mergeSamplesAvx512(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uint64_t mixed[kTileSize / 2]);
+// MsaaTile's listing and resolve of one mixed quad at tile-local (lx, ly), 16 samples a vector.
+void listQuadAvx512(const MsaaTileBuffers& b, int lx, int ly, int x, int y,
+                    std::vector<FragmentStage::MsaaQuad>& pairs);
+__m128i resolveQuadAvx512(const MsaaTileBuffers& b, int lx, int ly, const FragmentStage::MsaaQuad* pairs,
+                          const std::uint32_t* colours, int count, std::uint32_t background);
+} // namespace detail
+
 // Per-thread scratch of the 4× tile pass.
 class MsaaTile {
   public:
     MsaaTileBuffers samples;
 
-    // Shades the tile's (quad, triangle) pairs and resolves its pixels into `fb`.
-    void shadeAndResolve(FragmentStage& fragments, const FrameShading& frame, std::span<const TileTriangle> triangles,
-                         int tileX, int tileY, const Framebuffer& fb);
+    // Shades the tile's pixels and resolves them into `fb`; returns the fragments shaded (a
+    // pixel once per triangle its samples hold).
+    std::uint32_t shadeAndResolve(FragmentStage& fragments, const FrameShading& frame,
+                                  std::span<const TileTriangle> triangles, int tileX, int tileY, const Framebuffer& fb);
 
   private:
-    // A quad some sample of which is covered: tile-local position, its pairs' range in pairs_,
-    // and whether one triangle holds all 16 samples.
+    // A mixed quad: tile-local position and its pairs' range in pairs_.
     struct Quad {
         std::uint8_t lx, ly;
-        bool whole;
-        std::uint8_t count;
+        std::uint16_t count;
         std::uint32_t first;
     };
 
-    void listQuad(int lx, int ly, const Framebuffer& fb);
+    void listQuad(int lx, int ly);
     void resolve(const Quad& q, const Framebuffer& fb) const;
 
+    TileBuffers merged_; // the quads whose samples agree (mergeSamples); depth unused
+    std::uint64_t mixed_[kTileSize / 2];
     std::vector<Quad> quads_;
     std::vector<FragmentStage::MsaaQuad> pairs_;
     std::vector<std::uint32_t> colours_; // pair j's pixel i: colours_[4j + i]

@@ -122,8 +122,8 @@ void rasterizeTiles(std::span<const TileTriangle> triangles, int tileX, int tile
     }
 }
 
-// [issue 17: MSAA] Pass 1 per sample, then shading by (quad, triangle) pairs and the resolve
-// (resolve.hpp).
+// [issue 17: MSAA] Pass 1 per sample, then the single-sample shading of the pixels whose samples
+// agree and the (quad, triangle) pairs and resolve of the rest (resolve.hpp).
 void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb, bool avx2,
                  bool avx512) {
     if (!s.msaa) {
@@ -135,7 +135,7 @@ void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY
     for (std::size_t i = 0; i < s.triangles.size(); ++i)
         rasterizeTriangleMsaa(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, s.msaa->samples, avx2,
                               avx512);
-    s.msaa->shadeAndResolve(s.fragments, frame, s.triangles, tileX, tileY, fb);
+    s.fragmentsShaded += s.msaa->shadeAndResolve(s.fragments, frame, s.triangles, tileX, tileY, fb);
 }
 
 // Each frame returns a new Image (8 MB at 1920×1080). glibc serves an allocation that size

@@ -1,0 +1,95 @@
+// MsaaTile's steps (resolve.hpp) with AVX-512: mergeSamples 16 pixels of a row per vector, a
+// mixed quad's listing and resolve with its 16 samples in one vector (lane 4s + i: sample s of
+// pixel i), the same integer comparisons and float operations, so the same pairs and pixels.
+// Compiled alone with the AVX-512 flags and no FMA contraction; resolve.cpp calls it only where
+// avx512Available().
+#include "soft/resolve.hpp"
+
+#if !defined(__AVX512F__)
+#error "resolve_avx512.cpp must be compiled with -mavx512f"
+#endif
+
+#include <immintrin.h>
+
+namespace phong::soft::detail {
+
+namespace {
+
+__m512i quadIds(const MsaaTileBuffers& b, int lx, int ly) {
+    const std::size_t at = std::size_t(ly * kTileSize + lx);
+    __m128i bySample[kMsaaSamples];
+    for (int s = 0; s < kMsaaSamples; ++s)
+        bySample[s] = _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at])),
+                                         _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at + kTileSize])));
+    const __m256i lo = _mm256_inserti128_si256(_mm256_castsi128_si256(bySample[0]), bySample[1], 1);
+    const __m256i hi = _mm256_inserti128_si256(_mm256_castsi128_si256(bySample[2]), bySample[3], 1);
+    return _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
+}
+
+// unorm8 → float as the resolve shader converts: u · float(1/255).
+__m512 unorm(__m128i channels) {
+    return _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(channels)), _mm512_set1_ps(float(1.0 / 255.0)));
+}
+
+} // namespace
+
+void mergeSamplesAvx512(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uint64_t mixed[kTileSize / 2]) {
+    static_assert(kTileSize == 64, "a row's pixels are one 64-bit word");
+    for (int pair = 0; pair < kTileSize / 2; ++pair) {
+        mixed[pair] = 0;
+        merged.rowCovered[pair] = 0;
+        const std::size_t first = std::size_t(2 * pair * kTileSize);
+        if (2 * pair >= h || !anySampleCovers(b, pair)) continue;
+        std::uint64_t differ = 0;
+        for (std::size_t i = 0; i < 2 * kTileSize; i += 16) {
+            const __m512i id = _mm512_load_si512(&b.sample[0].id[first + i]);
+            __mmask16 same = _mm512_cmpeq_epi32_mask(_mm512_load_si512(&b.sample[1].id[first + i]), id);
+            same = _mm512_mask_cmpeq_epi32_mask(same, _mm512_load_si512(&b.sample[2].id[first + i]), id);
+            same = _mm512_mask_cmpeq_epi32_mask(same, _mm512_load_si512(&b.sample[3].id[first + i]), id);
+            differ |= std::uint64_t(__mmask16(~same)) << (i % kTileSize);
+        }
+        mixed[pair] = mixedQuads(differ);
+        __mmask16 any = 0;
+        for (std::size_t i = 0; i < 2 * kTileSize; i += 16) {
+            const __m512i id =
+                _mm512_maskz_load_epi32(__mmask16(~(mixed[pair] >> (i % kTileSize))), &b.sample[0].id[first + i]);
+            _mm512_store_si512(&merged.id[first + i], id);
+            any = __mmask16(any | _mm512_test_epi32_mask(id, id));
+        }
+        merged.rowCovered[pair] = any != 0;
+    }
+}
+
+void listQuadAvx512(const MsaaTileBuffers& b, int lx, int ly, int x, int y,
+                    std::vector<FragmentStage::MsaaQuad>& pairs) {
+    const __m512i ids = quadIds(b, lx, ly);
+    alignas(64) std::uint32_t bySample[16];
+    _mm512_store_si512(bySample, ids);
+    for (unsigned open = _mm512_test_epi32_mask(ids, ids); open;) {
+        const std::uint32_t id = bySample[__builtin_ctz(open)];
+        const unsigned held = _mm512_cmpeq_epi32_mask(ids, _mm512_set1_epi32(std::int32_t(id)));
+        pairs.push_back({id, x, y, (held | held >> 4 | held >> 8 | held >> 12) & 0xFu}); // bit i: pixel i
+        open &= ~held;
+    }
+}
+
+__m128i resolveQuadAvx512(const MsaaTileBuffers& b, int lx, int ly, const FragmentStage::MsaaQuad* pairs,
+                          const std::uint32_t* colours, int count, std::uint32_t background) {
+    const __m512i ids = quadIds(b, lx, ly);
+    __m512i bySample = _mm512_set1_epi32(std::int32_t(background));
+    for (int k = 0; k < count; ++k) {
+        const __mmask16 mine = _mm512_cmpeq_epi32_mask(ids, _mm512_set1_epi32(std::int32_t(pairs[k].id)));
+        const __m128i colour = _mm_loadu_si128(reinterpret_cast<const __m128i*>(colours + 4 * k));
+        bySample = _mm512_mask_mov_epi32(bySample, mine, _mm512_broadcast_i32x4(colour));
+    }
+    // resolveQuad's sum, lane 4i + c: channel c of pixel i (0 + the first sample is the first sample).
+    __m512 sum = unorm(_mm512_castsi512_si128(bySample));
+    sum = _mm512_add_ps(sum, unorm(_mm512_extracti32x4_epi32(bySample, 1)));
+    sum = _mm512_add_ps(sum, unorm(_mm512_extracti32x4_epi32(bySample, 2)));
+    sum = _mm512_add_ps(sum, unorm(_mm512_extracti32x4_epi32(bySample, 3)));
+    __m512 average = _mm512_mul_ps(sum, _mm512_set1_ps(1.0f / float(kMsaaSamples)));
+    average = _mm512_min_ps(_mm512_max_ps(average, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+    return _mm512_cvtepi32_epi8(_mm512_cvtps_epi32(_mm512_mul_ps(average, _mm512_set1_ps(255.0f))));
+}
+
+} // namespace phong::soft::detail
