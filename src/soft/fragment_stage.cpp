@@ -200,7 +200,8 @@ void forceSse2ForTesting(bool force) { forcedSse2 = force; }
 
 bool avx512Available() {
     static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                            __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+                            __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
+                            __builtin_cpu_supports("avx512cd");
     return has && avx2Available() && !forcedAvx2.load(std::memory_order_relaxed);
 }
 

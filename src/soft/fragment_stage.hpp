@@ -173,7 +173,7 @@ bool avx2Available();
 // For tests that compare the two builds of the fragment shader: true forces SSE2.
 void forceSse2ForTesting(bool force);
 // Whether the fragment stage also uses the AVX-512 shader, sampler and span stores: the CPU has
-// AVX-512 F, DQ, BW and VL, avx2Available(), and no test has asked for AVX2 only.
+// AVX-512 F, DQ, BW, VL and CD (every AVX-512 CPU has CD), avx2Available(), and no test has asked for AVX2 only.
 bool avx512Available();
 // For tests that compare the AVX-512 and AVX2 paths: true turns AVX-512 off.
 void forceAvx2ForTesting(bool force);

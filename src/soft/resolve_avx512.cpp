@@ -65,11 +65,14 @@ void listQuadAvx512(const MsaaTileBuffers& b, int lx, int ly, int x, int y,
     const __m512i ids = quadIds(b, lx, ly);
     alignas(64) std::uint32_t bySample[16];
     _mm512_store_si512(bySample, ids);
-    for (unsigned open = _mm512_test_epi32_mask(ids, ids); open;) {
-        const std::uint32_t id = bySample[__builtin_ctz(open)];
+    // The lanes where a triangle first appears: no earlier lane holds its id (vpconflictd), so
+    // each pair's comparison below depends on no other's.
+    const __m512i earlier = _mm512_conflict_epi32(ids);
+    for (unsigned first = _mm512_mask_testn_epi32_mask(_mm512_test_epi32_mask(ids, ids), earlier, earlier); first;
+         first &= first - 1) {
+        const std::uint32_t id = bySample[__builtin_ctz(first)];
         const unsigned held = _mm512_cmpeq_epi32_mask(ids, _mm512_set1_epi32(std::int32_t(id)));
         pairs.push_back({id, x, y, (held | held >> 4 | held >> 8 | held >> 12) & 0xFu}); // bit i: pixel i
-        open &= ~held;
     }
 }
 
