@@ -56,7 +56,7 @@ void mergeSamples(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uin
             merged.id[i] = (mixed[pair] >> (i % kTileSize)) & 1 ? 0 : b.sample[0].id[i];
             any = any || merged.id[i] != 0;
         }
-        merged.rowCovered[pair] = any;
+        merged.rowCovered[pair] = any || mixed[pair] != 0;
     }
 }
 
@@ -81,8 +81,9 @@ unsigned samplesHolding(const __m128i ids[kMsaaSamples], __m128i id) {
     return bits;
 }
 
-// The quad's 4 pixels (lane i = pixel i) into the image, those inside it.
-void storeQuadPixels(const Framebuffer& fb, int x, int y, __m128i pixels) {
+} // namespace
+
+void detail::storeQuadPixels(const Framebuffer& fb, int x, int y, __m128i pixels) {
     Image& img = *fb.image;
     if (x + 1 < img.width && y + 1 < img.height) {
         _mm_storel_epi64(reinterpret_cast<__m128i*>(img.at(x, img.height - 1 - y)), pixels);
@@ -97,73 +98,67 @@ void storeQuadPixels(const Framebuffer& fb, int x, int y, __m128i pixels) {
     }
 }
 
-} // namespace
-
-// The mixed quad at tile-local (lx, ly): its triangles by first appearance (sample by sample,
-// pixel by pixel), one pair each.
-void MsaaTile::listQuad(int lx, int ly) {
-    const int x = tileX_ + lx, y = tileY_ + ly;
-    const std::size_t first = pairs_.size();
-    if (avx512Available()) {
-        detail::listQuadAvx512(samples, lx, ly, x, y, pairs_);
-    } else {
-        __m128i ids[kMsaaSamples];
-        quadIds(samples, lx, ly, ids);
-        alignas(16) std::uint32_t bySample[kMsaaSamples * 4];
-        for (int s = 0; s < kMsaaSamples; ++s) _mm_store_si128(reinterpret_cast<__m128i*>(&bySample[4 * s]), ids[s]);
-        for (unsigned open = ~samplesHolding(ids, _mm_setzero_si128()) & 0xFFFFu; open;) {
-            const std::uint32_t id = bySample[__builtin_ctz(open)];
-            const unsigned held = samplesHolding(ids, _mm_set1_epi32(std::int32_t(id)));
-            pairs_.push_back({id, x, y, (held | held >> 4 | held >> 8 | held >> 12) & 0xFu}); // bit i: pixel i
-            open &= ~held;
+void listMixedQuads(const MsaaTileBuffers& b, const std::uint64_t mixed[kTileSize / 2], int tileX, int tileY,
+                    std::vector<MixedQuad>& quads, std::vector<FragmentStage::MsaaQuad>& pairs) {
+    if (avx512Available()) return detail::listMixedQuadsAvx512(b, mixed, tileX, tileY, quads, pairs);
+    for (int pair = 0; pair < kTileSize / 2; ++pair)
+        for (std::uint64_t columns = mixed[pair] & 0x5555555555555555u; columns; columns &= columns - 1) {
+            const int lx = __builtin_ctzll(columns), ly = 2 * pair, x = tileX + lx, y = tileY + ly;
+            const std::size_t first = pairs.size();
+            __m128i ids[kMsaaSamples];
+            quadIds(b, lx, ly, ids);
+            alignas(16) std::uint32_t bySample[kMsaaSamples * 4];
+            for (int s = 0; s < kMsaaSamples; ++s)
+                _mm_store_si128(reinterpret_cast<__m128i*>(&bySample[4 * s]), ids[s]);
+            for (unsigned open = ~samplesHolding(ids, _mm_setzero_si128()) & 0xFFFFu; open;) {
+                const std::uint32_t id = bySample[__builtin_ctz(open)];
+                const unsigned held = samplesHolding(ids, _mm_set1_epi32(std::int32_t(id)));
+                pairs.push_back({id, x, y, (held | held >> 4 | held >> 8 | held >> 12) & 0xFu}); // bit i: pixel i
+                open &= ~held;
+            }
+            quads.push_back({std::uint8_t(lx), std::uint8_t(ly), std::uint16_t(pairs.size() - first),
+                             std::uint32_t(first)});
         }
-    }
-    quads_.push_back({std::uint8_t(lx), std::uint8_t(ly), std::uint16_t(pairs_.size() - first), std::uint32_t(first)});
 }
 
-// Each sample takes its pair's colour at its pixel (or the background), and the 4 average.
-void MsaaTile::resolve(const Quad& q, const Framebuffer& fb) const {
-    const std::uint32_t* colour = &colours_[4 * std::size_t(q.first)];
-    std::uint32_t background;
+void resolveMixedQuads(const MsaaTileBuffers& b, std::span<const MixedQuad> quads,
+                       std::span<const FragmentStage::MsaaQuad> pairs, const std::uint32_t* colours, int tileX,
+                       int tileY, const Framebuffer& fb) {
+    if (avx512Available()) return detail::resolveMixedQuadsAvx512(b, quads, pairs, colours, tileX, tileY, fb);
+    std::int32_t background;
     std::memcpy(&background, fb.background, 4);
-    if (avx512Available())
-        return storeQuadPixels(fb, tileX_ + q.lx, tileY_ + q.ly,
-                               detail::resolveQuadAvx512(samples, q.lx, q.ly, &pairs_[q.first], colour, q.count,
-                                                         background));
-    __m128i ids[kMsaaSamples], bySample[kMsaaSamples];
-    quadIds(samples, q.lx, q.ly, ids);
-    for (__m128i& c : bySample) c = _mm_set1_epi32(std::int32_t(background));
-    for (int k = 0; k < q.count; ++k) {
-        const __m128i id = _mm_set1_epi32(std::int32_t(pairs_[q.first + std::size_t(k)].id));
-        const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(colour + 4 * k));
-        for (int s = 0; s < kMsaaSamples; ++s) {
-            const __m128i mine = _mm_cmpeq_epi32(ids[s], id);
-            bySample[s] = _mm_or_si128(_mm_and_si128(mine, c), _mm_andnot_si128(mine, bySample[s]));
+    for (const MixedQuad& q : quads) {
+        __m128i ids[kMsaaSamples], bySample[kMsaaSamples];
+        quadIds(b, q.lx, q.ly, ids);
+        for (__m128i& c : bySample) c = _mm_set1_epi32(background);
+        for (std::uint32_t k = q.first; k < q.first + q.count; ++k) {
+            const __m128i id = _mm_set1_epi32(std::int32_t(pairs[k].id));
+            const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(colours + 4 * std::size_t(k)));
+            for (int s = 0; s < kMsaaSamples; ++s) {
+                const __m128i mine = _mm_cmpeq_epi32(ids[s], id);
+                bySample[s] = _mm_or_si128(_mm_and_si128(mine, c), _mm_andnot_si128(mine, bySample[s]));
+            }
         }
+        detail::storeQuadPixels(fb, tileX + q.lx, tileY + q.ly, resolveQuad(bySample));
     }
-    storeQuadPixels(fb, tileX_ + q.lx, tileY_ + q.ly, resolveQuad(bySample));
 }
 
 std::uint32_t MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameShading& frame,
                                         std::span<const TileTriangle> triangles, int tileX, int tileY,
                                         const Framebuffer& fb) {
-    tileX_ = tileX, tileY_ = tileY;
     const int h = std::min(kTileSize, fb.image->height - tileY);
     mergeSamples(samples, h, merged_, mixed_);
     fragments.shadeTile(frame, triangles, merged_, tileX, tileY, fb); // and the background of mixed quads
     std::uint32_t shaded = coveredPixels(merged_);
-
     quads_.clear();
     pairs_.clear();
-    for (int pair = 0; pair < kTileSize / 2; ++pair)
-        for (std::uint64_t quads = mixed_[pair] & 0x5555555555555555u; quads; quads &= quads - 1)
-            listQuad(__builtin_ctzll(quads), 2 * pair);
+    listMixedQuads(samples, mixed_, tileX, tileY, quads_, pairs_);
     if (pairs_.empty()) return shaded;
     constexpr std::uint8_t kPixels[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4}; // popcount of `lanes`
     for (const FragmentStage::MsaaQuad& p : pairs_) shaded += kPixels[p.lanes];
     colours_.resize(4 * (pairs_.size() + 3)); // shadeQuadList's room for a short last batch
     fragments.shadeQuadList(frame, triangles, pairs_, colours_.data());
-    for (const Quad& q : quads_) resolve(q, fb);
+    resolveMixedQuads(samples, quads_, pairs_, colours_.data(), tileX, tileY, fb);
     return shaded;
 }
 

@@ -49,18 +49,39 @@ inline std::uint64_t mixedQuads(std::uint64_t differ) {
 
 // Pass 2's split of a 4× tile's first `h` rows by quads: the quads whose pixels' samples agree
 // go into `merged`, a single-sample tile, as the id every sample of each pixel holds (0: none),
-// the mixed quads as id 0; rowCovered where any id is not 0; mixed[pair] (row pair), the
-// mixed quads' columns (mixedQuads). Row pairs no sample's rasterizer marked are not read, nor
-// written but for rowCovered and mixed (0).
+// the mixed quads as id 0; rowCovered where any id is not 0 or any quad is mixed (so that the
+// single-sample pass stores their background with the rest of the row pair, cached, not
+// streamed, before the resolve writes them); mixed[pair] (row pair), the mixed quads' columns
+// (mixedQuads). Row pairs no sample's rasterizer marked are not read, nor written but for
+// rowCovered and mixed (0).
 void mergeSamples(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uint64_t mixed[kTileSize / 2]);
 
-namespace detail { // resolve_avx512.cpp: call only where avx512Available()
+// A mixed quad: tile-local position and its (quad, triangle) pairs' range in the tile's list.
+struct MixedQuad {
+    std::uint8_t lx, ly;
+    std::uint16_t count;
+    std::uint32_t first;
+};
+
+// The tile's mixed quads (mixed, from mergeSamples) in row order, and their pairs: the distinct
+// triangles each quad's 16 samples hold, by first appearance (sample by sample, pixel by pixel).
+void listMixedQuads(const MsaaTileBuffers& b, const std::uint64_t mixed[kTileSize / 2], int tileX, int tileY,
+                    std::vector<MixedQuad>& quads, std::vector<FragmentStage::MsaaQuad>& pairs);
+// Each sample of the mixed quads takes its pair's colour at its pixel (colours[4j + i]: pair j,
+// pixel i) or the background, and the 4 average (resolveQuad), into `fb`.
+void resolveMixedQuads(const MsaaTileBuffers& b, std::span<const MixedQuad> quads,
+                       std::span<const FragmentStage::MsaaQuad> pairs, const std::uint32_t* colours, int tileX,
+                       int tileY, const Framebuffer& fb);
+
+namespace detail { // The same with AVX-512 (resolve_avx512.cpp): call only where avx512Available().
 void mergeSamplesAvx512(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uint64_t mixed[kTileSize / 2]);
-// MsaaTile's listing and resolve of one mixed quad at tile-local (lx, ly), 16 samples a vector.
-void listQuadAvx512(const MsaaTileBuffers& b, int lx, int ly, int x, int y,
-                    std::vector<FragmentStage::MsaaQuad>& pairs);
-__m128i resolveQuadAvx512(const MsaaTileBuffers& b, int lx, int ly, const FragmentStage::MsaaQuad* pairs,
-                          const std::uint32_t* colours, int count, std::uint32_t background);
+void listMixedQuadsAvx512(const MsaaTileBuffers& b, const std::uint64_t mixed[kTileSize / 2], int tileX, int tileY,
+                          std::vector<MixedQuad>& quads, std::vector<FragmentStage::MsaaQuad>& pairs);
+void resolveMixedQuadsAvx512(const MsaaTileBuffers& b, std::span<const MixedQuad> quads,
+                             std::span<const FragmentStage::MsaaQuad> pairs, const std::uint32_t* colours, int tileX,
+                             int tileY, const Framebuffer& fb);
+// The quad's 4 pixels (lane i = pixel i) into the image, those inside it.
+void storeQuadPixels(const Framebuffer& fb, int x, int y, __m128i pixels);
 } // namespace detail
 
 // Per-thread scratch of the 4× tile pass.
@@ -74,22 +95,11 @@ class MsaaTile {
                                   std::span<const TileTriangle> triangles, int tileX, int tileY, const Framebuffer& fb);
 
   private:
-    // A mixed quad: tile-local position and its pairs' range in pairs_.
-    struct Quad {
-        std::uint8_t lx, ly;
-        std::uint16_t count;
-        std::uint32_t first;
-    };
-
-    void listQuad(int lx, int ly);
-    void resolve(const Quad& q, const Framebuffer& fb) const;
-
     TileBuffers merged_; // the quads whose samples agree (mergeSamples); depth unused
     std::uint64_t mixed_[kTileSize / 2];
-    std::vector<Quad> quads_;
+    std::vector<MixedQuad> quads_;
     std::vector<FragmentStage::MsaaQuad> pairs_;
     std::vector<std::uint32_t> colours_; // pair j's pixel i: colours_[4j + i]
-    int tileX_ = 0, tileY_ = 0;
 };
 
 } // namespace phong::soft

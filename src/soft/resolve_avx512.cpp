@@ -9,6 +9,7 @@
 #error "resolve_avx512.cpp must be compiled with -mavx512f"
 #endif
 
+#include <cstring>
 #include <immintrin.h>
 
 namespace phong::soft::detail {
@@ -24,11 +25,6 @@ __m512i quadIds(const MsaaTileBuffers& b, int lx, int ly) {
     const __m256i lo = _mm256_inserti128_si256(_mm256_castsi128_si256(bySample[0]), bySample[1], 1);
     const __m256i hi = _mm256_inserti128_si256(_mm256_castsi128_si256(bySample[2]), bySample[3], 1);
     return _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
-}
-
-// unorm8 → float as the resolve shader converts: u · float(1/255).
-__m512 unorm(__m128i channels) {
-    return _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(channels)), _mm512_set1_ps(float(1.0 / 255.0)));
 }
 
 } // namespace
@@ -56,43 +52,61 @@ void mergeSamplesAvx512(const MsaaTileBuffers& b, int h, TileBuffers& merged, st
             _mm512_store_si512(&merged.id[first + i], id);
             any = __mmask16(any | _mm512_test_epi32_mask(id, id));
         }
-        merged.rowCovered[pair] = any != 0;
+        merged.rowCovered[pair] = any != 0 || mixed[pair] != 0;
     }
 }
 
-void listQuadAvx512(const MsaaTileBuffers& b, int lx, int ly, int x, int y,
-                    std::vector<FragmentStage::MsaaQuad>& pairs) {
-    const __m512i ids = quadIds(b, lx, ly);
-    alignas(64) std::uint32_t bySample[16];
-    _mm512_store_si512(bySample, ids);
-    // The lanes where a triangle first appears: no earlier lane holds its id (vpconflictd), so
-    // each pair's comparison below depends on no other's.
-    const __m512i earlier = _mm512_conflict_epi32(ids);
-    for (unsigned first = _mm512_mask_testn_epi32_mask(_mm512_test_epi32_mask(ids, ids), earlier, earlier); first;
-         first &= first - 1) {
-        const std::uint32_t id = bySample[__builtin_ctz(first)];
-        const unsigned held = _mm512_cmpeq_epi32_mask(ids, _mm512_set1_epi32(std::int32_t(id)));
-        pairs.push_back({id, x, y, (held | held >> 4 | held >> 8 | held >> 12) & 0xFu}); // bit i: pixel i
-    }
+void listMixedQuadsAvx512(const MsaaTileBuffers& b, const std::uint64_t mixed[kTileSize / 2], int tileX, int tileY,
+                          std::vector<MixedQuad>& quads, std::vector<FragmentStage::MsaaQuad>& pairs) {
+    for (int pair = 0; pair < kTileSize / 2; ++pair)
+        for (std::uint64_t columns = mixed[pair] & 0x5555555555555555u; columns; columns &= columns - 1) {
+            const int lx = __builtin_ctzll(columns), ly = 2 * pair, x = tileX + lx, y = tileY + ly;
+            const __m512i ids = quadIds(b, lx, ly);
+            alignas(64) std::uint32_t bySample[16];
+            _mm512_store_si512(bySample, ids);
+            // The lanes where a triangle first appears: no earlier lane holds its id (vpconflictd),
+            // so each pair's comparison below depends on no other's.
+            const __m512i earlier = _mm512_conflict_epi32(ids);
+            unsigned first = _mm512_mask_testn_epi32_mask(_mm512_test_epi32_mask(ids, ids), earlier, earlier);
+            const std::size_t at = pairs.size();
+            pairs.resize(at + std::size_t(__builtin_popcount(first)));
+            FragmentStage::MsaaQuad* out = &pairs[at];
+            for (; first; first &= first - 1) {
+                const std::uint32_t id = bySample[__builtin_ctz(first)];
+                const unsigned held = _mm512_cmpeq_epi32_mask(ids, _mm512_set1_epi32(std::int32_t(id)));
+                *out++ = {id, x, y, (held | held >> 4 | held >> 8 | held >> 12) & 0xFu}; // bit i: pixel i
+            }
+            quads.push_back({std::uint8_t(lx), std::uint8_t(ly), std::uint16_t(pairs.size() - at), std::uint32_t(at)});
+        }
 }
 
-__m128i resolveQuadAvx512(const MsaaTileBuffers& b, int lx, int ly, const FragmentStage::MsaaQuad* pairs,
-                          const std::uint32_t* colours, int count, std::uint32_t background) {
-    const __m512i ids = quadIds(b, lx, ly);
-    __m512i bySample = _mm512_set1_epi32(std::int32_t(background));
-    for (int k = 0; k < count; ++k) {
-        const __mmask16 mine = _mm512_cmpeq_epi32_mask(ids, _mm512_set1_epi32(std::int32_t(pairs[k].id)));
-        const __m128i colour = _mm_loadu_si128(reinterpret_cast<const __m128i*>(colours + 4 * k));
-        bySample = _mm512_mask_mov_epi32(bySample, mine, _mm512_broadcast_i32x4(colour));
+void resolveMixedQuadsAvx512(const MsaaTileBuffers& b, std::span<const MixedQuad> quads,
+                             std::span<const FragmentStage::MsaaQuad> pairs, const std::uint32_t* colours, int tileX,
+                             int tileY, const Framebuffer& fb) {
+    std::int32_t background;
+    std::memcpy(&background, fb.background, 4);
+    const __m512 toFloat = _mm512_set1_ps(float(1.0 / 255.0)); // unorm8 → float as the resolve shader converts
+    const auto unorm = [&](__m128i channels) {
+        return _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(channels)), toFloat);
+    };
+    for (const MixedQuad& q : quads) {
+        const __m512i ids = quadIds(b, q.lx, q.ly);
+        __m512i bySample = _mm512_set1_epi32(background);
+        for (std::uint32_t k = q.first; k < q.first + q.count; ++k) {
+            const __mmask16 mine = _mm512_cmpeq_epi32_mask(ids, _mm512_set1_epi32(std::int32_t(pairs[k].id)));
+            const __m128i colour = _mm_loadu_si128(reinterpret_cast<const __m128i*>(colours + 4 * std::size_t(k)));
+            bySample = _mm512_mask_mov_epi32(bySample, mine, _mm512_broadcast_i32x4(colour));
+        }
+        // resolveQuad's sum, lane 4i + c: channel c of pixel i (0 + the first sample is the first sample).
+        __m512 sum = unorm(_mm512_castsi512_si128(bySample));
+        sum = _mm512_add_ps(sum, unorm(_mm512_extracti32x4_epi32(bySample, 1)));
+        sum = _mm512_add_ps(sum, unorm(_mm512_extracti32x4_epi32(bySample, 2)));
+        sum = _mm512_add_ps(sum, unorm(_mm512_extracti32x4_epi32(bySample, 3)));
+        __m512 average = _mm512_mul_ps(sum, _mm512_set1_ps(1.0f / float(kMsaaSamples)));
+        average = _mm512_min_ps(_mm512_max_ps(average, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+        const __m512i resolved = _mm512_cvtps_epi32(_mm512_mul_ps(average, _mm512_set1_ps(255.0f)));
+        storeQuadPixels(fb, tileX + q.lx, tileY + q.ly, _mm512_cvtepi32_epi8(resolved));
     }
-    // resolveQuad's sum, lane 4i + c: channel c of pixel i (0 + the first sample is the first sample).
-    __m512 sum = unorm(_mm512_castsi512_si128(bySample));
-    sum = _mm512_add_ps(sum, unorm(_mm512_extracti32x4_epi32(bySample, 1)));
-    sum = _mm512_add_ps(sum, unorm(_mm512_extracti32x4_epi32(bySample, 2)));
-    sum = _mm512_add_ps(sum, unorm(_mm512_extracti32x4_epi32(bySample, 3)));
-    __m512 average = _mm512_mul_ps(sum, _mm512_set1_ps(1.0f / float(kMsaaSamples)));
-    average = _mm512_min_ps(_mm512_max_ps(average, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
-    return _mm512_cvtepi32_epi8(_mm512_cvtps_epi32(_mm512_mul_ps(average, _mm512_set1_ps(255.0f))));
 }
 
 } // namespace phong::soft::detail
