@@ -69,12 +69,10 @@ void listMixedQuadsAvx512(const MsaaTileBuffers& b, const std::uint64_t mixed[kT
             const __m512i earlier = _mm512_conflict_epi32(ids);
             unsigned first = _mm512_mask_testn_epi32_mask(_mm512_test_epi32_mask(ids, ids), earlier, earlier);
             const std::size_t at = pairs.size();
-            pairs.resize(at + std::size_t(__builtin_popcount(first)));
-            FragmentStage::MsaaQuad* out = &pairs[at];
             for (; first; first &= first - 1) {
                 const std::uint32_t id = bySample[__builtin_ctz(first)];
                 const unsigned held = _mm512_cmpeq_epi32_mask(ids, _mm512_set1_epi32(std::int32_t(id)));
-                *out++ = {id, x, y, (held | held >> 4 | held >> 8 | held >> 12) & 0xFu}; // bit i: pixel i
+                pairs.push_back({id, x, y, (held | held >> 4 | held >> 8 | held >> 12) & 0xFu}); // bit i: pixel i
             }
             quads.push_back({std::uint8_t(lx), std::uint8_t(ly), std::uint16_t(pairs.size() - at), std::uint32_t(at)});
         }
