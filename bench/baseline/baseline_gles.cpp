@@ -121,8 +121,11 @@ std::optional<std::string> cannotDraw(const Scene& scene, const RenderOptions& o
         return "it runs the chapter's per-fragment shader (or its texturing-only one), not this --shading";
     if (options.specular != SpecularModel::Phong) return "it has the chapter's (r.v)^sh specular only";
     if (options.twoSided) return "it lights one side only";
+    if (options.msaa > 1) return "it draws one sample per pixel";
+    if (options.shadows) return "it casts no shadows";
     if (scene.lights.size() != 1 || scene.lights[0].type != LightType::Directional)
         return std::to_string(scene.lights.size()) + " lights: it has one directional light";
+    if (scene.lights[0].castsShadow) return "it casts no shadows";
     for (const Object& object : scene.objects) {
         const Mesh& mesh = *object.mesh;
         const Material& m = object.material;

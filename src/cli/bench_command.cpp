@@ -112,6 +112,8 @@ int BenchCommand::run() {
     if (suite && backendsOption_->count() == 0) backends_ = "baseline,gl,soft";
     std::vector<std::string> names = splitBackends(backends_);
     if (suite) {
+        if (scene_.msaa && scene_.msaa->find(',') != std::string::npos)
+            throw usageError("--suite times one sample count a run: give --msaa 1 or --msaa 4, not '" + *scene_.msaa + "'");
         if (!scene_.sizeGiven) scene_.size = "1920x1080";
         RenderOptions options = buildRenderOptions(scene_);
         options.threads = resolveThreads(options.threads);

@@ -166,6 +166,7 @@ int runSuite(const SuiteRun& run) {
     for (const std::string& name : run.scenes) {
         SuiteScene s = makeSuiteScene(name, run.options.width, run.options.height);
         s.options.threads = run.options.threads;
+        s.options.msaa = run.options.msaa; // the scenes' own options are single-sampled
         std::vector<Row> rows = runScene(run, s, renderers);
         if (!run.json) printScene(s, rows), std::fflush(stdout);
         for (Row& r : rows) r.t.last = Image(); // 8 MB each at 1080p
