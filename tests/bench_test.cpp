@@ -135,6 +135,23 @@ TEST(Bench, MsaaListTimesEachSampleCountSideBySide) {
     }
 }
 
+// The suite at --msaa 4: its rows say so, the baseline (one sample per pixel) declines it, and a
+// list of sample counts is refused in one line.
+TEST(BenchSuite, MsaaTimesTheSuitesScenesAtThatSampleCount) {
+    const nlohmann::json runs = benchJson(
+        "--suite plane-magnified --size 64x48 --frames 1 --warmup 0 --threads 1 --backends baseline,soft --msaa 4");
+    ASSERT_EQ(runs.size(), 2u) << runs.dump();
+    EXPECT_EQ(runs[0]["backend"], "baseline");
+    EXPECT_EQ(runs[0]["skipped"], "it draws one sample per pixel");
+    EXPECT_EQ(runs[1]["backend"], "soft");
+    EXPECT_EQ(runs[1]["msaa"], 4);
+    // The full-frame plane's pixels, and once more those on its diagonal that hold both triangles.
+    EXPECT_GT(runs[1]["fragments_shaded"].get<int>(), 64 * 48);
+    RunResult r = runPhong("bench --suite plane-magnified --size 32x32 --msaa 1,4");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("--suite times one sample count"), std::string::npos) << r.err;
+}
+
 } // namespace
 } // namespace phong::testing
 

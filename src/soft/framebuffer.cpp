@@ -21,7 +21,7 @@ Framebuffer makeFramebuffer(Image& image, glm::vec4 background) {
 void fillBackground(const Framebuffer& fb, int x0, int y0, int w, int h) {
     Image& img = *fb.image;
     int x1 = std::min(x0 + w, img.width), y1 = std::min(y0 + h, img.height);
-    if (x1 <= x0 || fb.noBackground) return;
+    if (x1 <= x0) return;
     std::uint32_t pixel;
     std::memcpy(&pixel, fb.background, 4);
     const __m128i four = _mm_set1_epi32(std::int32_t(pixel));
@@ -82,7 +82,6 @@ void storeQuad(const Framebuffer& fb, int x, int y, unsigned laneMask, const Qua
 }
 
 void storeBackground(const Framebuffer& fb, int x, int y, unsigned laneMask) {
-    if (fb.noBackground) return;
     std::uint32_t pixel;
     std::memcpy(&pixel, fb.background, 4);
     storeLanes(fb, x, y, laneMask, _mm_set1_epi32(std::int32_t(pixel)));

@@ -22,7 +22,6 @@ namespace phong::soft {
 struct Framebuffer {
     Image* image = nullptr;
     std::uint8_t background[4] = {0, 0, 0, 0};
-    bool noBackground = false; // issue 17: MSAA's layer images, read only where shaded: no clear
 };
 
 Framebuffer makeFramebuffer(Image& image, glm::vec4 background);

@@ -71,5 +71,39 @@ TEST(RenderStats, AFullFramePlaneShadesEveryPixelOnceAndCullingCountsTrianglesOu
     EXPECT_EQ(renderer->lastStats().tileTriangles, 0u);
 }
 
+std::uint64_t pixelsTouched(const Image& image) { // alpha > 0: some sample covered
+    std::uint64_t n = 0;
+    for (std::size_t i = 3; i < image.pixels.size(); i += 4) n += image.pixels[i] != 0 ? 1 : 0;
+    return n;
+}
+
+// At --msaa 4 a pixel is shaded once per triangle its samples hold: for one triangle, exactly
+// the pixels it touches (their alpha, resolved from 255 and the background's 0, is above 0);
+// for the self-overlapping teapot, at least those, and fewer than twice as many.
+TEST(RenderStats, FourSamplesShadeEachPixelOncePerTriangleItsSamplesHold) {
+    Scene one;
+    Object triangle;
+    auto mesh = std::make_shared<Mesh>();
+    mesh->positions = {{-3.0f, -2.0f, 0.0f}, {4.0f, -1.0f, 0.0f}, {0.5f, 3.0f, 0.0f}};
+    mesh->normals.assign(3, {0.0f, 0.0f, 1.0f});
+    mesh->uvs = {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.5f, 1.0f}};
+    mesh->indices = {0, 1, 2};
+    triangle.mesh = mesh;
+    one.objects = {triangle};
+    one.camera.eye = {0.0f, 0.0f, 10.0f};
+    one.background = {0.1f, 0.1f, 0.1f, 0.0f};
+    auto renderer = makeSoftRenderer();
+    for (int threads : {1, 3}) {
+        RenderOptions options = optionsOf(203, 157, threads);
+        options.msaa = 4;
+        Image image = renderer->render(one, options);
+        EXPECT_GT(renderer->lastStats().fragmentsShaded, 2000u);
+        EXPECT_EQ(renderer->lastStats().fragmentsShaded, pixelsTouched(image)) << threads << " threads";
+        image = renderer->render(teapotScene(), options);
+        EXPECT_GT(renderer->lastStats().fragmentsShaded, pixelsTouched(image));
+        EXPECT_LT(renderer->lastStats().fragmentsShaded, 2 * pixelsTouched(image));
+    }
+}
+
 } // namespace
 } // namespace phong

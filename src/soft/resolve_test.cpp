@@ -2,12 +2,14 @@
 // positions), and the resolve's arithmetic (u_blitter's msaa_resolve shader).
 #include "soft/rasterizer_msaa.hpp"
 #include "soft/resolve.hpp"
+#include "soft/framebuffer.hpp"
 #include "soft/setup.hpp"
 
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <random>
+#include <vector>
 
 namespace phong::soft {
 namespace {
@@ -84,6 +86,111 @@ TEST(RasterizerMsaa, ThinTrianglesBetweenPixelCentresKeepTheirSamples) {
     for (const TileBuffers& s : b->sample)
         for (std::uint32_t id : s.id) covered += id == 1;
     EXPECT_GT(covered, 5);
+}
+
+// Sample buffers as a 4× tile leaves them: whole quads of one triangle, pixels of two or three
+// (edges), background, row pairs no rasterizer marked — at random, with `seed`.
+std::unique_ptr<MsaaTileBuffers> randomSamples(unsigned seed) {
+    std::mt19937 rng(seed);
+    auto b = std::make_unique<MsaaTileBuffers>();
+    for (TileBuffers& s : b->sample) clearTile(s);
+    for (int pair = 0; pair < kTileSize / 2; ++pair) {
+        if (rng() % 5 == 0) continue; // nothing here
+        for (TileBuffers& s : b->sample) s.rowCovered[pair] = 1;
+        for (int qx = 0; qx < kTileSize; qx += 2) {
+            const unsigned kind = rng() % 4; // 0, 1: one triangle; 2: an edge; 3: background
+            const std::uint32_t id = kind == 3 ? 0 : 1 + rng() % 40;
+            for (int p = 0; p < 4; ++p)
+                for (TileBuffers& s : b->sample) {
+                    const bool other = kind == 2 && rng() % 3 == 0;
+                    s.id[std::size_t((2 * pair + (p >> 1)) * kTileSize + qx + (p & 1))] =
+                        other ? std::uint32_t(rng() % 41) : id;
+                }
+        }
+    }
+    return b;
+}
+
+// mergeSamples keeps a quad whose pixels' samples agree as its ids, and gives a quad some pixel
+// of which has samples that differ to the pairs (mixed), with AVX-512 as without.
+TEST(MergeSamples, QuadsWhoseSamplesAgreeGoToTheSingleSamplePassTheRestAreMixed) {
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        const auto b = randomSamples(seed);
+        const int h = seed % 3 == 0 ? 37 : kTileSize; // an odd image's last tile, too
+        for (bool avx512 : {false, true}) {
+            if (avx512 && !avx512Available()) continue;
+            forceAvx2ForTesting(!avx512);
+            auto merged = std::make_unique<TileBuffers>();
+            clearTile(*merged);
+            std::uint64_t mixed[kTileSize / 2];
+            mergeSamples(*b, h, *merged, mixed);
+            forceAvx2ForTesting(false);
+            for (int pair = 0; pair < kTileSize / 2; ++pair) {
+                const bool read = 2 * pair < h && b->sample[0].rowCovered[pair];
+                bool any = false;
+                for (int qx = 0; qx < kTileSize; qx += 2) {
+                    bool agree = true;
+                    for (int p = 0; p < 4; ++p) {
+                        const std::size_t at = std::size_t((2 * pair + (p >> 1)) * kTileSize + qx + (p & 1));
+                        for (const TileBuffers& s : b->sample) agree = agree && s.id[at] == b->sample[0].id[at];
+                    }
+                    ASSERT_EQ((mixed[pair] >> qx & 3) == 3, read && !agree) << "seed " << seed << " pair " << pair;
+                    ASSERT_EQ(mixed[pair] >> qx & 3, (mixed[pair] >> qx & 1) ? 3u : 0u);
+                    if (!read) continue;
+                    for (int p = 0; p < 4; ++p) {
+                        const std::size_t at = std::size_t((2 * pair + (p >> 1)) * kTileSize + qx + (p & 1));
+                        ASSERT_EQ(merged->id[at], agree ? b->sample[0].id[at] : 0u) << "seed " << seed;
+                        any = any || merged->id[at] != 0;
+                    }
+                    any = any || !agree;
+                }
+                EXPECT_EQ(merged->rowCovered[pair] != 0, read && any) << "seed " << seed << " pair " << pair;
+            }
+        }
+    }
+}
+
+// The mixed quads' pairs (distinct triangles by first appearance, the pixels each holds) and
+// their resolve into the image are the same with AVX-512 as with SSE2.
+TEST(MergeSamples, MixedQuadsListAndResolveTheSameWithAvx512) {
+    if (!avx512Available()) GTEST_SKIP() << "no AVX-512 on this CPU";
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        const auto b = randomSamples(seed);
+        auto merged = std::make_unique<TileBuffers>();
+        std::uint64_t mixed[kTileSize / 2];
+        mergeSamples(*b, kTileSize, *merged, mixed);
+        std::vector<MixedQuad> quads[2];
+        std::vector<FragmentStage::MsaaQuad> pairs[2];
+        Image image[2];
+        std::mt19937 rng(seed);
+        std::vector<std::uint32_t> colours;
+        for (int k = 0; k < 2; ++k) {
+            forceAvx2ForTesting(k == 0);
+            listMixedQuads(*b, mixed, 64, 128, quads[k], pairs[k]);
+            if (colours.empty())
+                for (std::size_t j = 0; j < 4 * pairs[k].size(); ++j) colours.push_back(std::uint32_t(rng()));
+            image[k].resize(64 + 61, 128 + 63); // the last column and row of an odd image cut quads
+            resolveMixedQuads(*b, quads[k], pairs[k], colours.data(), 64, 128,
+                              makeFramebuffer(image[k], {0.2f, 0.4f, 0.6f, 1.0f}));
+        }
+        forceAvx2ForTesting(false);
+        ASSERT_GT(pairs[0].size(), quads[0].size()) << "some quads hold several triangles";
+        ASSERT_EQ(quads[0].size(), quads[1].size());
+        for (std::size_t q = 0; q < quads[0].size(); ++q) {
+            ASSERT_EQ(quads[0][q].lx, quads[1][q].lx);
+            ASSERT_EQ(quads[0][q].ly, quads[1][q].ly);
+            ASSERT_EQ(quads[0][q].count, quads[1][q].count);
+            ASSERT_EQ(quads[0][q].first, quads[1][q].first);
+        }
+        ASSERT_EQ(pairs[0].size(), pairs[1].size());
+        for (std::size_t j = 0; j < pairs[0].size(); ++j) {
+            ASSERT_EQ(pairs[0][j].id, pairs[1][j].id) << "seed " << seed << " pair " << j;
+            ASSERT_EQ(pairs[0][j].lanes, pairs[1][j].lanes) << "seed " << seed << " pair " << j;
+            ASSERT_EQ(pairs[0][j].x, pairs[1][j].x);
+            ASSERT_EQ(pairs[0][j].y, pairs[1][j].y);
+        }
+        EXPECT_EQ(image[0].pixels, image[1].pixels) << "seed " << seed;
+    }
 }
 
 } // namespace
