@@ -81,7 +81,8 @@ BenchCommand::BenchCommand(CLI::App& app) {
     // bench times every back end of --backends; --backend would be ignored, so it is not offered.
     command_->remove_option(command_->get_option("--backend"));
     command_->get_option("--msaa")->description(
-        "1|4 samples per pixel, or a list (1,4): each back end timed at each, round by round [1]");
+        "1|4 samples per pixel, or a list (1,4): each back end timed at each, round by round "
+        "(with --suite one value) [1]");
     framesOption_ = command_->add_option("--frames", frames_, "timed frames per back end [20; 5 with --suite]");
     warmupOption_ = command_->add_option("--warmup", warmup_, "untimed frames first [3; 1 with --suite]");
     backendsOption_ =
@@ -89,7 +90,7 @@ BenchCommand::BenchCommand(CLI::App& app) {
     suiteOption_ = command_
                        ->add_option("--suite", suite_,
                                     "time the repository's scenes (all, or NAME,NAME...) at 1920x1080 unless --size; "
-                                    "each scene brings its mesh, lights and shading: only --size and --threads apply")
+                                    "each scene brings its mesh, lights and shading: only --size, --threads and --msaa apply")
                        ->expected(0, 1);
     command_->add_flag("--json", json_, "print a JSON array instead of a table");
     loadOption_ = command_->add_option("--load", load_,
