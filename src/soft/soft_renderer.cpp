@@ -105,7 +105,7 @@ struct TileScratch {
     FragmentStage fragments;
     bool fresh = true; // buffers never cleared yet; afterwards only covered rows need it
     std::uint64_t fragmentsShaded = 0; // this frame's fragments shaded by this thread (frame_stats.hpp)
-    std::unique_ptr<MsaaTile> msaa; // issue 17: --msaa 4's per-sample buffers and layers, on first use
+    std::unique_ptr<MsaaTile> msaa; // issue 17: --msaa 4's per-sample buffers and pair lists, on first use
 };
 
 // Pass 1 of a tile. A dense mesh's triangle records are scattered over its chunks and long out
