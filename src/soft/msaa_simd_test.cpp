@@ -1,6 +1,6 @@
-// --msaa 4 on the soft back end: its AVX-512 paths (the one-pass rasterizer with two rows per
-// vector, the fragment stage's quad list 4 quads at a time) give exactly the AVX2 paths' bytes,
-// and differ from the 1× image only along edges.
+// --msaa 4 on the soft back end: its AVX-512 paths (the rasterizer a quad's 16 samples per
+// vector, the merge, listing and resolve, the fragment stage's quad list 4 quads at a time) give
+// exactly the bytes of the paths without AVX-512 (SSE2 and AVX2), and differ from the 1× image.
 #include "scene/assets.hpp"
 #include "soft/fragment_stage.hpp"
 

@@ -1,12 +1,11 @@
-// Rasterizer for 4× multisampling, AVX-512 part (issue 17): rasterizer_msaa_avx2.cpp's one
-// pass over a triangle's 4 samples with two rows per vector (8 pixels of row y in lanes
-// 0..7, of row y + 1 in lanes 8..15), which halves the vectors a triangle of a few pixels
-// takes. Compiled alone with the AVX-512 flags and no FMA contraction; rasterizer_msaa.cpp
-// calls it only where avx512Available().
+// Rasterizer for 4× multisampling, AVX-512 part (issue 17): a region's quads (MsaaRegion), each
+// quad's 16 samples one vector — its edges, z and depth test at once, one aligned load and two
+// masked stores (MsaaTileBuffers' layout). Compiled alone with the AVX-512 flags and no FMA
+// contraction; rasterizer_msaa.cpp calls it only where avx512Available().
 //
-// Consumes: a SetupTriangle under 31 px (onePassFits; set up by setupTriangleMsaa), its tile.
-// Produces: per sample the same depth, ids and covered row pairs as the AVX2 pass, bit for
-//           bit: the same integer edge values, z = (a0_s + dadx·x) + dady·y in that order.
+// Consumes: a SetupTriangle (set up by setupTriangleMsaa) and a region of its tile's quads.
+// Produces: the same depth, ids and covered row pairs as rasterizer_msaa.cpp's SSE2 region, bit
+//           for bit: the same integer edge values, z = (a0_s + dadx·x) + dady·y in that order.
 #include "soft/rasterizer_msaa.hpp"
 
 #if !defined(__AVX512F__)
@@ -20,99 +19,156 @@ namespace phong::soft {
 
 namespace {
 
-// Rows y and y + 1 of a tile buffer's 8 columns from `at`, as one vector (row y + 1 only where
-// `rows` has it: it may lie past the tile).
-__m512i loadRows(const std::uint32_t* at, __mmask16 rows) {
-    const __m256i lo = _mm256_load_si256(reinterpret_cast<const __m256i*>(at));
-    const __m256i hi = _mm256_maskz_load_epi32(__mmask8(rows >> 8), at + kTileSize);
-    return _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
+// A quad's lanes 4s + i: pixel i's column (i & 1) and row (i >> 1), and its sample s.
+constexpr __mmask16 kRightPixels = 0xAAAA, kLowerPixels = 0xCCCC;
+constexpr __mmask16 kLeftPixels = 0x5555, kUpperPixels = 0x3333;
+
+// The 4 values of v, one per sample, each in its sample's 4 lanes.
+__m512i perSample(const std::int32_t v[kMsaaSamples]) {
+    const __m512i sample = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+    return _mm512_permutexvar_epi32(sample, _mm512_castsi128_si512(_mm_loadu_si128(reinterpret_cast<const __m128i*>(v))));
+}
+__m512 perSample(const float v[kMsaaSamples]) {
+    const __m512i sample = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+    return _mm512_permutexvar_ps(sample, _mm512_castps128_ps512(_mm_loadu_ps(v)));
 }
 
-void storeRows(std::uint32_t* at, __mmask16 lanes, __m512i v) {
-    _mm256_mask_store_epi32(at, __mmask8(lanes), _mm512_castsi512_si256(v));
-    _mm256_mask_store_epi32(at + kTileSize, __mmask8(lanes >> 8), _mm512_extracti64x4_epi64(v, 1));
+// The lanes of a quad's pixels whose column (from x) or row (from y) lies in the bounds.
+__mmask16 columnLanes(const SetupTriangle& t, int x) {
+    return __mmask16((x >= t.minX && x <= t.maxX ? kLeftPixels : 0) |
+                     (x + 1 >= t.minX && x + 1 <= t.maxX ? kRightPixels : 0));
+}
+__mmask16 rowLanes(const SetupTriangle& t, int y) {
+    return __mmask16((y >= t.minY && y <= t.maxY ? kUpperPixels : 0) |
+                     (y + 1 >= t.minY && y + 1 <= t.maxY ? kLowerPixels : 0));
+}
+
+// A region is at most the bounds of a triangle onePassFits takes, 32 px from any column: 17 quads.
+constexpr int kMaxRegionQuads = 17;
+
+// A region's values at its first quad, lane by lane: each edge's (sample 0's value at the quad's
+// first pixel, plus the sample's constant, plus a step right and a step up where the pixel is),
+// the reduced steps per pixel, and a0_s.
+struct Lanes {
+    __m512i edge[3];
+    std::int32_t sx[3], sy[3];
+    __m512 a0;
+};
+
+Lanes lanesOf(const MsaaRegion& r) {
+    Lanes l;
+    for (int i = 0; i < 3; ++i) {
+        __m512i e = _mm512_add_epi32(_mm512_set1_epi32(r.edges.base[i]), perSample(r.edges.delta[i]));
+        e = _mm512_mask_add_epi32(e, kRightPixels, e, _mm512_set1_epi32(r.sx[i]));
+        l.edge[i] = _mm512_mask_add_epi32(e, kLowerPixels, e, _mm512_set1_epi32(r.sy[i]));
+        l.sx[i] = r.sx[i], l.sy[i] = r.sy[i];
+    }
+    l.a0 = perSample(r.edges.a0);
+    return l;
+}
+
+template <bool kEdges>
+void rasterizeQuads(const SetupTriangle& t, const Lanes& l, int qx0, int qx1, int qy0, int qy1, std::uint32_t id,
+                    int tileX, int tileY, MsaaTileBuffers& b) {
+    const int quads = qx1 - qx0 + 1, x0 = tileX + 2 * qx0;
+    __m512i rowEdge[3], stepX[3], stepY[3];
+    for (int i = 0; i < 3; ++i) {
+        rowEdge[i] = l.edge[i];
+        stepX[i] = _mm512_set1_epi32(2 * l.sx[i]);
+        stepY[i] = _mm512_set1_epi32(2 * l.sy[i]);
+    }
+    // a0_s + dadx·x at each quad's 16 samples (the first sum of z's order), column by column.
+    const __m512 dx = _mm512_setr_ps(0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1);
+    const __m512 dy = _mm512_setr_ps(0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1);
+    const __m512 a0 = l.a0, dadx = _mm512_set1_ps(t.z.dadx);
+    __m512 zx[kMaxRegionQuads];
+    for (int k = 0; k < quads; ++k)
+        zx[k] = _mm512_add_ps(a0, _mm512_mul_ps(dadx, _mm512_add_ps(_mm512_set1_ps(float(x0 + 2 * k)), dx)));
+    const __mmask16 firstColumn = columnLanes(t, x0), lastColumn = columnLanes(t, x0 + 2 * (quads - 1));
+    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), unorm24 = _mm512_set1_ps(16777215.0f);
+    const __m512i idv = _mm512_set1_epi32(std::int32_t(id)), none = _mm512_setzero_si512();
+
+    for (int qy = qy0; qy <= qy1; ++qy) {
+        const int y = tileY + 2 * qy;
+        const __mmask16 rows = rowLanes(t, y);
+        const __m512 zy = _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_add_ps(_mm512_set1_ps(float(y)), dy));
+        __m512i e0 = rowEdge[0], e1 = rowEdge[1], e2 = rowEdge[2];
+        const std::size_t at = MsaaTileBuffers::quadAt(2 * qx0, 2 * qy);
+        __mmask16 covered = 0;
+        // No branch on a quad the triangle misses (as good as random on small triangles): its
+        // masked stores store nothing. The first and last quads of the row are peeled off, with
+        // their columns' lanes.
+        const auto quad = [&](int k, __mmask16 inside) __attribute__((always_inline)) {
+            if constexpr (kEdges) { // inside where no edge value is negative (the sign of their OR)
+                inside = _mm512_mask_cmpge_epi32_mask(inside, _mm512_ternarylogic_epi32(e0, e1, e2, 0xFE), none);
+                e0 = _mm512_add_epi32(e0, stepX[0]);
+                e1 = _mm512_add_epi32(e1, stepX[1]);
+                e2 = _mm512_add_epi32(e2, stepX[2]);
+            }
+            covered = __mmask16(covered | inside);
+            __m512 z = _mm512_add_ps(zx[k], zy);
+            z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
+            const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
+            std::uint32_t* depth = &b.depth[at + 16 * std::size_t(k)];
+            const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(inside, zq, _mm512_load_si512(depth)); // LESS
+            _mm512_mask_store_epi32(depth, pass, zq);
+            _mm512_mask_store_epi32(&b.id[at + 16 * std::size_t(k)], pass, idv);
+        };
+        if (quads == 1) {
+            quad(0, rows & firstColumn & lastColumn);
+        } else {
+            quad(0, rows & firstColumn);
+            for (int k = 1; k < quads - 1; ++k) quad(k, rows);
+            quad(quads - 1, rows & lastColumn);
+        }
+        if (covered) b.rowCovered[qy] = 1;
+        for (int i = 0; i < 3; ++i) rowEdge[i] = _mm512_add_epi32(rowEdge[i], stepY[i]);
+    }
 }
 
 } // namespace
 
-void rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,
-                                      MsaaTileBuffers& b) {
-    const int x0 = std::max(tileX, int(t.minX)) & ~7, x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
+void detail::rasterizeRegionMsaaAvx512(const SetupTriangle& t, const MsaaRegion& r, std::uint32_t id, int tileX,
+                                       int tileY, MsaaTileBuffers& b) {
+    const Lanes l = lanesOf(r);
+    if (r.testEdges) rasterizeQuads<true>(t, l, r.qx0, r.qx1, r.qy0, r.qy1, id, tileX, tileY, b);
+    else rasterizeQuads<false>(t, l, r.qx0, r.qx1, r.qy0, r.qy1, id, tileX, tileY, b);
+}
+
+// regionOf's values for the whole bounds, straight into lanes, in 32 bits: E at pixel (x, y) is
+// c − dcdx·x + dcdy·y with dcdx, dcdy multiples of 256, so with q = c >> 8 and ρ = c & 255,
+// reduced(E + o_s) = (q + sx·x + sy·y) + ((ρ + o_s − 1) >> 8) — the first sum wraps as the
+// steps do, the second is the sample's constant.
+void detail::rasterizeSmallTriangleMsaaAvx512(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,
+                                              MsaaTileBuffers& b) {
+    const int x0 = std::max(tileX, int(t.minX)), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
     const int y0 = std::max(tileY, int(t.minY)), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
-    const int groups = (x1 - x0) / 8 + 1; // 1 to kMaxGroups (onePassFits)
-    const __m512i column = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7);
-    const __m512i row = _mm512_setr_epi32(0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1);
-
-    const SampleEdges se = sampleEdges(t, x0, y0);
-    __m512i edge[3], stepGroup[3], stepRows[3], delta[3][kMsaaSamples], maxDelta[3];
+    if (x0 > x1 || y0 > y1) return;
+    const int qx0 = (x0 - tileX) >> 1, qy0 = (y0 - tileY) >> 1;
+    const std::uint32_t ox = std::uint32_t(tileX + 2 * qx0), oy = std::uint32_t(tileY + 2 * qy0);
+    // Sample s's offset in 1/256 px in its 4 lanes, as integers and as fractions of a pixel.
+    const __m512i offX = _mm512_setr_epi32(-32, -32, -32, -32, 96, 96, 96, 96, -96, -96, -96, -96, 32, 32, 32, 32);
+    const __m512i offY = _mm512_setr_epi32(-96, -96, -96, -96, -32, -32, -32, -32, 32, 32, 32, 32, 96, 96, 96, 96);
+    Lanes l;
     for (int i = 0; i < 3; ++i) {
-        const std::int32_t sx = -(t.edge[i].dcdx >> kFixedOrder), sy = t.edge[i].dcdy >> kFixedOrder;
-        edge[i] = _mm512_add_epi32(_mm512_set1_epi32(se.base[i]),
-                                   _mm512_add_epi32(_mm512_mullo_epi32(column, _mm512_set1_epi32(sx)),
-                                                    _mm512_mullo_epi32(row, _mm512_set1_epi32(sy))));
-        stepGroup[i] = _mm512_set1_epi32(8 * sx);
-        stepRows[i] = _mm512_set1_epi32(2 * sy);
-        for (int s = 0; s < kMsaaSamples; ++s) delta[i][s] = _mm512_set1_epi32(se.delta[i][s]);
-        maxDelta[i] = _mm512_set1_epi32(se.maxDelta[i]);
+        const EdgeFunction& f = t.edge[i];
+        const std::int32_t sx = -(f.dcdx >> kFixedOrder), sy = f.dcdy >> kFixedOrder;
+        const std::uint32_t q = std::uint32_t(f.c >> kFixedOrder) + std::uint32_t(sx) * ox + std::uint32_t(sy) * oy;
+        const __m512i offset = _mm512_add_epi32(_mm512_mullo_epi32(_mm512_set1_epi32(sx), offX),
+                                                _mm512_mullo_epi32(_mm512_set1_epi32(sy), offY));
+        const __m512i sample = _mm512_srai_epi32(
+            _mm512_add_epi32(offset, _mm512_set1_epi32(std::int32_t(f.c & (kFixedOne - 1)) - 1)), kFixedOrder);
+        __m512i e = _mm512_add_epi32(sample, _mm512_set1_epi32(std::int32_t(q)));
+        e = _mm512_mask_add_epi32(e, kRightPixels, e, _mm512_set1_epi32(sx));
+        l.edge[i] = _mm512_mask_add_epi32(e, kLowerPixels, e, _mm512_set1_epi32(sy));
+        l.sx[i] = sx, l.sy[i] = sy;
     }
-
-    // a0_s + dadx·x along each group's 8 columns, per sample (the first sum of z's order).
-    __m512 zx[kMaxGroups][kMsaaSamples];
-    const __m512 columns = _mm512_cvtepi32_ps(column);
-    for (int g = 0; g < groups; ++g) {
-        const __m512 dzx =
-            _mm512_mul_ps(_mm512_set1_ps(t.z.dadx), _mm512_add_ps(_mm512_set1_ps(float(x0 + 8 * g)), columns));
-        for (int s = 0; s < kMsaaSamples; ++s) zx[g][s] = _mm512_add_ps(_mm512_set1_ps(se.a0[s]), dzx);
-    }
-    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), unorm24 = _mm512_set1_ps(16777215.0f);
-    const __m512i idv = _mm512_set1_epi32(std::int32_t(id)), none = _mm512_setzero_si512();
-
-    for (int y = y0; y <= y1; y += 2) {
-        __m512i e0 = edge[0], e1 = edge[1], e2 = edge[2];
-        const int ly = y - tileY;
-        const __mmask16 rows = y + 1 <= y1 ? __mmask16(0xFFFF) : __mmask16(0x00FF);
-        // The row pairs of rows y and y + 1 (where `rows` lacks y + 1, which may lie past the
-        // tile, the second is only OR-ed with 0).
-        const int pair0 = ly >> 1, pair1 = std::min((ly + 1) >> 1, kTileSize / 2 - 1);
-        const __m512 zy =
-            _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(y), row)));
-        // Each sample's coverage of the row pair, kept in registers and marked once after the
-        // groups (a byte's read-modify-write per sample and group was a chain through memory).
-        __mmask16 covered[kMsaaSamples] = {};
-        for (int g = 0; g < groups; ++g) {
-            const __m512i reach =
-                _mm512_or_si512(_mm512_or_si512(_mm512_add_epi32(e0, maxDelta[0]), _mm512_add_epi32(e1, maxDelta[1])),
-                                _mm512_add_epi32(e2, maxDelta[2]));
-            // No branch per sample (its outcome is as good as random on small triangles): a
-            // sample that covers nothing here stores nothing.
-            if (_mm512_mask_cmpge_epi32_mask(rows, reach, none)) {
-                const std::size_t at = std::size_t(ly * kTileSize + (x0 + 8 * g - tileX));
-                for (int s = 0; s < kMsaaSamples; ++s) {
-                    const __m512i all = _mm512_or_si512(
-                        _mm512_or_si512(_mm512_add_epi32(e0, delta[0][s]), _mm512_add_epi32(e1, delta[1][s])),
-                        _mm512_add_epi32(e2, delta[2][s]));
-                    const __mmask16 inside = _mm512_mask_cmpge_epi32_mask(rows, all, none);
-                    TileBuffers& sb = b.sample[s];
-                    covered[s] = __mmask16(covered[s] | inside);
-                    __m512 z = _mm512_add_ps(zx[g][s], zy);
-                    z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
-                    const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, unorm24));
-                    const __mmask16 pass =
-                        _mm512_mask_cmplt_epi32_mask(inside, zq, loadRows(&sb.depth[at], rows)); // LESS
-                    storeRows(&sb.depth[at], pass, zq);
-                    storeRows(&sb.id[at], pass, idv);
-                }
-            }
-            e0 = _mm512_add_epi32(e0, stepGroup[0]);
-            e1 = _mm512_add_epi32(e1, stepGroup[1]);
-            e2 = _mm512_add_epi32(e2, stepGroup[2]);
-        }
-        for (int s = 0; s < kMsaaSamples; ++s) {
-            b.sample[s].rowCovered[pair0] |= std::uint8_t((covered[s] & 0x00FF) != 0);
-            b.sample[s].rowCovered[pair1] |= std::uint8_t((covered[s] & 0xFF00) != 0);
-        }
-        for (int i = 0; i < 3; ++i) edge[i] = _mm512_add_epi32(edge[i], stepRows[i]);
-    }
+    // sampleA0: a0 + (dadx · o.x/256 + dady · o.y/256), in that order.
+    const __m512 scale = _mm512_set1_ps(1.0f / float(kFixedOne));
+    const __m512 fx = _mm512_mul_ps(_mm512_cvtepi32_ps(offX), scale), fy = _mm512_mul_ps(_mm512_cvtepi32_ps(offY), scale);
+    l.a0 = _mm512_add_ps(_mm512_set1_ps(t.z.a0), _mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(t.z.dadx), fx),
+                                                               _mm512_mul_ps(_mm512_set1_ps(t.z.dady), fy)));
+    rasterizeQuads<true>(t, l, qx0, (x1 - tileX) >> 1, qy0, (y1 - tileY) >> 1, id, tileX, tileY, b);
 }
 
 } // namespace phong::soft

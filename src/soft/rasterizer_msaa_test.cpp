@@ -1,61 +1,72 @@
-// The 4-samples-at-once MSAA rasterizers (rasterizer_msaa_avx2.cpp, _avx512.cpp) against the single-sample
-// rasterizer run at each sample (atSample): the same depth and ids, bit for bit, in every
-// sample's buffer, for random small triangles drawn over each other into one tile.
-#include "soft/fragment_stage.hpp" // avx2Available
+// The 4× rasterizer (rasterizer_msaa.cpp: SSE2, rasterizer_msaa_avx512.cpp: AVX-512) against the
+// single-sample rasterizer run at each sample (atSample): the same depth and ids, bit for bit,
+// at every sample, and the same covered row pairs, for random triangles small and large drawn
+// over each other into a tile of a larger framebuffer (so that triangles cross its borders).
+#include "soft/fragment_stage.hpp" // avx512Available
 #include "soft/rasterizer_msaa.hpp"
 #include "soft/setup.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <memory>
 #include <random>
 
 namespace phong::soft {
 namespace {
 
-using OnePass = void (*)(const SetupTriangle&, std::uint32_t, int, int, MsaaTileBuffers&);
-
-void expectSameAsPerSample(OnePass onePass) {
+void expectSameAsPerSample(bool avx512) {
+    constexpr int kTileX = 64, kTileY = 128; // the tile in a 192 × 256 framebuffer
     std::mt19937 rng(17);
-    std::uniform_real_distribution<float> at(-4.0f, 68.0f), size(-16.0f, 16.0f), depth(-0.1f, 1.1f);
-    auto fast = std::make_unique<MsaaTileBuffers>(), slow = std::make_unique<MsaaTileBuffers>();
-    for (int s = 0; s < kMsaaSamples; ++s) clearTile(fast->sample[s]), clearTile(slow->sample[s]);
-    int drawn = 0, large = 0;
+    std::uniform_real_distribution<float> at(-4.0f, 68.0f), depth(-0.1f, 1.1f);
+    std::uniform_real_distribution<float> small(-16.0f, 16.0f), large(-90.0f, 90.0f);
+    auto fast = std::make_unique<MsaaTileBuffers>();
+    auto slow = std::make_unique<TileBuffers[]>(kMsaaSamples);
+    clearTile(*fast);
+    for (int s = 0; s < kMsaaSamples; ++s) clearTile(slow[s]);
+    int drawn = 0, onePass = 0;
     for (std::uint32_t id = 1; drawn < 3000; ++id) {
-        const float x = at(rng), y = at(rng);
+        std::uniform_real_distribution<float>& size = id % 4 == 0 ? large : small;
+        const float x = kTileX + at(rng), y = kTileY + at(rng);
         const glm::vec4 w[3] = {{x, y, depth(rng), 1.0f},
                                 {x + size(rng), y + size(rng), depth(rng), 1.0f},
                                 {x + size(rng), y + size(rng), depth(rng), 1.0f}};
         SetupTriangle t;
         int order[3];
-        if (!setupTriangleMsaa(w, Cull::None, 64, 64, t, order) || !onePassFits(t)) continue;
-        large += !t.small;
+        if (!setupTriangleMsaa(w, Cull::None, 192, 256, t, order)) continue;
+        onePass += onePassFits(t);
         ++drawn;
-        onePass(t, id, 0, 0, *fast);
-        for (int s = 0; s < kMsaaSamples; ++s) rasterizeTriangle(atSample(t, s), id, 0, 0, slow->sample[s], false);
+        rasterizeTriangleMsaa(t, id, kTileX, kTileY, *fast, avx512);
+        for (int s = 0; s < kMsaaSamples; ++s) rasterizeTriangle(atSample(t, s), id, kTileX, kTileY, slow[s], false);
     }
-    EXPECT_GT(large, 300) << "triangles over 15 px too";
-    for (int s = 0; s < kMsaaSamples; ++s) {
-        const TileBuffers &f = fast->sample[s], &w = slow->sample[s];
-        int covered = 0;
-        for (int i = 0; i < kTileSize * kTileSize; ++i) {
-            ASSERT_EQ(f.id[i], w.id[i]) << "sample " << s << " pixel " << i;
-            ASSERT_EQ(f.depth[i], w.depth[i]) << "sample " << s << " pixel " << i;
-            covered += f.id[i] != 0;
-        }
-        EXPECT_GT(covered, kTileSize * kTileSize / 2) << "the triangles cover most of the tile";
-        for (int pair = 0; pair < kTileSize / 2; ++pair) EXPECT_EQ(f.rowCovered[pair], w.rowCovered[pair]);
+    EXPECT_GT(onePass, 1000) << "small triangles";
+    EXPECT_GT(drawn - onePass, 300) << "large triangles, by 16×16 blocks";
+    int covered = 0;
+    for (int ly = 0; ly < kTileSize; ++ly)
+        for (int lx = 0; lx < kTileSize; ++lx)
+            for (int s = 0; s < kMsaaSamples; ++s) {
+                const std::size_t i = MsaaTileBuffers::at(lx, ly, s), j = std::size_t(ly * kTileSize + lx);
+                ASSERT_EQ(fast->id[i], slow[s].id[j]) << "sample " << s << " of pixel " << lx << ", " << ly;
+                ASSERT_EQ(fast->depth[i], slow[s].depth[j]) << "sample " << s << " of pixel " << lx << ", " << ly;
+                covered += fast->id[i] != 0;
+            }
+    EXPECT_GT(covered, kTileSize * kTileSize * kMsaaSamples / 2) << "the triangles cover most of the tile";
+    for (int pair = 0; pair < kTileSize / 2; ++pair) {
+        bool any = false;
+        for (int s = 0; s < kMsaaSamples; ++s) any = any || slow[s].rowCovered[pair];
+        EXPECT_EQ(fast->rowCovered[pair] != 0, any) << "row pair " << pair;
     }
+    clearCoveredRows(*fast);
+    auto cleared = std::make_unique<MsaaTileBuffers>();
+    clearTile(*cleared);
+    EXPECT_EQ(std::memcmp(fast.get(), cleared.get(), sizeof(MsaaTileBuffers)), 0) << "clearCoveredRows clears all";
 }
 
-TEST(RasterizerMsaa, FourSamplesAtOnceMatchTheSingleSampleRasterizerPerSample) {
-    if (!avx2Available()) GTEST_SKIP() << "no AVX2 on this CPU";
-    expectSameAsPerSample(rasterizeSmallTriangleMsaaAvx2);
-}
+TEST(RasterizerMsaa, QuadsWithSse2MatchTheSingleSampleRasterizerPerSample) { expectSameAsPerSample(false); }
 
-TEST(RasterizerMsaa, TwoRowsPerVectorMatchTheSingleSampleRasterizerPerSample) {
+TEST(RasterizerMsaa, QuadsWithAvx512MatchTheSingleSampleRasterizerPerSample) {
     if (!avx512Available()) GTEST_SKIP() << "no AVX-512 on this CPU";
-    expectSameAsPerSample(rasterizeSmallTriangleMsaaAvx512);
+    expectSameAsPerSample(true);
 }
 
 } // namespace

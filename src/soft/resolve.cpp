@@ -42,19 +42,19 @@ void mergeSamples(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uin
     for (int pair = 0; pair < kTileSize / 2; ++pair) {
         mixed[pair] = 0;
         merged.rowCovered[pair] = 0;
-        const int first = 2 * pair * kTileSize, last = first + 2 * kTileSize;
-        if (2 * pair >= h || !anySampleCovers(b, pair)) continue;
-        std::uint64_t differ = 0;
-        for (int i = first; i < last; ++i) {
-            const std::uint32_t id = b.sample[0].id[i];
-            const bool same = b.sample[1].id[i] == id && b.sample[2].id[i] == id && b.sample[3].id[i] == id;
-            differ |= std::uint64_t(!same) << (i % kTileSize);
-        }
-        mixed[pair] = mixedQuads(differ);
+        if (2 * pair >= h || !b.rowCovered[pair]) continue;
         bool any = false;
-        for (int i = first; i < last; ++i) {
-            merged.id[i] = (mixed[pair] >> (i % kTileSize)) & 1 ? 0 : b.sample[0].id[i];
-            any = any || merged.id[i] != 0;
+        for (int lx = 0; lx < kTileSize; lx += 2) {
+            const std::uint32_t* quad = &b.id[MsaaTileBuffers::quadAt(lx, 2 * pair)];
+            bool agree = true;
+            for (int s = 1; s < kMsaaSamples; ++s)
+                for (int i = 0; i < 4; ++i) agree = agree && quad[4 * s + i] == quad[i];
+            if (!agree) mixed[pair] |= std::uint64_t(3) << lx;
+            for (int i = 0; i < 4; ++i) {
+                const std::uint32_t id = agree ? quad[i] : 0u;
+                merged.id[std::size_t((2 * pair + (i >> 1)) * kTileSize + lx + (i & 1))] = id;
+                any = any || id != 0;
+            }
         }
         merged.rowCovered[pair] = any || mixed[pair] != 0;
     }
@@ -65,12 +65,8 @@ namespace {
 // The 4 sample ids of each pixel of the quad at (lx, ly), pixel i in the fragment stage's
 // lane order, as one vector per sample.
 void quadIds(const MsaaTileBuffers& b, int lx, int ly, __m128i ids[kMsaaSamples]) {
-    const std::size_t at = std::size_t(ly * kTileSize + lx);
-    for (int s = 0; s < kMsaaSamples; ++s) {
-        const __m128i row0 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at]));
-        const __m128i row1 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at + kTileSize]));
-        ids[s] = _mm_unpacklo_epi64(row0, row1);
-    }
+    const std::uint32_t* quad = &b.id[MsaaTileBuffers::quadAt(lx, ly)];
+    for (int s = 0; s < kMsaaSamples; ++s) ids[s] = _mm_load_si128(reinterpret_cast<const __m128i*>(quad + 4 * s));
 }
 
 // Bit 4s + i: sample s of pixel i holds `id`.

@@ -33,13 +33,6 @@ std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]);
 // pixel (RGBA8, a 32-bit lane per pixel); the result, the resolved pixels in the same lanes.
 __m128i resolveQuad(const __m128i bySample[kMsaaSamples]);
 
-// Whether any sample's rasterizer marked row pair `pair` (a superset of where ids are set).
-inline bool anySampleCovers(const MsaaTileBuffers& b, int pair) {
-    bool any = false;
-    for (const TileBuffers& s : b.sample) any = any || s.rowCovered[pair];
-    return any;
-}
-
 // The columns of a row pair's quads that have a pixel whose samples differ: from `differ`'s bit
 // x (pixel x of either row), bits x & ~1 and x | 1.
 inline std::uint64_t mixedQuads(std::uint64_t differ) {
@@ -52,7 +45,7 @@ inline std::uint64_t mixedQuads(std::uint64_t differ) {
 // the mixed quads as id 0; rowCovered where any id is not 0 or any quad is mixed (so that the
 // single-sample pass stores their background with the rest of the row pair, cached, not
 // streamed, before the resolve writes them); mixed[pair] (row pair), the mixed quads' columns
-// (mixedQuads). Row pairs no sample's rasterizer marked are not read, nor written but for
+// (mixedQuads). Row pairs the rasterizer did not mark are not read, nor written but for
 // rowCovered and mixed (0).
 void mergeSamples(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uint64_t mixed[kTileSize / 2]);
 

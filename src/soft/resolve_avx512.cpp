@@ -17,40 +17,45 @@ namespace phong::soft::detail {
 namespace {
 
 __m512i quadIds(const MsaaTileBuffers& b, int lx, int ly) {
-    const std::size_t at = std::size_t(ly * kTileSize + lx);
-    __m128i bySample[kMsaaSamples];
-    for (int s = 0; s < kMsaaSamples; ++s)
-        bySample[s] = _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at])),
-                                         _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&b.sample[s].id[at + kTileSize])));
-    const __m256i lo = _mm256_inserti128_si256(_mm256_castsi128_si256(bySample[0]), bySample[1], 1);
-    const __m256i hi = _mm256_inserti128_si256(_mm256_castsi128_si256(bySample[2]), bySample[3], 1);
-    return _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
+    return _mm512_load_si512(&b.id[MsaaTileBuffers::quadAt(lx, ly)]);
 }
 
 } // namespace
 
 void mergeSamplesAvx512(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uint64_t mixed[kTileSize / 2]) {
     static_assert(kTileSize == 64, "a row's pixels are one 64-bit word");
+    // Sample 0's ids of 4 quads (lanes 4k + i: quad k's pixel i) as two rows of 8 pixels.
+    const __m512i rows = _mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15);
     for (int pair = 0; pair < kTileSize / 2; ++pair) {
         mixed[pair] = 0;
         merged.rowCovered[pair] = 0;
-        const std::size_t first = std::size_t(2 * pair * kTileSize);
-        if (2 * pair >= h || !anySampleCovers(b, pair)) continue;
-        std::uint64_t differ = 0;
-        for (std::size_t i = 0; i < 2 * kTileSize; i += 16) {
-            const __m512i id = _mm512_load_si512(&b.sample[0].id[first + i]);
-            __mmask16 same = _mm512_cmpeq_epi32_mask(_mm512_load_si512(&b.sample[1].id[first + i]), id);
-            same = _mm512_mask_cmpeq_epi32_mask(same, _mm512_load_si512(&b.sample[2].id[first + i]), id);
-            same = _mm512_mask_cmpeq_epi32_mask(same, _mm512_load_si512(&b.sample[3].id[first + i]), id);
-            differ |= std::uint64_t(__mmask16(~same)) << (i % kTileSize);
-        }
-        mixed[pair] = mixedQuads(differ);
+        if (2 * pair >= h || !b.rowCovered[pair]) continue;
+        const std::uint32_t* quads = &b.id[MsaaTileBuffers::quadAt(0, 2 * pair)];
+        std::uint32_t* row0 = &merged.id[std::size_t(2 * pair * kTileSize)];
+        std::uint32_t* row1 = row0 + kTileSize;
         __mmask16 any = 0;
-        for (std::size_t i = 0; i < 2 * kTileSize; i += 16) {
-            const __m512i id =
-                _mm512_maskz_load_epi32(__mmask16(~(mixed[pair] >> (i % kTileSize))), &b.sample[0].id[first + i]);
-            _mm512_store_si512(&merged.id[first + i], id);
-            any = __mmask16(any | _mm512_test_epi32_mask(id, id));
+        for (int lx = 0; lx < kTileSize; lx += 8, quads += 64) {
+            // Sample s of 4 quads in bySample[s] (lanes 4k + i: quad k's pixel i): a 4 × 4
+            // transpose of their 128-bit parts.
+            const __m512i q0 = _mm512_load_si512(quads), q1 = _mm512_load_si512(quads + 16);
+            const __m512i q2 = _mm512_load_si512(quads + 32), q3 = _mm512_load_si512(quads + 48);
+            const __m512i lo01 = _mm512_shuffle_i32x4(q0, q1, 0x44), hi01 = _mm512_shuffle_i32x4(q0, q1, 0xEE);
+            const __m512i lo23 = _mm512_shuffle_i32x4(q2, q3, 0x44), hi23 = _mm512_shuffle_i32x4(q2, q3, 0xEE);
+            const __m512i sample0 = _mm512_shuffle_i32x4(lo01, lo23, 0x88);
+            __mmask16 same = _mm512_cmpeq_epi32_mask(_mm512_shuffle_i32x4(lo01, lo23, 0xDD), sample0);
+            same = _mm512_mask_cmpeq_epi32_mask(same, _mm512_shuffle_i32x4(hi01, hi23, 0x88), sample0);
+            same = _mm512_mask_cmpeq_epi32_mask(same, _mm512_shuffle_i32x4(hi01, hi23, 0xDD), sample0);
+            // Bit 4k: all 4 pixels of quad k agree; keep: that quad's lanes.
+            const unsigned agree = same & same >> 1 & same >> 2 & same >> 3 & 0x1111u;
+            const __mmask16 keep = __mmask16(agree * 0xFu);
+            const unsigned differ = ~agree & 0x1111u; // bit 4k → bits 2k, 2k + 1 (both columns of the quad)
+            const unsigned columns = (differ & 1u) | (differ >> 2 & 4u) | (differ >> 4 & 16u) | (differ >> 6 & 64u);
+            mixed[pair] |= std::uint64_t(columns * 3u) << lx;
+            // The agreeing quads' ids (0 for the mixed ones) as rows.
+            const __m512i merged8 = _mm512_permutexvar_epi32(rows, _mm512_maskz_mov_epi32(keep, sample0));
+            _mm256_store_si256(reinterpret_cast<__m256i*>(row0 + lx), _mm512_castsi512_si256(merged8));
+            _mm256_store_si256(reinterpret_cast<__m256i*>(row1 + lx), _mm512_extracti64x4_epi64(merged8, 1));
+            any = __mmask16(any | _mm512_test_epi32_mask(merged8, merged8));
         }
         merged.rowCovered[pair] = any != 0 || mixed[pair] != 0;
     }

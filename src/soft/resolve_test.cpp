@@ -61,14 +61,14 @@ TEST(RasterizerMsaa, AnEdgeThroughThePixelCentreCoversTheSamplesLeftOfIt) {
     int order[3];
     ASSERT_TRUE(setupTriangleMsaa(w, Cull::None, 64, 64, t, order));
     auto b = std::make_unique<MsaaTileBuffers>();
-    for (TileBuffers& s : b->sample) clearTile(s);
+    clearTile(*b);
     rasterizeTriangleMsaa(t, 1, 0, 0, *b, false);
-    const std::size_t at = std::size_t(20 * kTileSize + 10); // pixel (10, 20): well inside in y
-    EXPECT_EQ(b->sample[0].id[at], 1u);
-    EXPECT_EQ(b->sample[1].id[at], 0u);
-    EXPECT_EQ(b->sample[2].id[at], 1u);
-    EXPECT_EQ(b->sample[3].id[at], 0u);
-    EXPECT_EQ(b->sample[1].id[at - 1], 1u); // pixel 9: every sample inside
+    // Pixel (10, 20): well inside in y.
+    EXPECT_EQ(b->id[MsaaTileBuffers::at(10, 20, 0)], 1u);
+    EXPECT_EQ(b->id[MsaaTileBuffers::at(10, 20, 1)], 0u);
+    EXPECT_EQ(b->id[MsaaTileBuffers::at(10, 20, 2)], 1u);
+    EXPECT_EQ(b->id[MsaaTileBuffers::at(10, 20, 3)], 0u);
+    EXPECT_EQ(b->id[MsaaTileBuffers::at(9, 20, 1)], 1u); // pixel 9: every sample inside
 }
 
 // A sliver 0.3 px wide between two pixel centres covers no centre (setupTriangle drops it)
@@ -80,11 +80,10 @@ TEST(RasterizerMsaa, ThinTrianglesBetweenPixelCentresKeepTheirSamples) {
     EXPECT_FALSE(setupTriangle(w, Cull::None, 64, 64, t, order));
     ASSERT_TRUE(setupTriangleMsaa(w, Cull::None, 64, 64, t, order));
     auto b = std::make_unique<MsaaTileBuffers>();
-    for (TileBuffers& s : b->sample) clearTile(s);
+    clearTile(*b);
     rasterizeTriangleMsaa(t, 1, 0, 0, *b, false);
     int covered = 0;
-    for (const TileBuffers& s : b->sample)
-        for (std::uint32_t id : s.id) covered += id == 1;
+    for (std::uint32_t id : b->id) covered += id == 1;
     EXPECT_GT(covered, 5);
 }
 
@@ -93,17 +92,17 @@ TEST(RasterizerMsaa, ThinTrianglesBetweenPixelCentresKeepTheirSamples) {
 std::unique_ptr<MsaaTileBuffers> randomSamples(unsigned seed) {
     std::mt19937 rng(seed);
     auto b = std::make_unique<MsaaTileBuffers>();
-    for (TileBuffers& s : b->sample) clearTile(s);
+    clearTile(*b);
     for (int pair = 0; pair < kTileSize / 2; ++pair) {
         if (rng() % 5 == 0) continue; // nothing here
-        for (TileBuffers& s : b->sample) s.rowCovered[pair] = 1;
+        b->rowCovered[pair] = 1;
         for (int qx = 0; qx < kTileSize; qx += 2) {
             const unsigned kind = rng() % 4; // 0, 1: one triangle; 2: an edge; 3: background
             const std::uint32_t id = kind == 3 ? 0 : 1 + rng() % 40;
             for (int p = 0; p < 4; ++p)
-                for (TileBuffers& s : b->sample) {
+                for (int s = 0; s < kMsaaSamples; ++s) {
                     const bool other = kind == 2 && rng() % 3 == 0;
-                    s.id[std::size_t((2 * pair + (p >> 1)) * kTileSize + qx + (p & 1))] =
+                    b->id[MsaaTileBuffers::at(qx + (p & 1), 2 * pair + (p >> 1), s)] =
                         other ? std::uint32_t(rng() % 41) : id;
                 }
         }
@@ -126,20 +125,22 @@ TEST(MergeSamples, QuadsWhoseSamplesAgreeGoToTheSingleSamplePassTheRestAreMixed)
             mergeSamples(*b, h, *merged, mixed);
             forceAvx2ForTesting(false);
             for (int pair = 0; pair < kTileSize / 2; ++pair) {
-                const bool read = 2 * pair < h && b->sample[0].rowCovered[pair];
+                const bool read = 2 * pair < h && b->rowCovered[pair];
                 bool any = false;
                 for (int qx = 0; qx < kTileSize; qx += 2) {
                     bool agree = true;
                     for (int p = 0; p < 4; ++p) {
-                        const std::size_t at = std::size_t((2 * pair + (p >> 1)) * kTileSize + qx + (p & 1));
-                        for (const TileBuffers& s : b->sample) agree = agree && s.id[at] == b->sample[0].id[at];
+                        const int lx = qx + (p & 1), ly = 2 * pair + (p >> 1);
+                        for (int s = 1; s < kMsaaSamples; ++s)
+                            agree = agree && b->id[MsaaTileBuffers::at(lx, ly, s)] == b->id[MsaaTileBuffers::at(lx, ly, 0)];
                     }
                     ASSERT_EQ((mixed[pair] >> qx & 3) == 3, read && !agree) << "seed " << seed << " pair " << pair;
                     ASSERT_EQ(mixed[pair] >> qx & 3, (mixed[pair] >> qx & 1) ? 3u : 0u);
                     if (!read) continue;
                     for (int p = 0; p < 4; ++p) {
                         const std::size_t at = std::size_t((2 * pair + (p >> 1)) * kTileSize + qx + (p & 1));
-                        ASSERT_EQ(merged->id[at], agree ? b->sample[0].id[at] : 0u) << "seed " << seed;
+                        ASSERT_EQ(merged->id[at], agree ? b->id[MsaaTileBuffers::at(qx + (p & 1), 2 * pair + (p >> 1), 0)] : 0u)
+                            << "seed " << seed;
                         any = any || merged->id[at] != 0;
                     }
                     any = any || !agree;

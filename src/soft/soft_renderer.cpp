@@ -105,7 +105,7 @@ struct TileScratch {
     FragmentStage fragments;
     bool fresh = true; // buffers never cleared yet; afterwards only covered rows need it
     std::uint64_t fragmentsShaded = 0; // this frame's fragments shaded by this thread (frame_stats.hpp)
-    std::unique_ptr<MsaaTile> msaa; // issue 17: --msaa 4's per-sample buffers and pair lists, on first use
+    std::unique_ptr<MsaaTile> msaa; // issue 17: --msaa 4's sample buffers and pair lists, on first use
 };
 
 // Pass 1 of a tile. A dense mesh's triangle records are scattered over its chunks and long out
@@ -122,19 +122,24 @@ void rasterizeTiles(std::span<const TileTriangle> triangles, int tileX, int tile
     }
 }
 
-// [issue 17: MSAA] Pass 1 per sample, then the single-sample shading of the pixels whose samples
-// agree and the (quad, triangle) pairs and resolve of the rest (resolve.hpp).
-void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb, bool avx2,
+// [issue 17: MSAA] Pass 1 at every sample, then the single-sample shading of the pixels whose
+// samples agree and the (quad, triangle) pairs and resolve of the rest (resolve.hpp).
+void runMsaaTile(TileScratch& s, const FrameShading& frame, int tileX, int tileY, const Framebuffer& fb,
                  bool avx512) {
     if (!s.msaa) {
         s.msaa = std::make_unique<MsaaTile>();
-        for (TileBuffers& b : s.msaa->samples.sample) clearTile(b);
+        clearTile(s.msaa->samples);
     } else {
-        for (TileBuffers& b : s.msaa->samples.sample) clearCoveredRows(b);
+        clearCoveredRows(s.msaa->samples);
     }
-    for (std::size_t i = 0; i < s.triangles.size(); ++i)
-        rasterizeTriangleMsaa(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, s.msaa->samples, avx2,
-                              avx512);
+    constexpr std::size_t kAhead = 8; // as rasterizeTiles fetches them
+    for (std::size_t i = 0; i < s.triangles.size(); ++i) {
+        if (i + kAhead < s.triangles.size()) {
+            const char* next = reinterpret_cast<const char*>(s.triangles[i + kAhead].triangle);
+            __builtin_prefetch(next), __builtin_prefetch(next + sizeof(SetupTriangle) - 1);
+        }
+        rasterizeTriangleMsaa(*s.triangles[i].triangle, std::uint32_t(i + 1), tileX, tileY, s.msaa->samples, avx512);
+    }
     s.fragmentsShaded += s.msaa->shadeAndResolve(s.fragments, frame, s.triangles, tileX, tileY, fb);
 }
 
@@ -262,7 +267,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
         for (const TriangleChunk& chunk : chunks) // chunks in submission order: draw order
             for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k)
                 s.triangles.push_back({&chunk.triangles[chunk.binTriangles[k]], &chunk});
-        if (samples > 1) return runMsaaTile(s, frame, tileX, tileY, fb, avx2, avx512);
+        if (samples > 1) return runMsaaTile(s, frame, tileX, tileY, fb, avx512);
         if (s.fresh) clearTile(*s.buffers);
         else clearCoveredRows(*s.buffers);
         s.fresh = false;
