@@ -33,19 +33,12 @@ std::uint8_t resolveSamples(const std::uint8_t v[kMsaaSamples]);
 // pixel (RGBA8, a 32-bit lane per pixel); the result, the resolved pixels in the same lanes.
 __m128i resolveQuad(const __m128i bySample[kMsaaSamples]);
 
-// The columns of a row pair's quads that have a pixel whose samples differ: from `differ`'s bit
-// x (pixel x of either row), bits x & ~1 and x | 1.
-inline std::uint64_t mixedQuads(std::uint64_t differ) {
-    const std::uint64_t even = (differ | differ >> 1) & 0x5555555555555555u;
-    return even | even << 1;
-}
-
 // Pass 2's split of a 4× tile's first `h` rows by quads: the quads whose pixels' samples agree
 // go into `merged`, a single-sample tile, as the id every sample of each pixel holds (0: none),
 // the mixed quads as id 0; rowCovered where any id is not 0 or any quad is mixed (so that the
 // single-sample pass stores their background with the rest of the row pair, cached, not
 // streamed, before the resolve writes them); mixed[pair] (row pair), the mixed quads' columns
-// (mixedQuads). Row pairs the rasterizer did not mark are not read, nor written but for
+// (both of a quad's columns). Row pairs the rasterizer did not mark are not read, nor written but for
 // rowCovered and mixed (0).
 void mergeSamples(const MsaaTileBuffers& b, int h, TileBuffers& merged, std::uint64_t mixed[kTileSize / 2]);
 
