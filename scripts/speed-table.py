@@ -3,6 +3,8 @@
 
     build/release/phong bench --suite --threads 2 --json > suite.json
     scripts/speed-table.py suite.json          # or: ... --json | scripts/speed-table.py
+    scripts/speed-table.py --stages suite.json # soft's time per pass instead
+
 
 Columns: median ms per back end, each back end's frame rate as a multiple of the baseline's
 (the minimal GLES program of bench/baseline: > 1 is faster), and soft's ns and cycles per
@@ -26,8 +28,28 @@ def cell_ratio(row):
     return f"{row['baseline_ratio']:.2f}×"
 
 
+def stages_table(rows):
+    """Soft's median ms per pass (RenderStats::stages) and each pass's share of their sum."""
+    passes = ("vertex", "geometry", "shadows", "tiles")
+    print("| scene | soft ms | " + " | ".join(f"{p} ms" for p in passes) + " | tiles share |")
+    print("|---|---:|" + "---:|" * len(passes) + "---:|")
+    for row in rows:
+        if row["backend"] != "soft" or "stages_ms" not in row:
+            continue
+        st = row["stages_ms"]
+        total = sum(st[p] for p in passes)
+        share = f"{100 * st['tiles'] / total:.0f} %" if total > 0 else "—"
+        print(f"| {row['scene']} | {row['median_ms']:.2f} | " + " | ".join(f"{st[p]:.2f}" for p in passes)
+              + f" | {share} |")
+
+
 def main():
-    rows = json.load(open(sys.argv[1]) if len(sys.argv) > 1 else sys.stdin)
+    args = sys.argv[1:]
+    stages = "--stages" in args
+    args = [a for a in args if a != "--stages"]
+    rows = json.load(open(args[0]) if args else sys.stdin)
+    if stages:
+        return stages_table(rows)
     scenes = {}
     for row in rows:
         scenes.setdefault(row["scene"], {})[row["backend"]] = row

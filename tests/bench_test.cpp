@@ -80,7 +80,15 @@ TEST(BenchSuite, JsonRowsPerSceneAndBackEndWithCountsRatiosAndSkips) {
         EXPECT_EQ(r["threads"], 1);
         EXPECT_GT(r["ns_per_fragment_per_thread"].get<double>(), 0.0);
         EXPECT_GE(r["within_1lsb_of_gl"].get<double>(), 0.999);
+        // soft alone times its passes (RenderStats::stages): medians, each ≥ 0, the tiles' > 0.
+        EXPECT_EQ(r.contains("stages_ms"), i == 2) << r;
     }
+    for (const char* pass : {"vertex", "geometry", "shadows", "tiles"}) {
+        ASSERT_TRUE(rows[2]["stages_ms"].contains(pass)) << pass;
+        EXPECT_GE(rows[2]["stages_ms"][pass].get<double>(), 0.0) << pass;
+    }
+    EXPECT_GT(rows[2]["stages_ms"]["tiles"].get<double>(), 0.0);
+    EXPECT_LE(rows[2]["stages_ms"]["tiles"].get<double>(), rows[2]["max_ms"].get<double>());
     EXPECT_DOUBLE_EQ(rows[0]["baseline_ratio"].get<double>(), 1.0);
     EXPECT_EQ(rows[0]["renderer"].get<std::string>().rfind("baseline: ", 0), 0u);
     EXPECT_EQ(rows[3]["scene"], "lights-8");
@@ -97,6 +105,7 @@ TEST(BenchSuite, TableNamesEveryBackEndAndTheSkipReason) {
     EXPECT_NE(r.out.find("baseline  skipped: "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\n  gl "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\n  soft "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(median ms of each pass)"), std::string::npos) << r.out;
 }
 
 TEST(BenchSuite, UnknownSceneIsAUsageErrorNamingTheScenes) {

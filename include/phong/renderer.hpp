@@ -41,6 +41,10 @@ struct RenderOptions {
     int shadowSize = 2048;
 };
 
+struct StageTimes {
+    double vertexMs = 0, geometryMs = 0, shadowMs = 0, tileMs = 0;
+};
+
 // What the last frame did, counted by the back end as it rendered (`phong bench` prints them).
 // The soft back end fills every field; a back end that does not count (gl) returns zeros.
 struct RenderStats {
@@ -50,6 +54,10 @@ struct RenderStats {
     // Pixels that ran the fragment shader. Soft shades each covered pixel once, with the
     // triangle that won the depth test, so this is the number of covered pixels.
     std::uint64_t fragmentsShaded = 0;
+    // Wall time of each pass of the frame, in milliseconds (soft): the vertex stage, geometry
+    // (primitive assembly, clipping, setup and binning), shadow maps, and the tiles (rasterizer,
+    // fragment stage, framebuffer). A measurement, not a counter: it varies from frame to frame.
+    StageTimes stages;
 };
 
 class Renderer {

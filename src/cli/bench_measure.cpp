@@ -46,9 +46,16 @@ std::size_t triangleCount(const Scene& scene) {
 }
 
 nlohmann::json jsonOf(const Timing& t) {
-    return {{"backend", t.backend},     {"renderer", t.renderer}, {"width", t.width},   {"height", t.height},
-            {"triangles", t.triangles}, {"threads", t.threads},   {"frames", t.frames}, {"median_ms", t.medianMs},
-            {"min_ms", t.minMs},        {"max_ms", t.maxMs},      {"msaa", t.msaa}};
+    nlohmann::json row = {{"backend", t.backend},     {"renderer", t.renderer}, {"width", t.width},
+                          {"height", t.height},       {"triangles", t.triangles}, {"threads", t.threads},
+                          {"frames", t.frames},       {"median_ms", t.medianMs}, {"min_ms", t.minMs},
+                          {"max_ms", t.maxMs},        {"msaa", t.msaa}};
+    if (t.backend == "soft")
+        row["stages_ms"] = {{"vertex", t.stages.vertexMs},
+                            {"geometry", t.stages.geometryMs},
+                            {"shadows", t.stages.shadowMs},
+                            {"tiles", t.stages.tileMs}};
+    return row;
 }
 
 namespace {
@@ -63,12 +70,27 @@ void frame(const Contender& c, const Scene& scene, const RenderOptions& options,
         c.renderer->render(scene, options, target);
 }
 
-void summarize(std::vector<double> ms, Timing& t) {
+double median(std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
     std::size_t n = ms.size();
-    t.medianMs = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-    t.minMs = ms.front();
-    t.maxMs = ms.back();
+    return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+}
+
+void summarize(const std::vector<double>& ms, Timing& t) {
+    t.medianMs = median(ms);
+    t.minMs = *std::min_element(ms.begin(), ms.end());
+    t.maxMs = *std::max_element(ms.begin(), ms.end());
+}
+
+// The median of each pass's time over the frames' stats.
+StageTimes medianStages(const std::vector<StageTimes>& frames) {
+    auto of = [&](double StageTimes::*pass) {
+        std::vector<double> ms;
+        for (const StageTimes& f : frames) ms.push_back(f.*pass);
+        return median(std::move(ms));
+    };
+    return {of(&StageTimes::vertexMs), of(&StageTimes::geometryMs), of(&StageTimes::shadowMs),
+            of(&StageTimes::tileMs)};
 }
 
 } // namespace
@@ -84,6 +106,7 @@ std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& 
             {c.name, "", options.width, options.height, options.threads, frames, triangleCount(scene), own[i].msaa});
     }
     std::vector<std::vector<double>> ms(contenders.size());
+    std::vector<std::vector<StageTimes>> stages(contenders.size());
     // Round-robin: on a shared machine the load drifts over seconds, and each round gives
     // every back end the same share of it. Every frame of a back end renders into the same
     // Image, so no time includes allocating (and page-faulting) a new 8 MB picture.
@@ -92,14 +115,17 @@ std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& 
             auto start = std::chrono::steady_clock::now();
             frame(contenders[i], scene, own[i], timings[i].last);
             auto end = std::chrono::steady_clock::now();
-            if (round >= warmup) ms[i].push_back(std::chrono::duration<double, std::milli>(end - start).count());
+            if (round < warmup) continue;
+            ms[i].push_back(std::chrono::duration<double, std::milli>(end - start).count());
+            stages[i].push_back(contenders[i].renderer->lastStats().stages);
         }
     for (std::size_t i = 0; i < contenders.size(); ++i) {
         Timing& t = timings[i];
         if (contenders[i].name == "baseline") baseline::flipRows(t.last);
         t.renderer = contenders[i].renderer->description(); // after the frames: soft names its threads
         t.stats = contenders[i].renderer->lastStats();
-        summarize(std::move(ms[i]), t);
+        summarize(ms[i], t);
+        if (t.backend == "soft") t.stages = medianStages(stages[i]);
     }
     return timings;
 }

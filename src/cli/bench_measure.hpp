@@ -25,6 +25,9 @@ struct Timing {
     int msaa = 1; // issue 17: the samples per pixel it rendered with
     double medianMs = 0, minMs = 0, maxMs = 0;
     RenderStats stats; // the back end's own counters (zeros for gl and baseline)
+    // soft: the median of each pass's time over the timed frames (RenderStats::stages), each
+    // pass on its own, so they need not add up to medianMs; zeros for gl and baseline.
+    StageTimes stages;
     Image last;
 };
 
@@ -63,7 +66,7 @@ std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& 
 std::size_t triangleCount(const Scene& scene);
 
 // The keys of DESIGN.md §3: backend, renderer, width, height, triangles, threads, frames,
-// median_ms, min_ms, max_ms.
+// median_ms, min_ms, max_ms; and for soft stages_ms: {vertex, geometry, shadows, tiles}.
 nlohmann::json jsonOf(const Timing& t);
 
 } // namespace phong::cli

@@ -3,6 +3,8 @@
 // covered pixel's 255 — for any thread count, and the triangle counts of known meshes.
 #include <phong/renderer.hpp>
 
+#include <chrono>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
@@ -49,6 +51,22 @@ TEST(RenderStats, FragmentsShadedEqualTheCoveredPixelsForAnyThreadCount) {
         EXPECT_GT(stats.trianglesRasterized, stats.trianglesIn / 2);
         EXPECT_GE(stats.tileTriangles, stats.trianglesRasterized);
     }
+}
+
+// Each pass's wall time is a measurement, not a count: only what holds on any machine is
+// checked: every pass took some time, none more than the whole frame, and without a shadow
+// the shadow pass is only the check that no light casts.
+TEST(RenderStats, StageTimesAreEachPassOfTheFrame) {
+    Scene scene = teapotScene();
+    auto renderer = makeSoftRenderer();
+    EXPECT_EQ(renderer->lastStats().stages.tileMs, 0.0) << "before the first frame";
+    const auto start = std::chrono::steady_clock::now();
+    renderer->render(scene, optionsOf(203, 157, 2));
+    const double frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const StageTimes s = renderer->lastStats().stages;
+    for (double ms : {s.vertexMs, s.geometryMs, s.tileMs}) EXPECT_GT(ms, 0.0);
+    EXPECT_GE(s.shadowMs, 0.0);
+    EXPECT_LE(s.vertexMs + s.geometryMs + s.shadowMs + s.tileMs, frameMs);
 }
 
 TEST(RenderStats, AFullFramePlaneShadesEveryPixelOnceAndCullingCountsTrianglesOut) {

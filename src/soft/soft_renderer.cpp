@@ -32,6 +32,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -92,6 +93,20 @@ const Mesh& prepareMesh(const Object& object, std::vector<std::unique_ptr<Mesh>>
     computeSmoothNormals(*owned.back());
     return *owned.back();
 }
+
+// Milliseconds since the last lap (or since it was made): RenderStats::stages.
+class StageClock {
+  public:
+    double lap() {
+        const auto now = std::chrono::steady_clock::now();
+        const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+        last_ = now;
+        return ms;
+    }
+
+  private:
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 struct ChunkJob {
     std::uint16_t object;
@@ -278,6 +293,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
 }
 
 void SoftRenderer::render(const Scene& scene, const RenderOptions& options, Image& image) {
+    StageClock clock; // the vertex stage's time includes the checks and any normals made here
     validate(options);
     validate(scene);
     ensureThreads(threadCount(options));
@@ -286,19 +302,25 @@ void SoftRenderer::render(const Scene& scene, const RenderOptions& options, Imag
     std::vector<const Mesh*> meshes;
     for (const Object& object : scene.objects) meshes.push_back(&prepareMesh(object, owned));
 
+    StageTimes stages;
     TileGrid grid = tileGrid(options.width, options.height);
     runVertexStages(scene, options, meshes);
+    stages.vertexMs = clock.lap();
     runGeometry(scene, options, meshes, grid, image);
+    stages.geometryMs = clock.lap();
     FrameShading frame = frameShading(scene, options, vertices_, meshes);
     if (shadow::anyCasts(scene, options) && (options.shading == Shading::Fragment || options.shading == Shading::Flat)) {
         shadowMaps_ = renderShadowMaps(scene, meshes, options, *pool_); // issue 17
         for (std::size_t i = 0; i < frame.lights.size(); ++i)
             if (shadowMaps_[i].size) frame.lights[i].shadow = &shadowMaps_[i];
     }
+    stages.shadowMs = clock.lap();
 
     for (TileScratch& s : scratch_) s.fragmentsShaded = 0;
     runTiles(frame, chunks_, grid, makeFramebuffer(image, scene.background), options.msaa);
+    stages.tileMs = clock.lap();
     stats_ = {};
+    stats_.stages = stages;
     for (const Mesh* m : meshes) stats_.trianglesIn += m->triangleCount();
     countTriangles(chunks_, stats_);
     for (const TileScratch& s : scratch_) stats_.fragmentsShaded += s.fragmentsShaded;
