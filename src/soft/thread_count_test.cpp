@@ -1,5 +1,5 @@
 // Byte identity across thread counts (the pool hands tiles and chunks to threads in an
-// order that depends on timing): the same image and the same RenderStats with 1, 2, 3 and 7
+// order that depends on timing): the same image and the same RenderStats counts with 1, 2, 3 and 7
 // threads, on a scene with many tiles, three objects overlapping in depth, a mesh cut by the
 // near plane (the clipper's vertices live in the chunks), and an odd-sized frame.
 #include <phong/mesh.hpp>
