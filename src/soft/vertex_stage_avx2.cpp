@@ -16,6 +16,8 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
+
 namespace phong::soft {
 
 namespace {
@@ -85,23 +87,75 @@ V4 viewport(const V4& c, int width, int height) {
             _mm256_fmadd_ps(_mm256_mul_ps(c.z, oow), half, half), oow};
 }
 
+// 8 glm::vec3 from `p` (24 floats) as x, y and z of 8 lanes: two-source shuffles of the
+// 128-bit pieces, none of the scalar loads and stores of a copy through an array.
+V3 loadVec3s(const float* p) {
+    const __m256 m03 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p)), _mm_loadu_ps(p + 12), 1);
+    const __m256 m14 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 4)), _mm_loadu_ps(p + 16), 1);
+    const __m256 m25 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 8)), _mm_loadu_ps(p + 20), 1);
+    const __m256 xy = _mm256_shuffle_ps(m14, m25, _MM_SHUFFLE(2, 1, 3, 2));
+    const __m256 yz = _mm256_shuffle_ps(m03, m14, _MM_SHUFFLE(1, 0, 2, 1));
+    return {_mm256_shuffle_ps(m03, xy, _MM_SHUFFLE(2, 0, 3, 0)), _mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0)),
+            _mm256_shuffle_ps(yz, m25, _MM_SHUFFLE(3, 0, 3, 1))};
+}
+
+// 8 glm::vec2 from `p` (16 floats) as the x and y of 8 lanes.
+void loadVec2s(const float* p, __m256& x, __m256& y) {
+    const __m256 lo = _mm256_loadu_ps(p), hi = _mm256_loadu_ps(p + 8);
+    // Within each 128-bit half: lanes 0, 1 from lo, 2, 3 from hi; then the 64-bit pieces in order.
+    x = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(_mm256_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 2, 0))),
+                                               _MM_SHUFFLE(3, 1, 2, 0)));
+    y = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(_mm256_shuffle_ps(lo, hi, _MM_SHUFFLE(3, 1, 3, 1))),
+                                               _MM_SHUFFLE(3, 1, 2, 0)));
+}
+
+// rows[k] lane t → rows[t] lane k: 8 values of 8 lanes, one vector per lane after.
+void transpose8(__m256 rows[8]) {
+    __m256 t[8], u[8];
+    for (int k = 0; k < 8; k += 2) {
+        t[k] = _mm256_unpacklo_ps(rows[k], rows[k + 1]);
+        t[k + 1] = _mm256_unpackhi_ps(rows[k], rows[k + 1]);
+    }
+    for (int k = 0; k < 8; k += 4) {
+        u[k] = _mm256_shuffle_ps(t[k], t[k + 2], _MM_SHUFFLE(1, 0, 1, 0));
+        u[k + 1] = _mm256_shuffle_ps(t[k], t[k + 2], _MM_SHUFFLE(3, 2, 3, 2));
+        u[k + 2] = _mm256_shuffle_ps(t[k + 1], t[k + 3], _MM_SHUFFLE(1, 0, 1, 0));
+        u[k + 3] = _mm256_shuffle_ps(t[k + 1], t[k + 3], _MM_SHUFFLE(3, 2, 3, 2));
+    }
+    for (int k = 0; k < 4; ++k) {
+        rows[k] = _mm256_permute2f128_ps(u[k], u[k + 4], 0x20);
+        rows[k + 4] = _mm256_permute2f128_ps(u[k], u[k + 4], 0x31);
+    }
+}
+
+// rows[k] lane t for k < 3 → the first 3 lanes of quads[t]: the last 3 varyings of 8 vertices.
+void transpose3(const __m256 rows[3], __m128 quads[8]) {
+    const __m256 zero = _mm256_setzero_ps();
+    const __m256 t0 = _mm256_unpacklo_ps(rows[0], rows[1]), t1 = _mm256_unpackhi_ps(rows[0], rows[1]);
+    const __m256 t2 = _mm256_unpacklo_ps(rows[2], zero), t3 = _mm256_unpackhi_ps(rows[2], zero);
+    const __m256 c[4] = {_mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)),
+                         _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)),
+                         _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)),
+                         _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2))};
+    for (int k = 0; k < 4; ++k) quads[k] = _mm256_castps256_ps128(c[k]), quads[k + 4] = _mm256_extractf128_ps(c[k], 1);
+}
+
 } // namespace
 
 void runVertexStageAvx2(const Mesh& mesh, const VertexUniforms& u, std::size_t begin, std::size_t end,
                         VertexBuffer& out) {
+    static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::vec2) == 8 && sizeof(VertexPosition) == 36 &&
+                  offsetof(VertexPosition, window) == 16);
     const bool hasUv = mesh.uvs.size() == mesh.positions.size();
+    const __m128i firstThree = _mm_setr_epi32(-1, -1, -1, 0);
     for (std::size_t i = begin; i + 8 <= end; i += 8) {
-        alignas(32) float in[8][8] = {}; // position xyz, normal xyz, uv
-        for (int t = 0; t < 8; ++t) {
-            const glm::vec3& p = mesh.positions[i + std::size_t(t)];
-            const glm::vec3& n = mesh.normals[i + std::size_t(t)];
-            in[0][t] = p.x, in[1][t] = p.y, in[2][t] = p.z, in[3][t] = n.x, in[4][t] = n.y, in[5][t] = n.z;
-            if (hasUv) in[6][t] = mesh.uvs[i + std::size_t(t)].x, in[7][t] = mesh.uvs[i + std::size_t(t)].y;
-        }
-        const V4 position{_mm256_load_ps(in[0]), _mm256_load_ps(in[1]), _mm256_load_ps(in[2]), splat(1.0f)};
+        const V3 p = loadVec3s(&mesh.positions[i].x), n = loadVec3s(&mesh.normals[i].x);
+        __m256 uvS = _mm256_setzero_ps(), uvT = _mm256_setzero_ps();
+        if (hasUv) loadVec2s(&mesh.uvs[i].x, uvS, uvT);
+        const V4 position{p.x, p.y, p.z, splat(1.0f)};
         const V4 world = mul(u.worldMat, position);
         const V4 clip = mul(u.projMat, mul(u.viewMat, world));
-        const V3 normal = mul(u.normalMat, V3{_mm256_load_ps(in[3]), _mm256_load_ps(in[4]), _mm256_load_ps(in[5])});
+        const V3 normal = mul(u.normalMat, n);
         const V3 view =
             normalize(V3{_mm256_sub_ps(splat(u.eyePos.x), world.x), _mm256_sub_ps(splat(u.eyePos.y), world.y),
                          _mm256_sub_ps(splat(u.eyePos.z), world.z)});
@@ -112,29 +166,25 @@ void runVertexStageAvx2(const Mesh& mesh, const VertexUniforms& u, std::size_t b
         const V4 window{_mm256_and_ps(inside, vp.x), _mm256_and_ps(inside, vp.y), _mm256_and_ps(inside, vp.z),
                         _mm256_and_ps(inside, vp.w)};
 
-        // Back to one vertex at a time: gl_Position and window (8 floats), then the varyings
-        // in their order (v_worldPos, v_normal, v_view, v_texCoord).
-        alignas(32) float o[19][8];
-        const V4* fours[2] = {&clip, &window};
-        for (int k = 0; k < 2; ++k) {
-            _mm256_store_ps(o[4 * k], fours[k]->x), _mm256_store_ps(o[4 * k + 1], fours[k]->y);
-            _mm256_store_ps(o[4 * k + 2], fours[k]->z), _mm256_store_ps(o[4 * k + 3], fours[k]->w);
-        }
-        const V3 threes[3] = {{world.x, world.y, world.z}, normal, view};
-        for (int k = 0; k < 3; ++k) {
-            _mm256_store_ps(o[8 + 3 * k], threes[k].x), _mm256_store_ps(o[9 + 3 * k], threes[k].y);
-            _mm256_store_ps(o[10 + 3 * k], threes[k].z);
-        }
-        _mm256_store_ps(o[17], _mm256_load_ps(in[6])), _mm256_store_ps(o[18], _mm256_load_ps(in[7]));
+        // Back to one vertex at a time, transposed in registers: gl_Position and window (8
+        // floats, then clipMask), and the varyings in their order (v_worldPos, v_normal,
+        // v_view, v_texCoord: 8, then 3 through a mask that leaves the next ones alone).
+        __m256 positions[8] = {clip.x, clip.y, clip.z, clip.w, window.x, window.y, window.z, window.w};
+        __m256 varyings[8] = {world.x, world.y, world.z, normal.x, normal.y, normal.z, view.x, view.y};
+        const __m256 rest[3] = {view.z, uvS, uvT};
+        __m128 last[8];
+        transpose8(positions);
+        transpose8(varyings);
+        transpose3(rest, last);
         alignas(32) std::uint32_t masks[8];
         _mm256_store_si256(reinterpret_cast<__m256i*>(masks), mask);
         for (int t = 0; t < 8; ++t) {
-            VertexPosition& p = out.positions[i + std::size_t(t)];
-            p.clip = {o[0][t], o[1][t], o[2][t], o[3][t]};
-            p.window = {o[4][t], o[5][t], o[6][t], o[7][t]};
-            p.clipMask = masks[t];
+            VertexPosition& record = out.positions[i + std::size_t(t)];
+            _mm256_storeu_ps(&record.clip.x, positions[t]); // clip, then window: the struct's first 32 bytes
+            record.clipMask = masks[t];
             float* v = out.varyingsOf(i + std::size_t(t));
-            for (int k = 0; k < 11; ++k) v[k] = o[8 + k][t]; // worldPos, normal, view, uv: varying order
+            _mm256_storeu_ps(v, varyings[t]);
+            _mm_maskstore_ps(v + 8, firstThree, last[t]);
         }
     }
 }

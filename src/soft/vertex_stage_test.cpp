@@ -76,5 +76,54 @@ TEST(VertexStageAvx2, EightAtOnceWritesExactlyWhatTheScalarLoopWrites) {
     }
 }
 
+// The vector loop's stores: a range of whole groups of 8 in the middle of the buffer, varyings
+// 14 floats apart (as with v_colour, which writeColours fills): nothing outside the range nor
+// past each vertex's 11 varyings changes, and a mesh without uvs gets (0, 0).
+TEST(VertexStageAvx2, WritesOnlyItsOwnVerticesAndVaryings) {
+    if (!avx2Available()) GTEST_SKIP() << "this CPU has no AVX2 + FMA: only the scalar loop runs";
+    std::mt19937 rng(5);
+    for (bool uvs : {true, false}) {
+        Object object;
+        Mesh mesh = randomMesh(rng, 96);
+        if (!uvs) mesh.uvs.clear();
+        object.mesh = std::make_shared<Mesh>(mesh);
+        Scene scene;
+        RenderOptions options;
+        const VertexUniforms u = vertexUniforms(object, scene, options);
+        VertexBuffer simd, scalar;
+        for (VertexBuffer* b : {&simd, &scalar}) {
+            b->stride = 14;
+            b->resize(mesh.positions.size());
+            std::memset(static_cast<void*>(b->positions.data()), 0x5A, b->positions.size() * sizeof(VertexPosition));
+            std::memset(b->varyings.data(), 0x5A, b->varyings.size() * sizeof(float));
+        }
+        const std::size_t begin = 16, end = 16 + 8 * 7;
+        runVertexStage(mesh, u, begin, end, simd);
+        {
+            ForceScalar force;
+            runVertexStage(mesh, u, begin, end, scalar);
+        }
+        EXPECT_EQ(std::memcmp(simd.positions.data(), scalar.positions.data(), simd.positions.size() * sizeof(VertexPosition)), 0) << uvs;
+        EXPECT_EQ(std::memcmp(simd.varyings.data(), scalar.varyings.data(), simd.varyings.size() * sizeof(float)), 0) << uvs;
+        std::uint32_t sentinel;
+        std::memset(&sentinel, 0x5A, sizeof sentinel);
+        for (std::size_t i = 0; i < simd.size(); ++i) {
+            const bool inside = i >= begin && i < end;
+            std::uint32_t mask = simd.positions[i].clipMask;
+            EXPECT_EQ(mask == sentinel, !inside) << "vertex " << i;
+            const float* v = simd.varyingsOf(i);
+            for (int k = 0; k < 14; ++k) {
+                std::uint32_t bits;
+                std::memcpy(&bits, v + k, 4);
+                EXPECT_EQ(bits == sentinel, !inside || k >= 11) << "vertex " << i << " varying " << k;
+            }
+            if (inside && !uvs) {
+                EXPECT_EQ(v[varying::uv], 0.0f);
+                EXPECT_EQ(v[varying::uv + 1], 0.0f);
+            }
+        }
+    }
+}
+
 } // namespace
 } // namespace phong::soft
