@@ -45,6 +45,13 @@ TEST(Bench, JsonHasBothBackEndsWithTheDesignsKeysAndTheThreadCountUsed) {
     EXPECT_EQ(runs[0]["renderer"].get<std::string>().rfind("gl: ", 0), 0u);
     // The soft renderer names the threads it rendered with, not the machine's core count.
     EXPECT_NE(runs[1]["renderer"].get<std::string>().find(", 1 thread"), std::string::npos) << runs[1]["renderer"];
+    // Soft alone times its passes: their medians, none longer than the slowest frame.
+    EXPECT_FALSE(runs[0].contains("stages_ms"));
+    for (const char* pass : {"vertex", "geometry", "shadows", "tiles"}) {
+        const double ms = runs[1]["stages_ms"][pass];
+        EXPECT_GE(ms, 0.0) << pass;
+        EXPECT_LE(ms, runs[1]["max_ms"].get<double>()) << pass;
+    }
 }
 
 TEST(Bench, BackendsOptionChoosesWhichRunAndBadValuesAreUsageErrors) {
@@ -137,6 +144,7 @@ TEST(Bench, MsaaListTimesEachSampleCountSideBySide) {
     RunResult table = runPhong("bench " + args);
     ASSERT_EQ(table.exitCode, 0) << table.err;
     EXPECT_NE(table.out.find("soft@4x/soft@1x median ratio"), std::string::npos) << table.out;
+    EXPECT_NE(table.out.find("soft@4x: vertex "), std::string::npos) << "each row's passes: " << table.out;
     for (const char* bad : {"--msaa 1,3", "--msaa 1,", "--msaa x,4"}) {
         RunResult r = runPhong(std::string("bench builtin:cube --size 32x32 --backends soft ") + bad);
         EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;

@@ -47,6 +47,11 @@ void printTable(const std::vector<Timing>& timings) {
         std::printf("%-8s %10s %10zu %8d %10.2f %10.2f %10.2f  %s\n", rowName(timings, t).c_str(), size.c_str(),
                     t.triangles, t.threads, t.medianMs, t.minMs, t.maxMs, t.renderer.c_str());
     }
+    for (const Timing& t : timings)
+        if (t.backend == "soft")
+            std::printf("%s: vertex %.2f, geometry %.2f, shadows %.2f, tiles %.2f (median ms of each pass)\n",
+                        rowName(timings, t).c_str(), t.stages.vertexMs, t.stages.geometryMs, t.stages.shadowMs,
+                        t.stages.tileMs);
     for (std::size_t i = 1; i < timings.size(); ++i) {
         const Timing &a = timings[0], &b = timings[i];
         Comparison c = compare(a.last, b.last);
