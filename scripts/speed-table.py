@@ -5,6 +5,8 @@
     scripts/speed-table.py suite.json          # or: ... --json | scripts/speed-table.py
     scripts/speed-table.py --stages suite.json # soft's time per pass instead
 
+Input that is not such JSON (no file, not JSON, rows without scene and backend): one line on
+standard error, exit status 1.
 
 Columns: median ms per back end, each back end's frame rate as a multiple of the baseline's
 (the minimal GLES program of bench/baseline: > 1 is faster), and soft's ns and cycles per
@@ -47,7 +49,13 @@ def main():
     args = sys.argv[1:]
     stages = "--stages" in args
     args = [a for a in args if a != "--stages"]
-    rows = json.load(open(args[0]) if args else sys.stdin)
+    source = args[0] if args else "standard input"
+    try:
+        rows = json.load(open(args[0]) if args else sys.stdin)
+    except (OSError, ValueError) as e:
+        sys.exit(f"speed-table.py: cannot read {source}: {e}")
+    if not isinstance(rows, list) or not all(isinstance(r, dict) and "scene" in r and "backend" in r for r in rows):
+        sys.exit(f"speed-table.py: {source} is not `phong bench --suite --json` output (rows with scene and backend)")
     if stages:
         return stages_table(rows)
     scenes = {}

@@ -49,9 +49,7 @@ void printTable(const std::vector<Timing>& timings) {
     }
     for (const Timing& t : timings)
         if (t.backend == "soft")
-            std::printf("%s: vertex %.2f, geometry %.2f, shadows %.2f, tiles %.2f (median ms of each pass)\n",
-                        rowName(timings, t).c_str(), t.stages.vertexMs, t.stages.geometryMs, t.stages.shadowMs,
-                        t.stages.tileMs);
+            std::printf("%s: %s\n", rowName(timings, t).c_str(), describeStages(t.stages).c_str());
     for (std::size_t i = 1; i < timings.size(); ++i) {
         const Timing &a = timings[0], &b = timings[i];
         Comparison c = compare(a.last, b.last);

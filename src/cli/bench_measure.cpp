@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -43,6 +44,13 @@ std::size_t triangleCount(const Scene& scene) {
     std::size_t n = 0;
     for (const Object& object : scene.objects) n += object.mesh->triangleCount();
     return n;
+}
+
+std::string describeStages(const StageTimes& s) {
+    char text[128];
+    std::snprintf(text, sizeof text, "vertex %.2f, geometry %.2f, shadows %.2f, tiles %.2f (median ms of each pass)",
+                  s.vertexMs, s.geometryMs, s.shadowMs, s.tileMs);
+    return text;
 }
 
 nlohmann::json jsonOf(const Timing& t) {

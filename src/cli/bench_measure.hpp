@@ -65,6 +65,10 @@ std::vector<Timing> measure(std::span<const Contender> contenders, const Scene& 
 
 std::size_t triangleCount(const Scene& scene);
 
+// "vertex 0.09, geometry 0.22, shadows 0.00, tiles 1.90 (median ms of each pass)": the line both
+// bench tables print under soft's row.
+std::string describeStages(const StageTimes& stages);
+
 // The keys of DESIGN.md §3: backend, renderer, width, height, triangles, threads, frames,
 // median_ms, min_ms, max_ms; and for soft stages_ms: {vertex, geometry, shadows, tiles}.
 nlohmann::json jsonOf(const Timing& t);

@@ -104,11 +104,7 @@ void printScene(const SuiteScene& s, const std::vector<Row>& rows) {
         std::string ratio = r.baselineRatio ? std::to_string(*r.baselineRatio).substr(0, 5) : "-";
         std::printf("  %-9s %10.2f %14.2f %10.2f %11s  %s\n", r.backend.c_str(), r.t.medianMs,
                     nsPerFragmentPerThread(r), trianglesPerSecond(r) / 1e6, ratio.c_str(), agreement(r).c_str());
-        if (r.backend == "soft") {
-            const StageTimes& st = r.t.stages;
-            std::printf("  %-9s vertex %.2f, geometry %.2f, shadows %.2f, tiles %.2f (median ms of each pass)\n", "",
-                        st.vertexMs, st.geometryMs, st.shadowMs, st.tileMs);
-        }
+        if (r.backend == "soft") std::printf("  %-9s %s\n", "", describeStages(r.t.stages).c_str());
     }
 }
 
