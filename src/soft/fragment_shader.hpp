@@ -14,6 +14,7 @@
 #include "soft/sampler.hpp"
 
 #include <cstring>
+#include <type_traits>
 
 namespace phong::soft {
 
@@ -142,6 +143,27 @@ inline Vec3<F16> texel(const MapShading& map, F16 s, F16 t) {
 }
 #endif
 
+#if defined(PHONG_SIMD_AVX512)
+// RGBA8 texels → red, green, blue v · (1/255), as the sampler makes them (sampler.cpp).
+PHONG_ALWAYS_INLINE Vec3<F16> texelChannels(__m512i rgba) {
+    const __m512 scale = _mm512_set1_ps(static_cast<float>(1.0 / 255.0));
+    const __m512i byte = _mm512_set1_epi32(255);
+    return {F16(_mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(rgba, byte)), scale)),
+            F16(_mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 8), byte)), scale)),
+            F16(_mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 16), byte)), scale))};
+}
+
+// The texels of N batches in one sampler call (their LOD chains side by side), as texel() gives
+// them: RGBA8, then each channel v · (1/255) as the sampler makes it.
+template <int N> PHONG_ALWAYS_INLINE void colourTexels(const Texture& map, const F16 (&s)[N], const F16 (&t)[N], Vec3<F16> (&out)[N]) {
+    alignas(64) float ss[16 * N], ts[16 * N];
+    alignas(64) std::uint32_t rgba[16 * N];
+    for (int k = 0; k < N; ++k) store(ss + 16 * k, s[k]), store(ts + 16 * k, t[k]);
+    detail::sampleSpansRgba8Avx512(map, ss, ts, N, rgba);
+    for (int k = 0; k < N; ++k) out[k] = texelChannels(_mm512_load_si512(rgba + 16 * k));
+}
+#endif
+
 // ±1 per quad: −1 where twoSided flips a back face's normal toward the viewer.
 template <class F> inline F normalSign(const QuadBatch<F>& b, bool twoSided) {
     if (!twoSided) return lanes<F>(1.0f);
@@ -164,6 +186,13 @@ PHONG_ALWAYS_INLINE Vec3<F> diffuseColour(const ObjectShading& o, const QuadBatc
     return md;
 }
 
+// Whether a light reads worldPos: a point or spot light, or one that casts a shadow.
+inline bool readsWorldPos(const FrameShading& frame) {
+    for (const ShadingLight& l : frame.lights)
+        if (l.light.type != LightType::Directional || l.shadow) return true;
+    return false;
+}
+
 // Fragment and Flat shading of N batches of one object, phase by phase: the lights' factors
 // that need no map first (the first light's, lightFactors, before any texel), for every batch,
 // then the maps and the sums. Their chains of dependent operations (normalize, pow) are then
@@ -179,6 +208,7 @@ PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShadi
     // One light without a shadow (the chapter's sun): its factors are all the sums need, and
     // n, v and worldPos are not kept from one phase to the next (a store and a load each).
     const bool firstOnly = frame.lights.size() == 1 && !frame.lights[0].shadow;
+    const bool world = readsWorldPos(frame);
     Vec3<F> n[N], v[N], worldPos[N];
     quad::LightFactors<F> first[N];
     F uvS[N], uvT[N];
@@ -188,12 +218,29 @@ PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShadi
         Vec3<F> nk = frame.shading == Shading::Flat ? flatNormalOf(b[k]) : normalize(vec3At(b[k], pk, varying::normal));
         nk = opaque(normalSign(b[k], o.twoSided) * nk);
         const Vec3<F> vk = opaque(normalize(vec3At(b[k], pk, varying::view)));
-        const Vec3<F> worldPosK = opaque(vec3At(b[k], pk, varying::worldPos));
+        const Vec3<F> worldPosK = world ? opaque(vec3At(b[k], pk, varying::worldPos)) : lanes3<F>(glm::vec3(0.0f));
         if (any) first[k] = quad::lightFactors(frame.lights[0], nk, vk, worldPosK, mat.shininess, frame.blinn);
         if (!firstOnly) n[k] = nk, v[k] = vk, worldPos[k] = worldPosK;
     }
+    Vec3<F> texels[N];
+    [[maybe_unused]] bool presampled = false;
+#if defined(PHONG_SIMD_AVX512)
+    if constexpr (std::is_same_v<F, F16> && N >= 2) {
+        if (o.colourMap.texture) {
+            colourTexels<N>(*o.colourMap.texture, uvS, uvT, texels);
+            presampled = true;
+        }
+    }
+#endif
     for (int k = 0; k < N; ++k) {
-        const Vec3<F> md = opaque(diffuseColour<F>(o, b[k], nullptr, uvS[k], uvT[k]));
+        Vec3<F> mdk;
+        if (presampled) {
+            mdk = texels[k] * lanes3<F>(o.material.diffuse);
+            if (o.vertexColours) mdk = mdk * vec3At(b[k], pixelsOf(b[k]), varying::colour);
+        } else {
+            mdk = diffuseColour<F>(o, b[k], nullptr, uvS[k], uvT[k]);
+        }
+        const Vec3<F> md = opaque(mdk);
         // The specular and emissive maps are read here only: vertex lighting ignores them.
         const Vec3<F> ms = opaque(texel(o.specularMap, uvS[k], uvT[k]).x * lanes3<F>(mat.specular));
         const Vec3<F> me = opaque(texel(o.emissiveMap, uvS[k], uvT[k]) * lanes3<F>(mat.emissive));

@@ -175,13 +175,6 @@ enum : int { kS = 0, kT = 1, kN = 2, kV = 5, kWorld = 8, kColour = 11 };
 
 bool lit(const FrameShading& frame) { return frame.shading == Shading::Fragment || frame.shading == Shading::Flat; }
 
-// Whether a light reads worldPos: a point or spot light, or one that casts a shadow.
-bool readsWorldPos(const FrameShading& frame) {
-    for (const ShadingLight& l : frame.lights)
-        if (l.light.type != LightType::Directional || l.shadow) return true;
-    return false;
-}
-
 const MapShading& mapOf(const ObjectShading& o, int m) {
     return m == 0 ? o.colourMap : m == 1 ? o.specularMap : o.emissiveMap;
 }
@@ -225,7 +218,7 @@ PHONG_ALWAYS_INLINE void packedLitColours(const FrameShading& frame, const Objec
     const Material& mat = o.material;
     const bool any = !frame.lights.empty();
     const bool firstOnly = frame.lights.size() == 1 && !frame.lights[0].shadow;
-    const bool world = readsWorldPos(frame);
+    const bool world = fragment::readsWorldPos(frame);
     Vec3<F16> n[N], v[N], worldPos[N];
     quad::LightFactors<F16> first[N];
     for (int k = 0; k < N; ++k) {
@@ -237,8 +230,18 @@ PHONG_ALWAYS_INLINE void packedLitColours(const FrameShading& frame, const Objec
         if (any) first[k] = quad::lightFactors(frame.lights[0], nk, vk, worldPosK, mat.shininess, frame.blinn);
         if (!firstOnly) n[k] = nk, v[k] = vk, worldPos[k] = worldPosK;
     }
+    Vec3<F16> texels[N];
+    if (o.colourMap.texture) {
+        alignas(64) std::uint32_t rgba[16 * N];
+        detail::sampleLaneRowsRgba8Avx512(*o.colourMap.texture, p.value[kS], p.value[kT], p.level[0], p.weight[0], N,
+                                          rgba);
+        for (int k = 0; k < N; ++k) texels[k] = fragment::texelChannels(_mm512_load_si512(rgba + 16 * k));
+    }
     for (int k = 0; k < N; ++k) {
-        const Vec3<F16> md = simd::opaque(packedDiffuse(o, p, k));
+        Vec3<F16> mdk = o.colourMap.texture ? texels[k] : simd::lanes3<F16>(o.colourMap.constant);
+        mdk = mdk * simd::lanes3<F16>(o.material.diffuse);
+        if (o.vertexColours) mdk = mdk * loadVec3(p, kColour, k);
+        const Vec3<F16> md = simd::opaque(mdk);
         const Vec3<F16> ms = simd::opaque(packedTexel(o.specularMap, 1, p, k).x * simd::lanes3<F16>(mat.specular));
         const Vec3<F16> me = simd::opaque(packedTexel(o.emissiveMap, 2, p, k) * simd::lanes3<F16>(mat.emissive));
         quad::SurfaceColours<F16> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
@@ -330,7 +333,7 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
         if (o.twoSided) normal = fragment::normalSign(b, true) * normal;
         packTo(n, at, lanes, normal);
         packTo(v, at, lanes, fragment::vec3At(b, px, varying::view));
-        if (readsWorldPos(frame)) packTo(w, at, lanes, fragment::vec3At(b, px, varying::worldPos));
+        if (fragment::readsWorldPos(frame)) packTo(w, at, lanes, fragment::vec3At(b, px, varying::worldPos));
     }
     if (o.vertexColours) packTo(c, at, lanes, fragment::vec3At(b, px, varying::colour));
     // Pixel i of quad q is (x + (i & 1), y + (i >> 1)) in GL window coordinates; rows of the

@@ -80,6 +80,10 @@ void sampleLanesAvx512(const Texture& texture, const float* s, const float* t, c
                        const std::int32_t* weight, QuadsRgb& out);
 void sampleLanesRgba8Avx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
                             const std::int32_t* weight, std::uint32_t out[16]);
+// sampleLanesRgba8Avx512 of `rows` (≤ kMaxSpanBatches) rows of 16 lanes side by side: s[16k..16k+15],
+// t[…], level0[…], weight[…] → out[16k..16k+15].
+void sampleLaneRowsRgba8Avx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
+                               const std::int32_t* weight, int rows, std::uint32_t* out);
 // a + ((b − a)·w + 128) >> 8, llvmpipe's 8-bit lerp (pmulhrsw form), w in 0..255.
 inline int lerp8(int a, int b, int w) { return a + (((b - a) * w + 128) >> 8); }
 } // namespace detail

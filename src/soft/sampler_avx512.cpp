@@ -433,4 +433,10 @@ void sampleLanesRgba8Avx512(const Texture& texture, const float* s, const float*
     storeRgba8(laneTexels(texture, s, t, level0, weight), out);
 }
 
+void sampleLaneRowsRgba8Avx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
+                               const std::int32_t* weight, int rows, std::uint32_t* out) {
+    for (int k = 0; k < rows; ++k)
+        storeRgba8(laneTexels(texture, s + 16 * k, t + 16 * k, level0 + 16 * k, weight + 16 * k), out + 16 * k);
+}
+
 } // namespace phong::soft::detail
