@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -30,6 +31,32 @@ TEST(PhongQuad, PowMatchesStdPowToAMillionth) {
         }
     }
     EXPECT_EQ(lane(simd::powPositive(simd::splat(0.0f), 3.0f), 0), 0.0f);
+}
+
+// A whole shininess 1..256 (the default 3, most MTL files' Ns) is raised by multiplication:
+// within n − 1 roundings of x^n (double precision's pow as the truth) — and exactly x·x·x for
+// the default 3, so it is that path that ran.
+TEST(PhongQuad, WholeShininessIsRaisedByMultiplication) {
+    EXPECT_TRUE(simd::wholeExponent(3.0f));
+    EXPECT_TRUE(simd::wholeExponent(256.0f));
+    EXPECT_FALSE(simd::wholeExponent(3.5f));
+    EXPECT_FALSE(simd::wholeExponent(0.5f));
+    EXPECT_FALSE(simd::wholeExponent(257.0f));
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> x(0.0f, 1.0f);
+    for (int n = 1; n <= 256; ++n)
+        for (int k = 0; k < 200; ++k) {
+            float xs[4] = {x(rng), x(rng), x(rng) * 1e-3f, 1.0f};
+            simd::F4 r = simd::powPositive(_mm_loadu_ps(xs), float(n));
+            for (int i = 0; i < 4; ++i) {
+                const double want = std::pow(double(xs[i]), double(n));
+                if (want < 1e-30) continue; // underflow: a float below 2^-100 shows as 0 in any channel
+                ASSERT_NEAR(lane(r, i), want, std::max(n - 1, 1) * 6e-8 * want) << xs[i] << "^" << n;
+            }
+        }
+    const float a = 0.7071f;
+    EXPECT_EQ(lane(simd::powPositive(simd::splat(a), 3.0f), 0), a * a * a);
+    EXPECT_EQ(lane(simd::powPositive(simd::splat(0.0f), 7.0f), 0), 0.0f);
 }
 
 TEST(PhongQuad, TermsEqualThePhongModelForEveryLightType) {

@@ -213,11 +213,35 @@ template <class F> inline F exp2(F y) {
     return p * scale;
 }
 
-// x^sh for x ≥ 0 and sh > 0, as GLSL's pow: exp2(sh·log2 x), 0 where x = 0. Relative error
-// about 1e-7·(1 + sh·|log2 x|): below what an 8-bit channel can show.
+// The largest whole shininess powPositive raises by multiplications (x^255, the most, takes 14).
+// x^n so made is within n − 1 roundings of the truth (relative error ≤ (n − 1)·2⁻²⁴: 1.5e-5 at
+// 256, where exp2∘log2 is off by 2.6e-5 at x = ½).
+inline constexpr float kMaxWholeExponent = 256.0f;
+
+// Whether sh is a whole number 1..kMaxWholeExponent (the default 3, most MTL files' Ns).
+inline bool wholeExponent(float sh) {
+    return sh >= 1.0f && sh <= kMaxWholeExponent && float(int(sh)) == sh;
+}
+
+// x^n for a whole n ≥ 1: square and multiply from n's highest bit down (x³ = x·x·x, x^10 =
+// ((x²)²·x)²), the same products in the same order in every build.
+template <class F> inline F powWhole(F x, unsigned n) {
+    F r = x;
+    for (int bit = 30 - __builtin_clz(n); bit >= 0; --bit) {
+        r = r * r;
+        if ((n >> bit) & 1u) r = r * x;
+    }
+    return r;
+}
+
+// x^sh for x ≥ 0 and sh > 0, as GLSL's pow, 0 where x = 0: for a whole sh up to
+// kMaxWholeExponent by multiplication (a tenth of exp2's work for the default 3), otherwise
+// exp2(sh·log2 x), relative error about 1e-7·(1 + sh·|log2 x|). Both are far below what an
+// 8-bit channel can show; which one a pixel gets depends on sh alone.
 template <class F> inline F powPositive(F x, float sh) {
     const F tiny = lanes<F>(1.17549435e-38f);
     F positive = greater(x, tiny);
+    if (wholeExponent(sh)) return maskAnd(positive, powWhole(x, unsigned(sh)));
     F r = exp2(log2Positive(max(x, tiny)) * sh);
     return maskAnd(positive, r);
 }
