@@ -139,15 +139,54 @@ void texelAddresses(const LevelLanes& level, __m512i at, __m512i& lo, __m512i& h
     return true;
 }
 
+// The four texels of every lane where all of them lie in a box of 4 rows × 16 texels of one
+// level from (lane 0's x − 2, lane 0's y − 1), moved inward to fit the level: 4 row loads and
+// two-source permutes instead of 4 gathers. Packed lanes (fragment_stage_avx512.cpp) come from
+// several quads and pixel rows, whose texels the one-row windows of windowPairs do not hold.
+[[gnu::always_inline]] inline bool boxTexels(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& v00,
+                                             __m512i& v01, __m512i& v10, __m512i& v11) {
+    if (!level.base) return false;
+    const int width = _mm_cvtsi128_si32(_mm512_castsi512_si128(level.width));
+    const int height = level.texels / std::max(width, 1);
+    if (width < 16 || height < 4) return false;
+    const int bx = std::clamp(_mm_cvtsi128_si32(_mm512_castsi512_si128(x.i0)) - 2, 0, width - 16);
+    const int by = std::clamp(_mm_cvtsi128_si32(_mm512_castsi512_si128(y.i0)) - 1, 0, height - 4);
+    const __m512i dx = _mm512_sub_epi32(x.i0, _mm512_set1_epi32(bx)), dy = _mm512_sub_epi32(y.i0, _mm512_set1_epi32(by));
+    // dx ≤ 14 and dy ≤ 2 (unsigned: negative fails too), and the second row is the next one
+    if (_mm512_cmpgt_epu32_mask(dx, _mm512_set1_epi32(14)) | _mm512_cmpgt_epu32_mask(dy, _mm512_set1_epi32(2)) |
+        _mm512_cmpneq_epi32_mask(y.i1, _mm512_add_epi32(y.i0, _mm512_set1_epi32(1))))
+        return false;
+    const auto* texels = static_cast<const std::uint32_t*>(level.base) + std::size_t(by) * std::size_t(width) + bx;
+    const __m512i r0 = _mm512_loadu_si512(texels), r1 = _mm512_loadu_si512(texels + width);
+    const __m512i r2 = _mm512_loadu_si512(texels + 2 * width), r3 = _mm512_loadu_si512(texels + 3 * width);
+    auto pick = [&](__m512i at) { // entry `at` of the 64 (row · 16 + column)
+        const __mmask16 lower = _mm512_testn_epi32_mask(at, _mm512_set1_epi32(32));
+        return _mm512_mask_blend_epi32(lower, _mm512_permutex2var_epi32(r2, at, r3),
+                                       _mm512_permutex2var_epi32(r0, at, r1));
+    };
+    const __m512i at = _mm512_add_epi32(_mm512_slli_epi32(dy, 4), dx), one = _mm512_set1_epi32(1);
+    const __m512i below = _mm512_add_epi32(at, _mm512_set1_epi32(16));
+    v00 = pick(at), v01 = pick(_mm512_add_epi32(at, one));
+    v10 = pick(below), v11 = pick(_mm512_add_epi32(below, one));
+    return true;
+}
+
 // Bilinear filtering of 16 pixels: 8-bit RGBA in u16 lanes (lo, hi as above).
+// `Packed`: the lanes come from several quads (packed lanes), whose texels a box may hold where
+// the windows do not; a span's lanes are two pixel rows, whose box would fail where they do.
+template <bool Packed>
 [[gnu::always_inline]] inline void bilinear(const LevelLanes& level, const Axis16& x, const Axis16& y, __m512i& lo,
                                             __m512i& hi) {
     const __m512i row0 = _mm512_mullo_epi32(y.i0, level.width), row1 = _mm512_mullo_epi32(y.i1, level.width);
     __m512i v00, v01, v10, v11;
     if (_mm512_cmpeq_epi32_mask(x.i1, _mm512_add_epi32(x.i0, _mm512_set1_epi32(1))) == 0xFFFF) {
         const __m512i at0 = _mm512_add_epi32(row0, x.i0), at1 = _mm512_add_epi32(row1, x.i0);
-        if (!windowPairs(level, at0, v00, v01)) texelPairs(level, at0, v00, v01);
-        if (!windowPairs(level, at1, v10, v11)) texelPairs(level, at1, v10, v11);
+        if (!windowPairs(level, at0, v00, v01) || !windowPairs(level, at1, v10, v11)) {
+            if (!Packed || !boxTexels(level, x, y, v00, v01, v10, v11)) {
+                texelPairs(level, at0, v00, v01);
+                texelPairs(level, at1, v10, v11);
+            }
+        }
     } else { // a lane wraps or clamps at the level's edge
         v00 = texels(level, _mm512_add_epi32(row0, x.i0));
         v01 = texels(level, _mm512_add_epi32(row0, x.i1));
@@ -166,12 +205,13 @@ void texelAddresses(const LevelLanes& level, __m512i at, __m512i& lo, __m512i& h
     hi = lerp16(topHi, botHi, wyHi);
 }
 
+template <bool Packed>
 [[gnu::always_inline]] inline void bilinear(const Texture& texture, const LevelLanes& level, __m512 s, __m512 t,
                                             __m512i& lo, __m512i& hi) {
     const bool repeat = texture.wrap == Wrap::Repeat;
     const Axis16 x = linearAxis(s, level.width, repeat, lod::isPowerOfTwo(texture.width()));
     const Axis16 y = linearAxis(t, level.height, repeat, lod::isPowerOfTwo(texture.height()));
-    bilinear(level, x, y, lo, hi);
+    bilinear<Packed>(level, x, y, lo, hi);
 }
 
 // Each quad on its own, through the AVX2 sampler.
@@ -252,12 +292,12 @@ template <bool PerLane = false>
 [[gnu::always_inline]] inline __m512i filterLevels(const Texture& texture, const LevelLanes& level0,
                                                    const LevelLanes& level1, __m512i weight, __m512 s16, __m512 t16) {
     __m512i lo, hi;
-    bilinear(texture, level0, s16, t16, lo, hi);
+    bilinear<PerLane>(texture, level0, s16, t16, lo, hi);
     if (_mm512_test_epi32_mask(weight, weight)) {
         // lp_build_sample_mipmap's level blend; a quad of weight 0 keeps its level-0 value
         // (a + ((b − a)·0 + 128) >> 8 = a), as the AVX2 sampler, which skips the blend then.
         __m512i lo1, hi1;
-        bilinear(texture, level1, s16, t16, lo1, hi1);
+        bilinear<PerLane>(texture, level1, s16, t16, lo1, hi1);
         if constexpr (PerLane) {
             __m512i wLo, wHi;
             broadcastWeights(weight, wLo, wHi);
@@ -411,7 +451,7 @@ __m512i laneTexels(const Texture& texture, const float* s, const float* t, const
     const __m512 s16 = _mm512_loadu_ps(s), t16 = _mm512_loadu_ps(t);
     const MipLanes mip{_mm512_loadu_si512(level0), _mm512_loadu_si512(weight)};
     if (texture.filter != Filter::Trilinear)
-        return filterLevels(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
+        return filterLevels<true>(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
                             s16, t16);
     __m512i rgba;
     trilinearTexels<true>(texture, mip, s16, t16, rgba); // packedLanesServe: ≤ 16 levels, never false

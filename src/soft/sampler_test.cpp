@@ -349,5 +349,60 @@ TEST(SamplerTest, FourQuadAvx512PathMatchesTheAvx2PathBitForBit) {
     }
 }
 
+// Packed lanes (the covered pixels of several quads in one vector, each at its quad's level
+// and weight) equal their quads' AVX2 texels bit for bit: lanes drawn from 4 quads a few texels
+// apart (what the 4 × 16 texel box holds: boxTexels) and from quads far apart (gathers).
+TEST(SamplerTest, PackedLanesMatchTheirQuadsTexelsBitForBit) {
+    if (!avx512Available()) GTEST_SKIP() << "this CPU has no AVX-512: packed lanes are not used";
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<float> coord(-3.0f, 3.0f), unit(0.0f, 1.0f), logScale(-8.0f, 1.0f);
+    std::uniform_int_distribution<int> anyLane(0, 15);
+    for (auto [w, h] : {std::pair{64, 64}, std::pair{37, 23}, std::pair{16, 5}, std::pair{256, 8}}) {
+        std::vector<Image> levels;
+        for (int s = w, t = h;; s = std::max(s / 2, 1), t = std::max(t / 2, 1)) {
+            Image img(s, t);
+            for (auto& b : img.pixels) b = std::uint8_t(rng());
+            levels.push_back(img);
+            if (s == 1 && t == 1) break;
+        }
+        for (Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge})
+            for (Filter filter : {Filter::Trilinear, Filter::Bilinear}) {
+                const Texture tex = texture(levels, wrap, filter);
+                for (int i = 0; i < 3000; ++i) {
+                    const float scale = std::exp2(logScale(rng)); // texture units per pixel
+                    const float spread = i % 4 == 0 ? 1.0f : 6.0f / float(w); // far apart, or a few texels
+                    const float s0 = coord(rng), t0 = coord(rng);
+                    alignas(64) float s[16], t[16];
+                    QuadColours want[4];
+                    for (int q = 0; q < 4; ++q) {
+                        const QuadCoords c = stepped(s0 + spread * unit(rng), t0 + spread * unit(rng), scale,
+                                                     0.1f * scale * unit(rng), 0.1f * scale * unit(rng), scale);
+                        std::memcpy(s + 4 * q, c.s, sizeof c.s);
+                        std::memcpy(t + 4 * q, c.t, sizeof c.t);
+                        want[q] = detail::sampleQuadAvx2(tex, c);
+                    }
+                    alignas(64) std::int32_t level[16], weight[16];
+                    detail::quadMipAvx512(tex, s, t, level, weight);
+                    alignas(64) float ls[16], lt[16];
+                    alignas(64) std::int32_t ll[16], lw[16];
+                    int from[16];
+                    for (int k = 0; k < 16; ++k) {
+                        from[k] = anyLane(rng);
+                        ls[k] = s[from[k]], lt[k] = t[from[k]], ll[k] = level[from[k]], lw[k] = weight[from[k]];
+                    }
+                    detail::QuadsRgb got;
+                    detail::sampleLanesAvx512(tex, ls, lt, ll, lw, got);
+                    for (int k = 0; k < 16; ++k) {
+                        const QuadColours& c = want[from[k] / 4];
+                        const int p = from[k] % 4;
+                        ASSERT_TRUE(got.r[k] == c.r[p] && got.g[k] == c.g[p] && got.b[k] == c.b[p])
+                            << w << "x" << h << " wrap " << int(wrap) << " filter " << int(filter) << " case " << i
+                            << " lane " << k;
+                    }
+                }
+            }
+    }
+}
+
 } // namespace
 } // namespace phong::soft
