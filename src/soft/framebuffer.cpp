@@ -32,7 +32,8 @@ void fillBackground(const Framebuffer& fb, int x0, int y0, int w, int h) {
         for (; p + 16 <= end; p += 16) _mm_stream_si128(reinterpret_cast<__m128i*>(p), four);
         for (; p < end; p += 4) std::memcpy(p, &pixel, 4);
     }
-    _mm_sfence(); // streaming stores are weakly ordered: make them visible before the tile is done
+    // Streaming stores are weakly ordered: the thread pool fences once after a thread's last job
+    // (ThreadPool::runJobs), before the frame is done, instead of draining them here per tile.
 }
 
 namespace {

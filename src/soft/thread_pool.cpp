@@ -94,6 +94,11 @@ void ThreadPool::runJobs(int thread) {
             if (!error_) error_ = std::current_exception();
         }
     }
+    // Jobs may write with streaming stores (framebuffer.cpp: fillBackground), which are weakly
+    // ordered: this makes them visible before the thread reports its jobs done, so that what
+    // parallelFor's caller reads afterwards is there. Once per thread, not once per job: a
+    // fence waits for every streaming store before it to drain.
+    _mm_sfence();
 }
 
 // False when the pool is stopping.
