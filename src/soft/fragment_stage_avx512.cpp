@@ -264,12 +264,11 @@ void storePacked(__m512i rgba, const std::int32_t* pixel, int count, std::uint32
 template <int N> void shadePacked(const FrameShading& frame, Packed& p, int count) {
     const ObjectShading& o = frame.objects[p.object];
     if (texelIsPixel(frame, o)) {
-        for (int k = 0; k < N; ++k) {
-            alignas(64) std::uint32_t rgba[16];
-            detail::sampleLanesRgba8Avx512(*o.colourMap.texture, p.value[kS] + 16 * k, p.value[kT] + 16 * k,
-                                           p.level[0] + 16 * k, p.weight[0] + 16 * k, rgba);
-            storePacked(_mm512_load_si512(rgba), p.pixel + 16 * k, std::min(count - 16 * k, 16), p.target);
-        }
+        alignas(64) std::uint32_t rgba[16 * N];
+        detail::sampleLaneRowsRgba8Avx512(*o.colourMap.texture, p.value[kS], p.value[kT], p.level[0], p.weight[0], N,
+                                          rgba);
+        for (int k = 0; k < N; ++k)
+            storePacked(_mm512_load_si512(rgba + 16 * k), p.pixel + 16 * k, std::min(count - 16 * k, 16), p.target);
         return;
     }
     Vec3<F16> c[N];

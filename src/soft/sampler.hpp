@@ -70,7 +70,7 @@ inline constexpr int kMaxSpanBatches = 4;
 void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float* t, int count, std::uint32_t* out);
 // Packed lanes (fragment_stage_avx512.cpp: the covered pixels of several quads in one vector):
 // each lane brings the mip level and weight its quad's LOD gave. quadMipAvx512 computes them for
-// 4 quads in quad layout (as sampleQuadsAvx512 does); sampleLanes*Avx512 then filter 16 lanes
+// 4 quads in quad layout (as sampleQuadsAvx512 does); sampleLane*Avx512 then filter 16 lanes
 // each at its own level, texels identical to its quad's sampleQuadsAvx512. Only for textures
 // where packedLanesServe (not Nearest, a level 0, at most 16 levels).
 bool packedLanesServe(const Texture& texture);
@@ -78,10 +78,9 @@ void quadMipAvx512(const Texture& texture, const float* s, const float* t, std::
                    std::int32_t weight[16]);
 void sampleLanesAvx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
                        const std::int32_t* weight, QuadsRgb& out);
-void sampleLanesRgba8Avx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
-                            const std::int32_t* weight, std::uint32_t out[16]);
-// sampleLanesRgba8Avx512 of `rows` (≤ kMaxSpanBatches) rows of 16 lanes side by side: s[16k..16k+15],
-// t[…], level0[…], weight[…] → out[16k..16k+15].
+// The same texels as RGBA8, alpha 255, of `rows` rows of 16 lanes side by side (the sampler's
+// work for each row overlapping the next's): s[16k..16k+15], t[…], level0[…], weight[…] →
+// out[16k..16k+15].
 void sampleLaneRowsRgba8Avx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
                                const std::int32_t* weight, int rows, std::uint32_t* out);
 // a + ((b − a)·w + 128) >> 8, llvmpipe's 8-bit lerp (pmulhrsw form), w in 0..255.

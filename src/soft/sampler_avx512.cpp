@@ -468,11 +468,6 @@ void sampleLanesAvx512(const Texture& texture, const float* s, const float* t, c
     _mm512_storeu_ps(out.b, channel(rgba, 16));
 }
 
-void sampleLanesRgba8Avx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
-                            const std::int32_t* weight, std::uint32_t out[16]) {
-    storeRgba8(laneTexels(texture, s, t, level0, weight), out);
-}
-
 void sampleLaneRowsRgba8Avx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
                                const std::int32_t* weight, int rows, std::uint32_t* out) {
     for (int k = 0; k < rows; ++k)

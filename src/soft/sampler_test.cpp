@@ -392,12 +392,18 @@ TEST(SamplerTest, PackedLanesMatchTheirQuadsTexelsBitForBit) {
                     }
                     detail::QuadsRgb got;
                     detail::sampleLanesAvx512(tex, ls, lt, ll, lw, got);
+                    std::uint32_t rgba[16];
+                    detail::sampleLaneRowsRgba8Avx512(tex, ls, lt, ll, lw, 1, rgba);
                     for (int k = 0; k < 16; ++k) {
                         const QuadColours& c = want[from[k] / 4];
                         const int p = from[k] % 4;
                         ASSERT_TRUE(got.r[k] == c.r[p] && got.g[k] == c.g[p] && got.b[k] == c.b[p])
                             << w << "x" << h << " wrap " << int(wrap) << " filter " << int(filter) << " case " << i
                             << " lane " << k;
+                        const std::uint32_t bytes = std::uint32_t(std::lround(c.r[p] * 255.0f)) |
+                                                    std::uint32_t(std::lround(c.g[p] * 255.0f)) << 8 |
+                                                    std::uint32_t(std::lround(c.b[p] * 255.0f)) << 16 | 0xFF000000u;
+                        ASSERT_EQ(rgba[k], bytes) << "RGBA8, case " << i << " lane " << k;
                     }
                 }
             }
