@@ -26,6 +26,17 @@ Image solid(int w, int h, Rgba c) {
     return img;
 }
 
+// A full mip chain of random texels from w × h down to 1 × 1.
+std::vector<Image> randomChain(int w, int h, std::mt19937& rng) {
+    std::vector<Image> levels;
+    for (int s = w, t = h;; s = std::max(s / 2, 1), t = std::max(t / 2, 1)) {
+        Image img(s, t);
+        for (auto& b : img.pixels) b = std::uint8_t(rng());
+        levels.push_back(img);
+        if (s == 1 && t == 1) return levels;
+    }
+}
+
 Image row(std::initializer_list<Rgba> texels) {
     Image img(int(texels.size()), 1);
     int x = 0;
@@ -272,13 +283,7 @@ TEST(SamplerTest, SimdPathMatchesScalarPathBitForBit) {
     std::uniform_real_distribution<float> coord(-3.0f, 3.0f);
     std::uniform_real_distribution<float> logScale(-12.0f, 4.0f);
     for (auto [w, h] : {std::pair{64, 32}, std::pair{37, 23}, std::pair{1, 1}, std::pair{16, 5}}) {
-        std::vector<Image> levels;
-        for (int s = w, t = h;; s = std::max(s / 2, 1), t = std::max(t / 2, 1)) {
-            Image img(s, t);
-            for (auto& b : img.pixels) b = std::uint8_t(rng());
-            levels.push_back(img);
-            if (s == 1 && t == 1) break;
-        }
+        const std::vector<Image> levels = randomChain(w, h, rng);
         for (Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge})
             for (Filter filter : {Filter::Trilinear, Filter::Bilinear}) {
                 const Texture tex = texture(levels, wrap, filter);
@@ -310,13 +315,7 @@ TEST(SamplerTest, FourQuadAvx512PathMatchesTheAvx2PathBitForBit) {
     std::uniform_real_distribution<float> coord(-3.0f, 3.0f), jitter(0.9f, 1.1f);
     std::uniform_real_distribution<float> logScale(-12.0f, 4.0f);
     for (auto [w, h] : {std::pair{64, 64}, std::pair{37, 23}, std::pair{2, 1}, std::pair{16, 5}}) {
-        std::vector<Image> levels;
-        for (int s = w, t = h;; s = std::max(s / 2, 1), t = std::max(t / 2, 1)) {
-            Image img(s, t);
-            for (auto& b : img.pixels) b = std::uint8_t(rng());
-            levels.push_back(img);
-            if (s == 1 && t == 1) break;
-        }
+        const std::vector<Image> levels = randomChain(w, h, rng);
         for (Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge})
             for (Filter filter : {Filter::Trilinear, Filter::Bilinear, Filter::Nearest}) {
                 const Texture tex = texture(levels, wrap, filter);
@@ -358,13 +357,7 @@ TEST(SamplerTest, PackedLanesMatchTheirQuadsTexelsBitForBit) {
     std::uniform_real_distribution<float> coord(-3.0f, 3.0f), unit(0.0f, 1.0f), logScale(-8.0f, 1.0f);
     std::uniform_int_distribution<int> anyLane(0, 15);
     for (auto [w, h] : {std::pair{64, 64}, std::pair{37, 23}, std::pair{16, 5}, std::pair{256, 8}}) {
-        std::vector<Image> levels;
-        for (int s = w, t = h;; s = std::max(s / 2, 1), t = std::max(t / 2, 1)) {
-            Image img(s, t);
-            for (auto& b : img.pixels) b = std::uint8_t(rng());
-            levels.push_back(img);
-            if (s == 1 && t == 1) break;
-        }
+        const std::vector<Image> levels = randomChain(w, h, rng);
         for (Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge})
             for (Filter filter : {Filter::Trilinear, Filter::Bilinear}) {
                 const Texture tex = texture(levels, wrap, filter);
