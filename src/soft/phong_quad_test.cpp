@@ -59,6 +59,24 @@ TEST(PhongQuad, WholeShininessIsRaisedByMultiplication) {
     EXPECT_EQ(lane(simd::powPositive(simd::splat(0.0f), 7.0f), 0), 0.0f);
 }
 
+// Where x^sh would underflow, pow gives 2⁻¹⁰⁰ (invisible in any channel) instead of a denormal
+// float, whose products cost this CPU a slow path each: both ways of raising, and 0 stays 0.
+TEST(PhongQuad, PowNeverGoesBelowTwoToTheMinus100ButForZero) {
+    for (float sh : {128.0f, 256.0f, 127.5f, 3.0f, 40.25f})
+        for (float x : {1e-30f, 1e-10f, 0.01f, 0.1f, 0.5f}) {
+            const float got = lane(simd::powPositive(simd::splat(x), sh), 0);
+            const double want = std::pow(double(x), double(sh));
+            EXPECT_GE(got, simd::kPowFloor) << x << "^" << sh;
+            if (want >= 1e-29) {
+                EXPECT_NEAR(got, want, 2e-5 * want) << x << "^" << sh;
+            } else {
+                EXPECT_LT(got, 1e-29f) << x << "^" << sh;
+            }
+        }
+    EXPECT_EQ(lane(simd::powPositive(simd::splat(0.0f), 128.0f), 0), 0.0f);
+    EXPECT_EQ(lane(simd::powPositive(simd::splat(0.0f), 127.5f), 0), 0.0f);
+}
+
 TEST(PhongQuad, TermsEqualThePhongModelForEveryLightType) {
     std::mt19937 rng(2);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);

@@ -19,6 +19,10 @@
 
 #include <immintrin.h>
 
+#include <array>
+#include <bit>
+#include <cstdint>
+
 #include <glm/glm.hpp>
 
 #if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__AVX512BW__) && defined(__AVX512VL__) && \
@@ -225,7 +229,7 @@ inline bool wholeExponent(float sh) {
 
 // x^n for a whole n ≥ 1: square and multiply from n's highest bit down (x³ = x·x·x, x^10 =
 // ((x²)²·x)²), the same products in the same order in every build.
-template <class F> inline F powWhole(F x, unsigned n) {
+template <class F> constexpr F powWhole(F x, unsigned n) {
     F r = x;
     for (int bit = 30 - __builtin_clz(n); bit >= 0; --bit) {
         r = r * r;
@@ -234,15 +238,44 @@ template <class F> inline F powWhole(F x, unsigned n) {
     return r;
 }
 
-// x^sh for x ≥ 0 and sh > 0, as GLSL's pow, 0 where x = 0: for a whole sh up to
-// kMaxWholeExponent by multiplication (a tenth of exp2's work for the default 3), otherwise
-// exp2(sh·log2 x), relative error about 1e-7·(1 + sh·|log2 x|). Both are far below what an
-// 8-bit channel can show; which one a pixel gets depends on sh alone.
+// The least result powPositive gives a lane above 0: 2⁻¹⁰⁰, so that neither pow's products nor
+// the specular term's (× the light's and the surface's colours) make denormal floats, which
+// cost this CPU a slow path per operation (a full-frame lit plane at sh = 128, where most
+// lanes' x^128 underflowed: 6.4 ms against 5.3 at sh = 3). Below 2⁻¹⁰⁰ nothing shows in an
+// 8-bit channel.
+inline constexpr float kPowFloor = 7.88860905e-31f; // 2⁻¹⁰⁰
+
+// The least float c in [2⁻¹²⁶, 1] whose powWhole(c, n) ≥ kPowFloor: powPositive raises
+// max(x, c), so every product is at least that.
+constexpr float wholeFloor(unsigned n) {
+    std::uint32_t lo = 0x00800000u, hi = 0x3F800000u; // the bits of 2⁻¹²⁶ and of 1
+    while (lo < hi) {
+        const std::uint32_t mid = lo + (hi - lo) / 2;
+        if (powWhole(std::bit_cast<float>(mid), n) >= kPowFloor)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return std::bit_cast<float>(lo);
+}
+inline constexpr auto kWholeFloor = [] {
+    std::array<float, std::size_t(kMaxWholeExponent) + 1> floor{};
+    for (unsigned n = 1; n < floor.size(); ++n) floor[n] = wholeFloor(n);
+    return floor;
+}();
+
+// x^sh for x ≥ 0 and sh > 0, as GLSL's pow, 0 where x = 0 and at least kPowFloor elsewhere:
+// for a whole sh up to kMaxWholeExponent by multiplication (a tenth of exp2's work for the
+// default 3), otherwise exp2(sh·log2 x), relative error about 1e-7·(1 + sh·|log2 x|). Both are
+// far below what an 8-bit channel can show; which one a pixel gets depends on sh alone.
 template <class F> inline F powPositive(F x, float sh) {
     const F tiny = lanes<F>(1.17549435e-38f);
     F positive = greater(x, tiny);
-    if (wholeExponent(sh)) return maskAnd(positive, powWhole(x, unsigned(sh)));
-    F r = exp2(log2Positive(max(x, tiny)) * sh);
+    if (wholeExponent(sh)) {
+        const unsigned n = unsigned(sh);
+        return maskAnd(positive, powWhole(max(x, lanes<F>(kWholeFloor[n])), n));
+    }
+    F r = exp2(max(log2Positive(max(x, tiny)) * sh, lanes<F>(-100.0f))); // ≥ kPowFloor
     return maskAnd(positive, r);
 }
 
