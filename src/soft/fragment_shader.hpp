@@ -155,7 +155,8 @@ PHONG_ALWAYS_INLINE Vec3<F16> texelChannels(__m512i rgba) {
 
 // The texels of N batches in one sampler call (their LOD chains side by side), as texel() gives
 // them: RGBA8, then each channel v · (1/255) as the sampler makes it.
-template <int N> PHONG_ALWAYS_INLINE void colourTexels(const Texture& map, const F16 (&s)[N], const F16 (&t)[N], Vec3<F16> (&out)[N]) {
+template <int N>
+PHONG_ALWAYS_INLINE void colourTexels(const Texture& map, const F16 (&s)[N], const F16 (&t)[N], Vec3<F16> (&out)[N]) {
     alignas(64) float ss[16 * N], ts[16 * N];
     alignas(64) std::uint32_t rgba[16 * N];
     for (int k = 0; k < N; ++k) store(ss + 16 * k, s[k]), store(ts + 16 * k, t[k]);

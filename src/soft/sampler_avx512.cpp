@@ -151,7 +151,8 @@ void texelAddresses(const LevelLanes& level, __m512i at, __m512i& lo, __m512i& h
     if (width < 16 || height < 4) return false;
     const int bx = std::clamp(_mm_cvtsi128_si32(_mm512_castsi512_si128(x.i0)) - 2, 0, width - 16);
     const int by = std::clamp(_mm_cvtsi128_si32(_mm512_castsi512_si128(y.i0)) - 1, 0, height - 4);
-    const __m512i dx = _mm512_sub_epi32(x.i0, _mm512_set1_epi32(bx)), dy = _mm512_sub_epi32(y.i0, _mm512_set1_epi32(by));
+    const __m512i dx = _mm512_sub_epi32(x.i0, _mm512_set1_epi32(bx)),
+                  dy = _mm512_sub_epi32(y.i0, _mm512_set1_epi32(by));
     // dx ≤ 14 and dy ≤ 2 (unsigned: negative fails too), and the second row is the next one
     if (_mm512_cmpgt_epu32_mask(dx, _mm512_set1_epi32(14)) | _mm512_cmpgt_epu32_mask(dy, _mm512_set1_epi32(2)) |
         _mm512_cmpneq_epi32_mask(y.i1, _mm512_add_epi32(y.i0, _mm512_set1_epi32(1))))
@@ -451,8 +452,8 @@ __m512i laneTexels(const Texture& texture, const float* s, const float* t, const
     const __m512 s16 = _mm512_loadu_ps(s), t16 = _mm512_loadu_ps(t);
     const MipLanes mip{_mm512_loadu_si512(level0), _mm512_loadu_si512(weight)};
     if (texture.filter != Filter::Trilinear)
-        return filterLevels<true>(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]), _mm512_setzero_si512(),
-                            s16, t16);
+        return filterLevels<true>(texture, oneLevel(texture.levels[0]), oneLevel(texture.levels[0]),
+                                  _mm512_setzero_si512(), s16, t16);
     __m512i rgba;
     trilinearTexels<true>(texture, mip, s16, t16, rgba); // packedLanesServe: ≤ 16 levels, never false
     return rgba;

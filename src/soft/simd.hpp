@@ -223,9 +223,7 @@ template <class F> inline F exp2(F y) {
 inline constexpr float kMaxWholeExponent = 256.0f;
 
 // Whether sh is a whole number 1..kMaxWholeExponent (the default 3, most MTL files' Ns).
-inline bool wholeExponent(float sh) {
-    return sh >= 1.0f && sh <= kMaxWholeExponent && float(int(sh)) == sh;
-}
+inline bool wholeExponent(float sh) { return sh >= 1.0f && sh <= kMaxWholeExponent && float(int(sh)) == sh; }
 
 // x^n for a whole n ≥ 1: square and multiply from n's highest bit down (x³ = x·x·x, x^10 =
 // ((x²)²·x)²), the same products in the same order in every build.
