@@ -177,14 +177,21 @@ template <class F> inline Vec3<F> flatNormalOf(const QuadBatch<F>& b) {
             perQuadOf(b, [](const Interpolants& in) { return in.flatNormal.z; })};
 }
 
-// md: texture(colourMap, v_texCoord).rgb × diffuse (× v_colour, at the pixels `p`, or where
-// null at pixelsOf(b) again: bit for bit the same, and cheaper than keeping them).
+// md from the colour map's texel: texel × diffuse (× v_colour, at the pixels `p`, or where null
+// at pixelsOf(b) again: bit for bit the same, and cheaper than keeping them).
+template <class F>
+PHONG_ALWAYS_INLINE Vec3<F> diffuseOf(const ObjectShading& o, const QuadBatch<F>& b, const Pixels<F>* p,
+                                      Vec3<F> texel) {
+    Vec3<F> md = texel * lanes3<F>(o.material.diffuse);
+    if (o.vertexColours) md = md * vec3At(b, p ? *p : pixelsOf(b), varying::colour); // phong.frag: × v_colour
+    return md;
+}
+
+// md: texture(colourMap, v_texCoord).rgb × diffuse (× v_colour).
 template <class F>
 PHONG_ALWAYS_INLINE Vec3<F> diffuseColour(const ObjectShading& o, const QuadBatch<F>& b, const Pixels<F>* p, F uvS,
                                           F uvT) {
-    Vec3<F> md = texel(o.colourMap, uvS, uvT) * lanes3<F>(o.material.diffuse);
-    if (o.vertexColours) md = md * vec3At(b, p ? *p : pixelsOf(b), varying::colour); // phong.frag: × v_colour
-    return md;
+    return diffuseOf(o, b, p, texel(o.colourMap, uvS, uvT));
 }
 
 // Whether a light reads worldPos: a point or spot light, or one that casts a shadow.
@@ -234,14 +241,8 @@ PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShadi
     }
 #endif
     for (int k = 0; k < N; ++k) {
-        Vec3<F> mdk;
-        if (presampled) {
-            mdk = texels[k] * lanes3<F>(o.material.diffuse);
-            if (o.vertexColours) mdk = mdk * vec3At(b[k], pixelsOf(b[k]), varying::colour);
-        } else {
-            mdk = diffuseColour<F>(o, b[k], nullptr, uvS[k], uvT[k]);
-        }
-        const Vec3<F> md = opaque(mdk);
+        const Vec3<F> md = opaque(presampled ? diffuseOf<F>(o, b[k], nullptr, texels[k])
+                                             : diffuseColour<F>(o, b[k], nullptr, uvS[k], uvT[k]));
         // The specular and emissive maps are read here only: vertex lighting ignores them.
         const Vec3<F> ms = opaque(texel(o.specularMap, uvS[k], uvT[k]).x * lanes3<F>(mat.specular));
         const Vec3<F> me = opaque(texel(o.emissiveMap, uvS[k], uvT[k]) * lanes3<F>(mat.emissive));

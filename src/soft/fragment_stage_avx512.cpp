@@ -203,11 +203,16 @@ Vec3<F16> packedTexel(const MapShading& map, int m, const Packed& p, int row) {
     return {simd::load(c.r, F16{}), simd::load(c.g, F16{}), simd::load(c.b, F16{})};
 }
 
-// md of a packed row: diffuseColour (fragment_shader.hpp).
-Vec3<F16> packedDiffuse(const ObjectShading& o, const Packed& p, int row) {
-    Vec3<F16> md = packedTexel(o.colourMap, 0, p, row) * simd::lanes3<F16>(o.material.diffuse);
+// md of a packed row from its colour-map texel: diffuseOf (fragment_shader.hpp).
+Vec3<F16> packedDiffuseOf(const ObjectShading& o, const Packed& p, int row, Vec3<F16> texel) {
+    Vec3<F16> md = texel * simd::lanes3<F16>(o.material.diffuse);
     if (o.vertexColours) md = md * loadVec3(p, kColour, row);
     return md;
+}
+
+// md of a packed row: diffuseColour (fragment_shader.hpp).
+Vec3<F16> packedDiffuse(const ObjectShading& o, const Packed& p, int row) {
+    return packedDiffuseOf(o, p, row, packedTexel(o.colourMap, 0, p, row));
 }
 
 // litColours (fragment_shader.hpp) of N packed rows: the same phases, the same operations on
@@ -238,10 +243,8 @@ PHONG_ALWAYS_INLINE void packedLitColours(const FrameShading& frame, const Objec
         for (int k = 0; k < N; ++k) texels[k] = fragment::texelChannels(_mm512_load_si512(rgba + 16 * k));
     }
     for (int k = 0; k < N; ++k) {
-        Vec3<F16> mdk = o.colourMap.texture ? texels[k] : simd::lanes3<F16>(o.colourMap.constant);
-        mdk = mdk * simd::lanes3<F16>(o.material.diffuse);
-        if (o.vertexColours) mdk = mdk * loadVec3(p, kColour, k);
-        const Vec3<F16> md = simd::opaque(mdk);
+        const Vec3<F16> md = simd::opaque(
+            packedDiffuseOf(o, p, k, o.colourMap.texture ? texels[k] : simd::lanes3<F16>(o.colourMap.constant)));
         const Vec3<F16> ms = simd::opaque(packedTexel(o.specularMap, 1, p, k).x * simd::lanes3<F16>(mat.specular));
         const Vec3<F16> me = simd::opaque(packedTexel(o.emissiveMap, 2, p, k) * simd::lanes3<F16>(mat.emissive));
         quad::SurfaceColours<F16> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
