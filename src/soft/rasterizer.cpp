@@ -103,15 +103,22 @@ void block4(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, i
 }
 
 // The 4×4 blocks of a 16×16 block that lie in the triangle's bounds.
-void block16(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, int tileY, TileBuffers& b,
-             bool avx512) {
+// `full`: the caller knows the triangle covers it whole.
+void block16(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, int tileY, TileBuffers& b, bool avx512,
+             bool full) {
     EdgeAtBlock at[3];
-    unsigned partial;
-    Cover c = classify(t, x, y, 16, at, partial);
+    unsigned partial = 0;
+    const Cover c = full ? Cover::Full : classify(t, x, y, 16, at, partial);
     if (c == Cover::None) return;
-    if (c == Cover::Full && avx512)
-        return depthTestCoveredBlockAvx512(t, id, x, std::max(x, int(t.minX)), std::min(x + 15, int(t.maxX)),
-                                           std::max(y, int(t.minY)), std::min(y + 15, int(t.maxY)), tileX, tileY, b);
+    std::uint32_t& blockMax = b.blockMax[((y - tileY) >> 4) * TileBuffers::kBlocksPerRow + ((x - tileX) >> 4)];
+    if (regionHidden(t, x, y, 16, blockMax)) return;
+    if (c == Cover::Full && avx512) {
+        const int x0 = std::max(x, int(t.minX)), x1 = std::min(x + 15, int(t.maxX));
+        const int y0 = std::max(y, int(t.minY)), y1 = std::min(y + 15, int(t.maxY));
+        const std::uint32_t most = depthTestCoveredBlockAvx512(t, id, x, x0, x1, y0, y1, tileX, tileY, b);
+        if (x0 == x && x1 == x + 15 && y0 == y && y1 == y + 15) blockMax = most; // every pixel tested
+        return;
+    }
     if (avx512) {
         const std::int64_t e0[3] = {at[0].e0, at[1].e0, at[2].e0};
         return rasterizePartialBlockAvx512(t, id, x, y, e0, partial, tileX, tileY, b);
@@ -123,6 +130,14 @@ void block16(const SetupTriangle& t, std::uint32_t id, int x, int y, int tileX, 
             if (c == Cover::Full) depthTest4x4(t, id, bx, by, bx - tileX, by - tileY, 0xFFFFu, b);
             else block4(t, id, bx, by, tileX, tileY, b);
         }
+    // As the AVX-512 path tightens the bound, so that both skip the same blocks (and mark the
+    // same rows covered).
+    if (c == Cover::Full && x0 == x && x1 == x + 15 && y0 == y && y1 == y + 15) {
+        std::uint32_t most = 0;
+        for (int ly = y - tileY; ly < y - tileY + 16; ++ly)
+            for (int lx = x - tileX; lx < x - tileX + 16; ++lx) most = std::max(most, b.depth[ly * kTileSize + lx]);
+        blockMax = most;
+    }
 }
 
 // Triangles within 16×16 pixels (llvmpipe's TRI_16): every edge value near them fits 32 bits,
@@ -144,7 +159,22 @@ void smallTriangle(const SetupTriangle& t, std::uint32_t id, int x0, int y0, int
 
 } // namespace
 
+bool regionHidden(const SetupTriangle& t, int x, int y, int size, std::uint32_t most) {
+    // z = (a0 + dadx·x) + dady·y at pixel (x, y) in float: its three roundings err by at most
+    // 2^-24 of |a0| + |dadx·x| + |dady·y| each, so four times that bounds their sum.
+    const double a0 = t.z.a0, dx = t.z.dadx, dy = t.z.dady, last = size - 1;
+    const double least = a0 + dx * x + dy * y + std::min(0.0, dx * last) + std::min(0.0, dy * last);
+    const double scale =
+        std::abs(a0) + std::abs(dx) * (std::abs(double(x)) + size) + std::abs(dy) * (std::abs(double(y)) + size);
+    const double low = least - scale * 0x1p-22;
+    if (!(low > 0.0)) return false; // also NaN
+    // clamped, × (2^24 − 1) in float (within 1 of the exact product), rounded: ≥ floor − 1
+    const double bound = std::floor(std::min(low, 1.0) * 16777215.0) - 1.0;
+    return bound >= double(most);
+}
+
 void clearTile(TileBuffers& buffers) {
+    std::fill(std::begin(buffers.blockMax), std::end(buffers.blockMax), kDepthClear);
     std::fill(std::begin(buffers.depth), std::end(buffers.depth), kDepthClear);
     std::fill(std::begin(buffers.id), std::end(buffers.id), 0u);
     std::fill(std::begin(buffers.rowCovered), std::end(buffers.rowCovered), std::uint8_t(0));
@@ -155,6 +185,7 @@ namespace {
 // clearCoveredRows with 64-byte stores: a full-frame tile's 32 KB took a twentieth of the
 // shading's time by 16-byte stores and memset calls.
 __attribute__((target("avx512f"))) void clearCoveredRowsAvx512(TileBuffers& buffers) {
+    std::fill(std::begin(buffers.blockMax), std::end(buffers.blockMax), kDepthClear);
     const __m512i depth = _mm512_set1_epi32(std::int32_t(kDepthClear)), zero = _mm512_setzero_si512();
     for (int pair = 0; pair < kTileSize / 2; ++pair) {
         if (!buffers.rowCovered[pair]) continue;
@@ -173,6 +204,7 @@ __attribute__((target("avx512f"))) void clearCoveredRowsAvx512(TileBuffers& buff
 // rows restores clearTile's state at a cost proportional to what the tile covered.
 void clearCoveredRows(TileBuffers& buffers) {
     if (avx512Available()) return clearCoveredRowsAvx512(buffers);
+    std::fill(std::begin(buffers.blockMax), std::end(buffers.blockMax), kDepthClear);
     for (int pair = 0; pair < kTileSize / 2; ++pair) {
         if (!buffers.rowCovered[pair]) continue;
         std::size_t at = std::size_t(pair) * 2 * kTileSize;
@@ -201,8 +233,18 @@ void rasterizeTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int 
     }
     int x0 = std::max(tileX, t.minX & ~15), x1 = std::min(tileX + kTileSize - 1, int(t.maxX));
     int y0 = std::max(tileY, t.minY & ~15), y1 = std::min(tileY + kTileSize - 1, int(t.maxY));
+    // A triangle over the whole tile: one depth bound and one classification for its 16 blocks
+    // (a full-frame layer behind the others is skipped at once).
+    bool full = false;
+    if (x0 == tileX && y0 == tileY && x1 == tileX + kTileSize - 1 && y1 == tileY + kTileSize - 1) {
+        const std::uint32_t most = *std::max_element(std::begin(b.blockMax), std::end(b.blockMax));
+        if (regionHidden(t, tileX, tileY, kTileSize, most)) return;
+        EdgeAtBlock at[3];
+        unsigned partial;
+        full = classify(t, tileX, tileY, kTileSize, at, partial) == Cover::Full;
+    }
     for (int y = y0; y <= y1; y += 16)
-        for (int x = x0; x <= x1; x += 16) block16(t, id, x, y, tileX, tileY, b, avx512);
+        for (int x = x0; x <= x1; x += 16) block16(t, id, x, y, tileX, tileY, b, avx512, full);
 }
 
 } // namespace phong::soft

@@ -20,6 +20,11 @@ struct TileBuffers {
     alignas(64) std::uint32_t depth[kTileSize * kTileSize]; // z_w as 24-bit unorm
     alignas(64) std::uint32_t id[kTileSize * kTileSize];    // 1 + the triangle's index in the tile's list
     std::uint8_t rowCovered[kTileSize / 2]; // row pair [2i, 2i + 2) has a covered pixel: pass 2 skips the rest
+    // Hierarchical z: per 16×16 block (row-major), a bound no stored depth of the block exceeds.
+    // Depths only decrease under GL_LESS, so a bound stays true until the block is cleared;
+    // a block wholly tested makes its bound exact again.
+    static constexpr int kBlocksPerRow = kTileSize / 16;
+    std::uint32_t blockMax[kBlocksPerRow * kBlocksPerRow];
 };
 
 // depth = 2^24 − 1 (the clear value 1.0), id = 0, no row covered.
@@ -57,7 +62,13 @@ void rasterizePartialBlockAvx512(const SetupTriangle& tri, std::uint32_t id, int
 // The depth test of columns x0..x1 and rows y0..y1 of the 16×16 block at column x (x0 ≥ x,
 // x1 ≤ x + 15), all inside the triangle, with AVX-512 (rasterizer_avx512.cpp): call only where
 // avx512Available(). Bit-identical to the SSE2 4×4 blocks.
-void depthTestCoveredBlockAvx512(const SetupTriangle& tri, std::uint32_t id, int x, int x0, int x1, int y0, int y1,
-                                 int tileX, int tileY, TileBuffers& buffers);
+// Returns the greatest depth of the tested pixels after the test.
+std::uint32_t depthTestCoveredBlockAvx512(const SetupTriangle& tri, std::uint32_t id, int x, int x0, int x1, int y0,
+                                          int y1, int tileX, int tileY, TileBuffers& buffers);
+
+// Whether every pixel of the size×size region at (x, y) fails GL_LESS against depths ≤ most:
+// the least z of the triangle's plane over the region, less a bound on the rounding of its
+// per-pixel evaluation and conversion, is still ≥ most. Never true where it could be false.
+bool regionHidden(const SetupTriangle& tri, int x, int y, int size, std::uint32_t most);
 
 } // namespace phong::soft

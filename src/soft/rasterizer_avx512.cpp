@@ -34,7 +34,8 @@ __m512 zAlongRow(const SetupTriangle& t, int x) {
 // GL_LESS on 24-bit unorm depth for the `lanes` of the 16 pixels from `at` (row y): z =
 // zx + dady·y, clamped, × (2^24 − 1), rounded to nearest even; the id stored where it wins.
 // Masked loads and stores: nothing outside `lanes` is read or written.
-void depthTest16(TileBuffers& b, std::size_t at, __m512 zx, float dady, int y, __mmask16 lanes, __m512i id) {
+// Returns the lanes' depths after the test (zero outside `lanes`).
+__m512i depthTest16(TileBuffers& b, std::size_t at, __m512 zx, float dady, int y, __mmask16 lanes, __m512i id) {
     __m512 z = _mm512_add_ps(zx, _mm512_mul_ps(_mm512_set1_ps(dady), _mm512_set1_ps(float(y))));
     z = _mm512_min_ps(_mm512_max_ps(z, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
     const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, _mm512_set1_ps(16777215.0f)));
@@ -42,20 +43,24 @@ void depthTest16(TileBuffers& b, std::size_t at, __m512 zx, float dady, int y, _
     const __mmask16 pass = _mm512_mask_cmplt_epi32_mask(lanes, zq, d);
     _mm512_mask_storeu_epi32(&b.depth[at], pass, zq);
     _mm512_mask_storeu_epi32(&b.id[at], pass, id);
+    return _mm512_mask_blend_epi32(pass, d, zq);
 }
 
 } // namespace
 
-void depthTestCoveredBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x, int x0, int x1, int y0, int y1,
-                                 int tileX, int tileY, TileBuffers& b) {
+std::uint32_t depthTestCoveredBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x, int x0, int x1, int y0,
+                                          int y1, int tileX, int tileY, TileBuffers& b) {
     const __m512 zx = zAlongRow(t, x);
     const __mmask16 columns = __mmask16(((1u << (x1 - x0 + 1)) - 1) << (x0 - x));
     const __m512i idv = _mm512_set1_epi32(std::int32_t(id));
+    __m512i most = _mm512_setzero_si512();
     for (int y = y0; y <= y1; ++y) {
         const int ly = y - tileY;
         b.rowCovered[ly >> 1] = 1;
-        depthTest16(b, std::size_t(ly * kTileSize + (x - tileX)), zx, t.z.dady, y, columns, idv);
+        most = _mm512_max_epu32(most,
+                                depthTest16(b, std::size_t(ly * kTileSize + (x - tileX)), zx, t.z.dady, y, columns, idv));
     }
+    return std::uint32_t(_mm512_reduce_max_epu32(most));
 }
 
 // A 16×16 block that edges cross (`partial`: a bit per edge), one row of 16 per vector: the

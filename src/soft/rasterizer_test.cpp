@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -106,6 +107,94 @@ TEST(Rasterizer, SmallTrianglesRasterizeAlikeWithAvx512AndAvx2) {
 TEST(Rasterizer, PartialBlocksRasterizeAlikeWithAvx512AndSse2Blocks) {
     if (!avx512Available()) GTEST_SKIP() << "this CPU has no AVX-512";
     expectAlike(withoutAvx512, withAvx512, {40.0f, 80.0f, 150.0f}, false);
+}
+
+// The rasterizer's depth of pixel (x, y) of a triangle (rasterizer.cpp: depthTest4x4).
+std::uint32_t pixelDepth(const SetupTriangle& t, int x, int y) {
+    const float zx = t.z.a0 + t.z.dadx * float(x);
+    return depthUnorm24(zx + t.z.dady * float(y));
+}
+
+// Hierarchical z (TileBuffers::blockMax): a region said hidden behind `most` has no pixel whose
+// depth is below it, for planes flat and steep, near 0, 1 and beyond, at small and large
+// coordinates, and bounds just above, at and below the region's least depth; and the bound is
+// tight enough to hide most regions whose least depth is a few units above it.
+TEST(Rasterizer, HiddenRegionsHoldNoPixelThatPassesTheDepthTest) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f), slope(-1.0f, 1.0f);
+    int hidden = 0, tight = 0, tightHidden = 0;
+    for (int k = 0; k < 20000; ++k) {
+        SetupTriangle t;
+        const float steep = k % 4 == 0 ? 1e-2f : k % 4 == 1 ? 1e-4f : k % 4 == 2 ? 1e-6f : 0.0f;
+        t.z.dadx = steep * slope(rng), t.z.dady = steep * slope(rng);
+        const int size = k % 3 == 0 ? 64 : 16;
+        const int x = size * int(unit(rng) * (k % 2 ? 8.0f : 256.0f)), y = size * int(unit(rng) * (k % 2 ? 8.0f : 256.0f));
+        t.z.a0 = unit(rng) * 1.2f - 0.1f - t.z.dadx * float(x) - t.z.dady * float(y);
+        std::uint32_t least = 0xFFFFFFFFu;
+        for (int py = y; py < y + size; ++py)
+            for (int px = x; px < x + size; ++px) least = std::min(least, pixelDepth(t, px, py));
+        const int offsets[] = {-3, -1, 0, 1, 2};
+        const std::uint32_t most = std::uint32_t(std::max<std::int64_t>(0, std::int64_t(least) + offsets[k % 5]));
+        const bool isHidden = regionHidden(t, x, y, size, most);
+        if (isHidden) {
+            ++hidden;
+            ASSERT_GE(least, most) << "plane " << t.z.a0 << " " << t.z.dadx << " " << t.z.dady << " at " << x << ","
+                                   << y << " size " << size;
+        }
+        if (steep <= 1e-6f && k % 2 && least >= 8 && least < 16777215) {
+            ++tight;
+            tightHidden += regionHidden(t, x, y, size, least - 8);
+        }
+    }
+    EXPECT_GT(hidden, 1000);
+    EXPECT_GT(tightHidden, tight * 9 / 10) << tightHidden << " of " << tight;
+}
+
+// Triangles over whole tiles in random depth order, flat and tilted, some drawn twice or one
+// unit apart (where a bound off by one would show): the depth and ids after drawing them in
+// order, with the hidden blocks skipped, are those of each triangle's own pixels merged by
+// GL_LESS, one triangle at a time into buffers no other triangle touched.
+TEST(Rasterizer, HiddenBlocksAreSkippedWithoutChangingDepthOrIds) {
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<SetupTriangle> tris;
+    for (int layer = 0; layer < 40; ++layer) {
+        float z[3];
+        const float base = unit(rng);
+        for (float& v : z) v = layer % 3 == 0 ? base : base + 0.05f * (unit(rng) - 0.5f);
+        if (layer % 7 == 6) { // the previous layer again, and one unit nearer
+            tris.push_back(tris.back());
+            tris.push_back(tris.back());
+            tris.back().z.a0 -= 1.0f / 16777215.0f;
+            continue;
+        }
+        const glm::vec4 w[3] = {{0.0f, 0.0f, z[0], 1.0f}, {420.0f, 0.0f, z[1], 1.0f}, {0.0f, 420.0f, z[2], 1.0f}};
+        SetupTriangle t;
+        int order[3];
+        ASSERT_TRUE(setupTriangle(w, Cull::None, 192, 192, t, order));
+        tris.push_back(t);
+    }
+    for (bool avx512 : {false, true}) {
+        if (avx512 && !avx512Available()) continue;
+        for (int tile = 0; tile < 9; ++tile) {
+            const int tileX = (tile % 3) * kTileSize, tileY = (tile / 3) * kTileSize;
+            auto drawn = std::make_unique<TileBuffers>(), merged = std::make_unique<TileBuffers>(),
+                 alone = std::make_unique<TileBuffers>();
+            clearTile(*drawn);
+            clearTile(*merged);
+            for (std::size_t i = 0; i < tris.size(); ++i) {
+                const std::uint32_t id = std::uint32_t(i + 1);
+                rasterizeTriangle(tris[i], id, tileX, tileY, *drawn, true, avx512);
+                clearTile(*alone);
+                rasterizeTriangle(tris[i], id, tileX, tileY, *alone, true, avx512);
+                for (int p = 0; p < kTileSize * kTileSize; ++p)
+                    if (alone->id[p] && alone->depth[p] < merged->depth[p])
+                        merged->depth[p] = alone->depth[p], merged->id[p] = id;
+            }
+            EXPECT_EQ(std::memcmp(drawn->depth, merged->depth, sizeof drawn->depth), 0) << "tile " << tile;
+            EXPECT_EQ(std::memcmp(drawn->id, merged->id, sizeof drawn->id), 0) << "tile " << tile;
+        }
+    }
 }
 
 } // namespace
