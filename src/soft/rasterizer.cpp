@@ -160,6 +160,7 @@ void smallTriangle(const SetupTriangle& t, std::uint32_t id, int x0, int y0, int
 } // namespace
 
 bool regionHidden(const SetupTriangle& t, int x, int y, int size, std::uint32_t most) {
+    if (most >= kDepthClear) return false; // nothing drawn there: only z ≥ 1 could be hidden, and fails anyway
     // z = (a0 + dadx·x) + dady·y at pixel (x, y) in float: its three roundings err by at most
     // 2^-24 of |a0| + |dadx·x| + |dady·y| each, so four times that bounds their sum.
     const double a0 = t.z.a0, dx = t.z.dadx, dy = t.z.dady, last = size - 1;
