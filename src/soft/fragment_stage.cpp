@@ -15,6 +15,13 @@
 
 namespace phong::soft {
 
+namespace {
+// Tiles with this many triangles or more build their visible triangles' interpolants up front:
+// independent of each other, their chains of dependent operations (a division each) overlap,
+// where built on first sight each waited for the one before.
+constexpr std::size_t kPrebuiltFrom = 64;
+} // namespace
+
 using namespace simd;
 
 namespace {
@@ -241,6 +248,19 @@ __attribute__((target("avx2"))) void buildAvx2(const FrameShading& frame, const 
     buildInterpolants<true>(frame, t, in);
 }
 
+// What buildInterpolants reads of t's vertices (their window positions and varyings from
+// frame.firstVarying), into cache.
+void prefetchVertices(const FrameShading& frame, const TileTriangle& t) {
+    const SetupTriangle& tri = *t.triangle;
+    const ObjectShading& o = frame.objects[tri.object];
+    for (int i = 0; i < 3; ++i) {
+        const VertexRef v = vertexRef(o, *t.chunk, tri.vertex[i]);
+        __builtin_prefetch(&v.position->window);
+        __builtin_prefetch(v.varyings + frame.firstVarying);
+        __builtin_prefetch(v.varyings + o.vertices->stride - 1);
+    }
+}
+
 } // namespace
 
 const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShading& frame, const TileTriangle& t,
@@ -335,6 +355,23 @@ void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const Tile
     }
 }
 
+void FragmentStage::prebuildInterpolants(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                                         const TileBuffers& buffers, int h) {
+    shown_.assign(triangles.size() + 1, 0);
+    for (int ly = 0; ly < h; ly += 2) {
+        if (!buffers.rowCovered[ly >> 1]) continue;
+        const std::uint32_t* ids = &buffers.id[ly * kTileSize];
+        for (int i = 0; i < 2 * kTileSize; ++i) shown_[ids[i]] = 1;
+    }
+    // Each triangle's vertices are fetched a few shown triangles ahead: the builds then wait
+    // for no load.
+    constexpr std::size_t kAhead = 8;
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        if (i + kAhead < triangles.size() && shown_[i + kAhead + 1]) prefetchVertices(frame, triangles[i + kAhead]);
+        if (shown_[i + 1]) interpolants(frame, triangles[i], std::uint32_t(i));
+    }
+}
+
 void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles,
                               const TileBuffers& buffers, int tileX, int tileY, const Framebuffer& fb) {
     const Image& img = *fb.image;
@@ -343,6 +380,7 @@ void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTri
     cache_.resize(std::max(cache_.size(), triangles.size()));
     slot_.assign(triangles.size(), 0), slots_ = 0;
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
+    if (triangles.size() >= kPrebuiltFrom) prebuildInterpolants(frame, triangles, buffers, h);
     for (int ly = 0; ly < h; ly += 2) {
         if (buffers.rowCovered[ly >> 1])
             shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);

@@ -151,6 +151,10 @@ class FragmentStage {
     void shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
                       int ly, int w, int tileX, int tileY, const Framebuffer& fb);
     const Interpolants& interpolants(const FrameShading& frame, const TileTriangle& t, std::uint32_t index);
+    // Builds the interpolants of every triangle that a shaded pixel of the tile (rows [0, h))
+    // shows, one after another, before any is shaded.
+    void prebuildInterpolants(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                              const TileBuffers& buffers, int h);
 
     // Slots in the order triangles are first seen, not by id: the visible triangles' planes lie
     // together (a dense mesh's ids are half hidden back faces, or more), so a tile's writes stay
@@ -158,6 +162,7 @@ class FragmentStage {
     std::vector<Interpolants> cache_;
     std::vector<std::uint32_t> slot_; // per triangle of the tile: 1 + its slot in cache_, 0 until seen
     std::uint32_t slots_ = 0;
+    std::vector<std::uint8_t> shown_; // prebuildInterpolants: per id (0: none), whether a pixel shows it
     std::unique_ptr<PackedFragments> packed_; // AVX-512: made on first use
     QuadJob pending_[8];                      // quads of one object waiting for a full batch (2 batches with AVX-512)
     int pendingCount_ = 0;
