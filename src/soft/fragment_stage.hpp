@@ -162,7 +162,7 @@ class FragmentStage {
     std::vector<Interpolants> cache_;
     std::vector<std::uint32_t> slot_; // per triangle of the tile: 1 + its slot in cache_, 0 until seen
     std::uint32_t slots_ = 0;
-    std::vector<std::uint8_t> shown_; // prebuildInterpolants: per id (0: none), whether a pixel shows it
+    std::vector<std::uint8_t> shown_;         // prebuildInterpolants: per id (0: none), whether a pixel shows it
     std::unique_ptr<PackedFragments> packed_; // AVX-512: made on first use
     QuadJob pending_[8];                      // quads of one object waiting for a full batch (2 batches with AVX-512)
     int pendingCount_ = 0;

@@ -57,8 +57,8 @@ std::uint32_t depthTestCoveredBlockAvx512(const SetupTriangle& t, std::uint32_t 
     for (int y = y0; y <= y1; ++y) {
         const int ly = y - tileY;
         b.rowCovered[ly >> 1] = 1;
-        most = _mm512_max_epu32(most,
-                                depthTest16(b, std::size_t(ly * kTileSize + (x - tileX)), zx, t.z.dady, y, columns, idv));
+        most = _mm512_max_epu32(
+            most, depthTest16(b, std::size_t(ly * kTileSize + (x - tileX)), zx, t.z.dady, y, columns, idv));
     }
     return std::uint32_t(_mm512_reduce_max_epu32(most));
 }

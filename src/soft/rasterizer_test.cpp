@@ -128,7 +128,8 @@ TEST(Rasterizer, HiddenRegionsHoldNoPixelThatPassesTheDepthTest) {
         const float steep = k % 4 == 0 ? 1e-2f : k % 4 == 1 ? 1e-4f : k % 4 == 2 ? 1e-6f : 0.0f;
         t.z.dadx = steep * slope(rng), t.z.dady = steep * slope(rng);
         const int size = k % 3 == 0 ? 64 : 16;
-        const int x = size * int(unit(rng) * (k % 2 ? 8.0f : 256.0f)), y = size * int(unit(rng) * (k % 2 ? 8.0f : 256.0f));
+        const int x = size * int(unit(rng) * (k % 2 ? 8.0f : 256.0f)),
+                  y = size * int(unit(rng) * (k % 2 ? 8.0f : 256.0f));
         t.z.a0 = unit(rng) * 1.2f - 0.1f - t.z.dadx * float(x) - t.z.dady * float(y);
         std::uint32_t least = 0xFFFFFFFFu;
         for (int py = y; py < y + size; ++py)
