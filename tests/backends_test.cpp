@@ -2,6 +2,7 @@
 // 2 LSB per channel and PSNR ≥ 45 dB — over built-ins and generated OBJ meshes, every
 // shading mode, magnified and minified textures, and sizes that are not tile multiples.
 // A failing comparison writes test-output/<name>.{actual,expected,diff}.png.
+#include "cli/bench_suite.hpp"
 #include "image/png.hpp"
 #include "support/image_expect.hpp"
 #include "support/run_phong.hpp"
@@ -126,6 +127,24 @@ TEST(BackendsAgree, GeneratedObjWithItsOwnTexture) {
     expectBackendsAgree({"torus-obj", fileScene(path, 4.0f / 3.0f), sized(200, 150)});
     expectBackendsAgree({"torus-obj-vertex", fileScene(path, 4.0f / 3.0f), sized(200, 150, Shading::Vertex)});
 }
+
+// Every scene of `phong bench --suite` (1- and 20-pixel triangles, whose tiles build their
+// interpolants ahead; the million-triangle sphere; 8 lights; the maps; deep overdraw — whose
+// layers project the map alike, so which layer wins is for the rasterizer's tests to check),
+// at a size that is not a tile multiple.
+class SuiteSceneAgrees : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SuiteSceneAgrees, SoftAndGl) {
+    cli::SuiteScene s = cli::makeSuiteScene(GetParam(), 250, 141);
+    expectBackendsAgree({"suite-" + GetParam(), s.scene, s.options});
+}
+
+INSTANTIATE_TEST_SUITE_P(Suite, SuiteSceneAgrees, ::testing::ValuesIn(cli::suiteSceneNames()),
+                         [](const auto& param) {
+                             std::string name = param.param;
+                             std::erase(name, '-');
+                             return name;
+                         });
 
 } // namespace
 } // namespace phong::testing
