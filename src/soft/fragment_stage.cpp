@@ -15,16 +15,14 @@
 
 namespace phong::soft {
 
+using namespace simd;
+
 namespace {
+
 // Tiles with this many triangles or more build their visible triangles' interpolants up front:
 // independent of each other, their chains of dependent operations (a division each) overlap,
 // where built on first sight each waited for the one before.
 constexpr std::size_t kPrebuiltFrom = 64;
-} // namespace
-
-using namespace simd;
-
-namespace {
 
 // A null map samples as white (whiteTexture), whose constant texel is exactly 1.
 MapShading mapShading(const std::shared_ptr<const Texture>& map) {
