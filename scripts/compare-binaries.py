@@ -25,7 +25,8 @@ def run(binary, scenes, threads, frames):
         command = ["chrt", "-f", "1"] + command
     out = subprocess.run(command, capture_output=True, text=True)
     if out.returncode != 0:
-        sys.exit(f"compare-binaries: {binary} failed: {out.stderr.strip().splitlines()[-1:]}")
+        last = (out.stderr.strip().splitlines() or [f"exit status {out.returncode}"])[-1]
+        sys.exit(f"compare-binaries: {binary} failed: {last}")
     return {row["scene"]: row["median_ms"] for row in json.loads(out.stdout) if row["backend"] == "soft"}
 
 
