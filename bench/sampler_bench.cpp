@@ -1,5 +1,6 @@
 // Micro-benchmark of the soft sampler: quads per second for trilinear and bilinear lookups,
 // SSE2 and AVX2 paths against the portable scalar path. Consumes nothing; prints Google Benchmark rows.
+#include "scene/assets.hpp"
 #include "soft/fragment_stage.hpp" // avx2Available
 #include "soft/sampler.hpp"
 
@@ -62,3 +63,33 @@ BENCHMARK(BM_SampleQuadScalarTrilinear);
 BENCHMARK(BM_SampleQuadAvx2Trilinear);
 
 } // namespace
+
+// The span sampler (sampleSpansRgba8Avx512) over a 1920×1080 plane's 8×2 spans, 4 at a time,
+// (s, t) linear across the frame as fullFramePlane makes them: `texelsPerPixel` on the 512²
+// brick map, repeated, trilinear. Items: pixels.
+void spans(benchmark::State& state, float texelsPerPixel) {
+    if (!avx512Available()) return state.SkipWithError("this CPU has no AVX-512");
+    const std::shared_ptr<const Texture> map = brickTexture();
+    const float step = texelsPerPixel / 512.0f;
+    alignas(64) float s[64], t[64], dx[64], dy[64];
+    for (int k = 0; k < 64; ++k) {
+        const int q = k >> 2, i = k & 3; // span q / 4, its quad q & 3, pixel i
+        dx[k] = float(8 * (q >> 2) + 2 * (q & 3) + (i & 1)) + 0.5f, dy[k] = float(i >> 1) + 0.5f;
+    }
+    alignas(64) std::uint32_t out[64];
+    std::uint32_t sink = 0;
+    for (auto _ : state) {
+        for (int y = 0; y < 1080; y += 2)
+            for (int x = 0; x < 1920; x += 32) {
+                for (int k = 0; k < 64; ++k) s[k] = (float(x) + dx[k]) * step, t[k] = (float(y) + dy[k]) * step;
+                detail::sampleSpansRgba8Avx512(*map, s, t, 4, out);
+                sink += out[5];
+            }
+        benchmark::DoNotOptimize(sink);
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * 1920 * 1080);
+}
+void BM_SampleSpansMinified(benchmark::State& state) { spans(state, 6.4f); }
+void BM_SampleSpansNearOne(benchmark::State& state) { spans(state, 1.07f); }
+BENCHMARK(BM_SampleSpansMinified)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SampleSpansNearOne)->Unit(benchmark::kMillisecond);

@@ -321,14 +321,16 @@ std::uint32_t FragmentStage::spanId(const TileBuffers& buffers, int lx, int ly) 
 
 // The quads of one tile row pair [ly, ly + 2): one job per triangle present in each quad, or
 // spans where a triangle covers 8×2 pixels whole (up to kSpansAtOnce of them shaded together).
-void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
-                                 const TileBuffers& buffers, int ly, int w, int tileX, int tileY,
-                                 const Framebuffer& fb) {
+// Returns the pixels it shaded.
+std::uint32_t FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                                          const TileBuffers& buffers, int ly, int w, int tileX, int tileY,
+                                          const Framebuffer& fb) {
     const std::uint32_t* row0 = &buffers.id[ly * kTileSize];
     const std::uint32_t* row1 = row0 + kTileSize;
     // Spans only inside the image: both rows and all 8 columns (a 4×4 block may mark a row
     // past an odd-height image's last one).
     const bool spans = batch_ == 4 && tileY + ly + 1 < fb.image->height;
+    std::uint32_t shaded = 0;
     for (int lx = 0; lx < w; lx += 2) {
         if (spans && lx + 8 <= w)
             if (std::uint32_t id = spanId(buffers, lx, ly)) {
@@ -336,12 +338,15 @@ void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const Tile
                 while (count < kSpansAtOnce && lx + 8 * (count + 1) <= w && spanId(buffers, lx + 8 * count, ly) == id)
                     ++count;
                 const Interpolants& in = interpolants(frame, triangles[id - 1], id - 1);
+                shaded += 16u * unsigned(count);
                 shadeSpansAvx512(frame, in, tileX + lx, tileY + ly, count, fb);
                 lx += 8 * count - 2;
                 continue;
             }
         const std::uint32_t ids[4] = {row0[lx], row0[lx + 1], row1[lx], row1[lx + 1]};
         unsigned todo = (ids[0] ? 1u : 0u) | (ids[1] ? 2u : 0u) | (ids[2] ? 4u : 0u) | (ids[3] ? 8u : 0u);
+        constexpr std::uint8_t kPixels[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4}; // bits of todo
+        shaded += kPixels[todo];
         if (todo != 0xF) storeBackground(fb, tileX + lx, tileY + ly, ~todo & 0xF);
         while (todo) {
             std::uint32_t id = ids[__builtin_ctz(todo)];
@@ -351,6 +356,7 @@ void FragmentStage::shadeRowPair(const FrameShading& frame, std::span<const Tile
             todo &= ~lanes;
         }
     }
+    return shaded;
 }
 
 void FragmentStage::prebuildInterpolants(const FrameShading& frame, std::span<const TileTriangle> triangles,
@@ -370,23 +376,28 @@ void FragmentStage::prebuildInterpolants(const FrameShading& frame, std::span<co
     }
 }
 
-void FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles,
-                              const TileBuffers& buffers, int tileX, int tileY, const Framebuffer& fb) {
+std::uint32_t FragmentStage::shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                                       const TileBuffers& buffers, int tileX, int tileY, const Framebuffer& fb) {
     const Image& img = *fb.image;
     int w = std::min(kTileSize, img.width - tileX), h = std::min(kTileSize, img.height - tileY);
-    if (triangles.empty()) return fillBackground(fb, tileX, tileY, w, h);
+    if (triangles.empty()) {
+        fillBackground(fb, tileX, tileY, w, h);
+        return 0;
+    }
+    std::uint32_t shaded = 0;
     cache_.resize(std::max(cache_.size(), triangles.size()));
     slot_.assign(triangles.size(), 0), slots_ = 0;
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     if (triangles.size() >= kPrebuiltFrom) prebuildInterpolants(frame, triangles, buffers, h);
     for (int ly = 0; ly < h; ly += 2) {
         if (buffers.rowCovered[ly >> 1])
-            shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
+            shaded += shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
         else
             fillBackground(fb, tileX, tileY + ly, w, 2);
     }
     flushPending(frame, fb);
     if (packed_) drainPackedAvx512(frame, *packed_);
+    return shaded;
 }
 
 } // namespace phong::soft

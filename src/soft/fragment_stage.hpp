@@ -101,8 +101,10 @@ struct PackedFragments {
 // is first seen in pass 2 (most triangles of a dense mesh are never visible).
 class FragmentStage {
   public:
-    void shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
-                   int tileX, int tileY, const Framebuffer& fb);
+    // Returns the pixels it shaded: those of the tile inside the image that a triangle won
+    // (RenderStats::fragmentsShaded), counted as the row pairs are scanned.
+    std::uint32_t shadeTile(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                            const TileBuffers& buffers, int tileX, int tileY, const Framebuffer& fb);
 
     // Issue 17, --msaa 4 (fragment_stage_msaa.cpp): a triangle present in a quad, the quad at
     // (x, y) (GL window coordinates, even) and its triangle triangles[id − 1].
@@ -148,8 +150,8 @@ class FragmentStage {
     void flushList(const FrameShading& frame, std::uint32_t* list, std::uint32_t* rgba);
     // The id of the triangle that covers all 8×2 pixels from tile-local (lx, ly), else 0.
     static std::uint32_t spanId(const TileBuffers& buffers, int lx, int ly);
-    void shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles, const TileBuffers& buffers,
-                      int ly, int w, int tileX, int tileY, const Framebuffer& fb);
+    std::uint32_t shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                               const TileBuffers& buffers, int ly, int w, int tileX, int tileY, const Framebuffer& fb);
     const Interpolants& interpolants(const FrameShading& frame, const TileTriangle& t, std::uint32_t index);
     // Builds the interpolants of every triangle that a shaded pixel of the tile (rows [0, h))
     // shows, one after another, before any is shaded.

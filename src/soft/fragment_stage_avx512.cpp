@@ -179,13 +179,23 @@ const MapShading& mapOf(const ObjectShading& o, int m) {
     return m == 0 ? o.colourMap : m == 1 ? o.specularMap : o.emissiveMap;
 }
 
-// The lanes of `mask`, packed, stored from `at` (16 floats written: the packed ones, then zeros).
-void packTo(float* at, __mmask16 mask, F16 v) { _mm512_storeu_ps(at, _mm512_maskz_compress_ps(mask, v)); }
-void packTo(std::int32_t* at, __mmask16 mask, __m512i v) {
-    _mm512_storeu_si512(at, _mm512_maskz_compress_epi32(mask, v));
+// The lanes of a batch's mask, in order, then copies of the first (so that a short row's
+// spare lanes hold a real pixel's values): one compress of the lane numbers, then a permute
+// per value, where a compress of each value cost five times as much as its permute.
+struct Packing {
+    __m512i order;
+    explicit Packing(__mmask16 mask)
+        : order(_mm512_mask_compress_epi32(_mm512_set1_epi32(__builtin_ctz(mask)), mask,
+                                           _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))) {}
+};
+
+// The packed lanes stored from `at` (16 values written).
+void packTo(float* at, const Packing& k, F16 v) { _mm512_storeu_ps(at, _mm512_permutexvar_ps(k.order, v)); }
+void packTo(std::int32_t* at, const Packing& k, __m512i v) {
+    _mm512_storeu_si512(at, _mm512_permutexvar_epi32(k.order, v));
 }
-void packTo(float* const at[3], int offset, __mmask16 mask, const Vec3<F16>& v) {
-    packTo(at[0] + offset, mask, v.x), packTo(at[1] + offset, mask, v.y), packTo(at[2] + offset, mask, v.z);
+void packTo(float* const at[3], int offset, const Packing& k, const Vec3<F16>& v) {
+    packTo(at[0] + offset, k, v.x), packTo(at[1] + offset, k, v.y), packTo(at[2] + offset, k, v.z);
 }
 
 Vec3<F16> loadVec3(const Packed& p, int value, int row) {
@@ -315,7 +325,7 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
         mask |= m << (4 * q);
     }
     if (!mask) return;
-    const __mmask16 lanes = __mmask16(mask);
+    const Packing lanes{__mmask16(mask)};
     const int at = p.count;
     const fragment::QuadBatch<F16> b = batchOf(jobs, count);
     const fragment::Pixels<F16> px = fragment::pixelsOf(b);

@@ -1,8 +1,6 @@
 // Multisample shading by (quad, triangle) pairs, and llvmpipe's resolve (see resolve.hpp).
 #include "soft/resolve.hpp"
 
-#include "soft/frame_stats.hpp"
-
 #include <algorithm>
 #include <cstring>
 
@@ -144,8 +142,8 @@ std::uint32_t MsaaTile::shadeAndResolve(FragmentStage& fragments, const FrameSha
                                         const Framebuffer& fb) {
     const int h = std::min(kTileSize, fb.image->height - tileY);
     mergeSamples(samples, h, merged_, mixed_);
-    fragments.shadeTile(frame, triangles, merged_, tileX, tileY, fb); // and the background of mixed quads
-    std::uint32_t shaded = coveredPixels(merged_);
+    // and the background of mixed quads
+    std::uint32_t shaded = fragments.shadeTile(frame, triangles, merged_, tileX, tileY, fb);
     quads_.clear();
     pairs_.clear();
     listMixedQuads(samples, mixed_, tileX, tileY, quads_, pairs_);

@@ -287,8 +287,7 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
         else clearCoveredRows(*s.buffers);
         s.fresh = false;
         rasterizeTiles(s.triangles, tileX, tileY, *s.buffers, avx2, avx512);
-        s.fragments.shadeTile(frame, s.triangles, *s.buffers, tileX, tileY, fb);
-        s.fragmentsShaded += coveredPixels(*s.buffers);
+        s.fragmentsShaded += s.fragments.shadeTile(frame, s.triangles, *s.buffers, tileX, tileY, fb);
     });
 }
 
