@@ -1,18 +1,21 @@
 // Micro-benchmarks of the soft back end: whole frames at 1920×1080 with 2 threads (the
 // numbers `phong bench` compares with llvmpipe), and its stages one at a time — setup,
 // rasterization, fragment shading — so that later work can see where the time goes.
+#include "scene/assets.hpp"
 #include "soft/coverage_probe.hpp"
+#include "soft/fragment_shader.hpp"
 #include "soft/fragment_stage.hpp"
+#include "soft/framebuffer.hpp"
 #include "soft/rasterizer.hpp"
 #include "soft/setup.hpp"
-#include "scene/assets.hpp"
-
-#include <array>
-#include <memory>
 
 #include <phong/renderer.hpp>
 
 #include <benchmark/benchmark.h>
+
+#include <array>
+#include <immintrin.h>
+#include <memory>
 
 namespace {
 
@@ -141,5 +144,43 @@ void BM_SoftShadeQuad(benchmark::State& state) {
     state.SetItemsProcessed(std::int64_t(state.iterations()) * 4);
 }
 BENCHMARK(BM_SoftShadeQuad);
+
+// The span shader alone (AVX-512): a 1920×1080 plane facing the camera, the teapot's material,
+// brick map and sun, `texelsPerPixel` texels of the 512² map per pixel, lit per fragment
+// (range 0 = 0) or texturing only (1): shadeSpansAvx512 over every 32×2 pixels. Items: pixels.
+void BM_SoftShadeSpans(benchmark::State& state) {
+    if (!phong::soft::avx512Available()) return state.SkipWithError("this CPU has no AVX-512");
+    phong::Scene scene;
+    scene.objects = phong::loadMesh("builtin:teapot");
+    std::vector<phong::soft::VertexBuffer> vertices(1);
+    const phong::Mesh* mesh = scene.objects[0].mesh.get();
+    const phong::RenderOptions options = fullHd(1, state.range(0) ? phong::Shading::None : phong::Shading::Fragment);
+    const phong::soft::FrameShading frame =
+        phong::soft::frameShading(scene, options, vertices, std::span<const phong::Mesh* const>(&mesh, 1));
+    const float step = float(state.range(1)) / 100.0f / 512.0f;
+    phong::soft::FragmentStage::Interpolants in;
+    in.oneOverW = {0.01f, 0.0f, 0.0f}; // w = 100 everywhere
+    auto plane = [&](int at, float a0, float dadx, float dady) {
+        in.attribute[at] = {a0 * 0.01f, dadx * 0.01f, dady * 0.01f};
+    };
+    namespace varying = phong::soft::varying;
+    plane(varying::normal, 0.0f, 0.0f, 0.0f), plane(varying::normal + 1, 0.0f, 0.0f, 0.0f),
+        plane(varying::normal + 2, 1.0f, 0.0f, 0.0f);
+    plane(varying::view, 0.5f, -0.0005f, 0.0f), plane(varying::view + 1, 0.3f, 0.0f, -0.0005f),
+        plane(varying::view + 2, 1.0f, 0.0f, 0.0f);
+    plane(varying::uv, 0.0f, step, 0.0f), plane(varying::uv + 1, 0.0f, 0.0f, step);
+    phong::Image image(1920, 1080);
+    const phong::soft::Framebuffer fb = phong::soft::makeFramebuffer(image, glm::vec4(0.0f));
+    const unsigned mode = _mm_getcsr();
+    _mm_setcsr(0x1F80u | 0x8040u); // the renderer's frame mode: denormals flushed (FrameFloatMode)
+    for (auto _ : state) {
+        for (int y = 0; y < 1080; y += 2)
+            for (int x = 0; x < 1920; x += 32) phong::soft::shadeSpansAvx512(frame, in, x, y, 4, fb);
+        benchmark::DoNotOptimize(image.pixels[4000]);
+    }
+    _mm_setcsr(mode);
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * 1920 * 1080);
+}
+BENCHMARK(BM_SoftShadeSpans)->ArgsProduct({{0, 1}, {30, 107, 640}})->Unit(benchmark::kMillisecond);
 
 } // namespace

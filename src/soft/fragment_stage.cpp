@@ -332,7 +332,9 @@ std::uint32_t FragmentStage::shadeRowPair(const FrameShading& frame, std::span<c
     const bool spans = batch_ == 4 && tileY + ly + 1 < fb.image->height;
     std::uint32_t shaded = 0;
     for (int lx = 0; lx < w; lx += 2) {
-        if (spans && lx + 8 <= w)
+        // A span starts with a quad one triangle covers whole: most quads of small triangles
+        // fail that, by their first and last pixels, before the 16 ids are compared.
+        if (spans && lx + 8 <= w && row0[lx] && row0[lx] == row1[lx + 1] && row0[lx] == row1[lx + 7])
             if (std::uint32_t id = spanId(buffers, lx, ly)) {
                 int count = 1; // spans side by side shade faster together (fragment_shader.hpp: shadeColours)
                 while (count < kSpansAtOnce && lx + 8 * (count + 1) <= w && spanId(buffers, lx + 8 * count, ly) == id)

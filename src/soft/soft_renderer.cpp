@@ -10,9 +10,12 @@
 //
 // Every parallel step writes only its own chunk or tile, and tiles walk chunks in order,
 // so the image is byte-identical for any thread count.
+#include "scene/shadow_frustum.hpp"
+#include "shading/faces.hpp"
+#include "shading/light_block.hpp"
 #include "soft/binner.hpp"
-#include "soft/frame_stats.hpp"
 #include "soft/fragment_stage.hpp"
+#include "soft/frame_stats.hpp"
 #include "soft/primitive_assembly.hpp"
 #include "soft/rasterizer.hpp"
 #include "soft/rasterizer_msaa.hpp"
@@ -21,18 +24,14 @@
 #include "soft/thread_pool.hpp"
 #include "soft/vertex_stage.hpp"
 
-#include "scene/shadow_frustum.hpp"
-#include "shading/faces.hpp"
-#include "shading/light_block.hpp"
-
 #include <phong/error.hpp>
 #include <phong/limits.hpp>
 #include <phong/renderer.hpp>
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <chrono>
+#include <immintrin.h>
+#include <malloc.h>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -291,7 +290,28 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
     });
 }
 
+// The floating-point mode of a frame, whatever the caller's: round to nearest, every exception
+// masked (MXCSR's default), and denormal floats treated as zeros, as llvmpipe treats them while
+// it draws (lp_rast.c, lp_draw_arrays.c: util_fpstate_set_denorms_to_zero, "the behavior
+// required by D3D10"; GLSL ES 3.00 §4.5.1 lets any denormal be flushed to 0): results flushed to
+// zero (FTZ) and denormal inputs read as zero (DAZ). A denormal costs this CPU a slow path per
+// operation (a lit plane in the span microbenchmark, BM_SoftShadeSpans, took 1.3–1.5× as long
+// where its products underflowed). Set in the caller's thread for the frame and taken by the
+// pool's workers (ThreadPool::parallelFor); the caller's own mode comes back on return.
+class FrameFloatMode {
+  public:
+    FrameFloatMode() { _mm_setcsr(kMode); }
+    ~FrameFloatMode() { _mm_setcsr(saved_); }
+    FrameFloatMode(const FrameFloatMode&) = delete;
+    FrameFloatMode& operator=(const FrameFloatMode&) = delete;
+
+  private:
+    static constexpr unsigned kMode = 0x1F80u | 0x8000u | 0x0040u; // default | FTZ | DAZ
+    unsigned saved_ = _mm_getcsr();
+};
+
 void SoftRenderer::render(const Scene& scene, const RenderOptions& options, Image& image) {
+    const FrameFloatMode floatMode;
     StageClock clock; // the vertex stage's time includes the checks and any normals made here
     validate(options);
     validate(scene);

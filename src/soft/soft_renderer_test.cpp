@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <immintrin.h>
 #include <string>
 
 namespace phong {
@@ -265,4 +266,35 @@ TEST(SoftRenderer, PackedFragmentsShadeAsWholeQuadsDo) {
 }
 
 } // namespace
+
+// Soft draws in a floating-point mode of its own (soft_renderer.cpp: FrameFloatMode, denormals
+// flushed as llvmpipe flushes them): the caller's rounding mode changes no pixel, and the
+// caller's mode comes back after a frame and after a refused one.
+TEST(SoftRenderer, CallersFloatingPointModeChangesNothingAndComesBack) {
+    Scene scene = topDownScene();
+    scene.objects = {planeObject(20.0f, 0.0f, {0.9f, 0.6f, 0.3f})};
+    const Image expected = render(scene, 33, 33);
+    const unsigned before = _mm_getcsr();
+    for (unsigned rounding : {0x2000u, 0x4000u, 0x6000u}) {   // down, up, toward zero
+        const unsigned mode = (before & ~0xE040u) | rounding; // and denormals kept
+        _mm_setcsr(mode);
+        const Image image = render(scene, 33, 33);
+        const unsigned after = _mm_getcsr();
+        RenderOptions bad;
+        bad.width = 0;
+        bool refused = false;
+        try {
+            makeSoftRenderer()->render(scene, bad);
+        } catch (const Error&) {
+            refused = true;
+        }
+        const unsigned afterError = _mm_getcsr();
+        _mm_setcsr(before);
+        EXPECT_EQ(image.pixels, expected.pixels) << "rounding bits " << rounding;
+        EXPECT_EQ(after, mode);
+        EXPECT_TRUE(refused);
+        EXPECT_EQ(afterError, mode);
+    }
+}
+
 } // namespace phong

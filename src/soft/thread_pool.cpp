@@ -112,6 +112,7 @@ bool ThreadPool::waitForWork(std::size_t seen) {
 void ThreadPool::workerLoop(int thread) {
     for (std::size_t seen = 0; waitForWork(seen);) {
         seen = generation_.load(std::memory_order_acquire);
+        if (_mm_getcsr() != mxcsr_) _mm_setcsr(mxcsr_);
         runJobs(thread);
         if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
             std::lock_guard lock(mutex_); // the caller checks busy_ under it before sleeping
@@ -130,6 +131,7 @@ void ThreadPool::parallelFor(std::size_t count, const std::function<void(std::si
         std::lock_guard lock(mutex_);
         job_ = &job;
         count_ = count;
+        mxcsr_ = _mm_getcsr();
         error_ = nullptr;
         for (std::size_t t = 0; t < std::size_t(size()); ++t)
             shares_[t].span.store(t < n ? spanOf(count * t / n, count * (t + 1) / n) : 0, std::memory_order_relaxed);

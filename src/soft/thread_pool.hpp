@@ -30,7 +30,9 @@ public:
     int size() const { return int(workers_.size()) + 1; }
 
     // Calls job(index, thread) for every index in [0, count); thread ∈ [0, size()) names the
-    // caller's scratch space. Returns when all are done; rethrows the first exception.
+    // caller's scratch space. Returns when all are done; rethrows the first exception. The
+    // workers run the jobs in the caller's floating-point mode (MXCSR: rounding, and whether
+    // denormals are flushed), so that which thread runs a job cannot change what it computes.
     void parallelFor(std::size_t count, const std::function<void(std::size_t, int)>& job);
 
 private:
@@ -51,6 +53,7 @@ private:
     std::condition_variable wake_, done_;
     const std::function<void(std::size_t, int)>* job_ = nullptr;
     std::size_t count_ = 0;
+    unsigned mxcsr_ = 0;                     // the caller's floating-point mode, for the workers
     std::atomic<std::size_t> generation_{0}; // bumped (under mutex_) when a parallelFor starts
     std::atomic<int> busy_{0};               // workers still in this parallelFor
     bool stop_ = false;

@@ -1,13 +1,15 @@
 // The thread pool: every job runs exactly once on a valid thread, whatever the thread count
 // and job costs; a thread stuck in one job does not hold back the rest of its share (the
 // others steal it); the first exception comes back after all jobs ran; parallelFors in quick
-// succession (the spin-then-sleep hand-over) lose no job and no wake-up.
+// succession (the spin-then-sleep hand-over) lose no job and no wake-up; every job runs in the
+// caller's floating-point mode.
 #include "soft/thread_pool.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <immintrin.h>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -85,4 +87,22 @@ TEST(ThreadPool, ManyParallelForsInARowLoseNoJob) {
 }
 
 } // namespace
+
+// Workers take the caller's MXCSR for each parallelFor (the soft renderer's FrameFloatMode), and
+// a later call's mode replaces an earlier one's.
+TEST(ThreadPool, JobsRunInTheCallersFloatingPointMode) {
+    const unsigned before = _mm_getcsr();
+    ThreadPool pool(3);
+    for (unsigned mode : {0x1F80u | 0x8040u, 0x1F80u | 0x6000u, 0x1F80u}) {
+        std::vector<unsigned> seen(64, 0);
+        _mm_setcsr(mode);
+        pool.parallelFor(seen.size(), [&](std::size_t i, int) {
+            std::this_thread::sleep_for(std::chrono::microseconds(100)); // every thread gets some
+            seen[i] = _mm_getcsr();
+        });
+        _mm_setcsr(before);
+        for (std::size_t i = 0; i < seen.size(); ++i) ASSERT_EQ(seen[i], mode) << "job " << i;
+    }
+}
+
 } // namespace phong::soft
