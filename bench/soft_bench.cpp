@@ -146,15 +146,18 @@ void BM_SoftShadeQuad(benchmark::State& state) {
 BENCHMARK(BM_SoftShadeQuad);
 
 // The span shader alone (AVX-512): a 1920×1080 plane facing the camera, the teapot's material,
-// brick map and sun, `texelsPerPixel` texels of the 512² map per pixel, lit per fragment
-// (range 0 = 0) or texturing only (1): shadeSpansAvx512 over every 32×2 pixels. Items: pixels.
+// brick map and sun, range(1) / 100 texels of the 512² map per pixel; lit per fragment
+// (range(0) = 0), texturing only (1) or lit without the map (2): shadeSpansAvx512 over every
+// 32×2 pixels, in the renderer's floating-point mode. Items: pixels. The three modes side by
+// side show what the lighting and the sampler each cost (their sum: they do not overlap).
 void BM_SoftShadeSpans(benchmark::State& state) {
     if (!phong::soft::avx512Available()) return state.SkipWithError("this CPU has no AVX-512");
     phong::Scene scene;
     scene.objects = phong::loadMesh("builtin:teapot");
+    if (state.range(0) == 2) scene.objects[0].material.diffuseMap = nullptr;
     std::vector<phong::soft::VertexBuffer> vertices(1);
     const phong::Mesh* mesh = scene.objects[0].mesh.get();
-    const phong::RenderOptions options = fullHd(1, state.range(0) ? phong::Shading::None : phong::Shading::Fragment);
+    const phong::RenderOptions options = fullHd(1, state.range(0) == 1 ? phong::Shading::None : phong::Shading::Fragment);
     const phong::soft::FrameShading frame =
         phong::soft::frameShading(scene, options, vertices, std::span<const phong::Mesh* const>(&mesh, 1));
     const float step = float(state.range(1)) / 100.0f / 512.0f;
@@ -181,6 +184,6 @@ void BM_SoftShadeSpans(benchmark::State& state) {
     _mm_setcsr(mode);
     state.SetItemsProcessed(std::int64_t(state.iterations()) * 1920 * 1080);
 }
-BENCHMARK(BM_SoftShadeSpans)->ArgsProduct({{0, 1}, {30, 107, 640}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SoftShadeSpans)->ArgsProduct({{0, 1, 2}, {30, 107, 640}})->Unit(benchmark::kMillisecond);
 
 } // namespace

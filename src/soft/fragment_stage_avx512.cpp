@@ -301,15 +301,21 @@ void drain(const FrameShading& frame, Packed& p) {
     p.count = 0;
 }
 
-// Moves pixels [from, count) to the front.
-void shiftDown(Packed& p, int from) {
+// Moves pixels [from, count) to the front: of the rows packBatch fills for this object and
+// shading only (each row one 16-lane load and store, and the packed rows cost the most stores
+// of the packed path).
+void shiftDown(const FrameShading& frame, const ObjectShading& o, Packed& p, int from) {
     const int left = p.count - from; // < 16
-    for (auto& row : p.value) _mm512_storeu_ps(row, _mm512_loadu_ps(row + from));
-    for (int m = 0; m < 3; ++m) {
-        _mm512_storeu_si512(p.level[m], _mm512_loadu_si512(p.level[m] + from));
-        _mm512_storeu_si512(p.weight[m], _mm512_loadu_si512(p.weight[m] + from));
-    }
-    _mm512_storeu_si512(p.pixel, _mm512_loadu_si512(p.pixel + from));
+    auto shift = [from](auto* row) { _mm512_storeu_si512(row, _mm512_loadu_si512(row + from)); };
+    shift(p.value[kS]), shift(p.value[kT]), shift(p.pixel);
+    if (lit(frame))
+        for (int r = kN; r < kWorld; ++r) shift(p.value[r]);
+    if (lit(frame) && fragment::readsWorldPos(frame))
+        for (int r = kWorld; r < kWorld + 3; ++r) shift(p.value[r]);
+    if (o.vertexColours)
+        for (int r = kColour; r < kColour + 3; ++r) shift(p.value[r]);
+    for (int m = 0; m < (lit(frame) ? 3 : 1); ++m)
+        if (mapOf(o, m).texture) shift(p.level[m]), shift(p.weight[m]);
     p.count = left;
 }
 
@@ -402,7 +408,7 @@ void packQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob job
         packBatch(frame, o, jobs + first, std::min(count - first, 4), packed, msaaList ? nullptr : fb.image);
         if (packed.count >= 32) {
             shadePacked<2>(frame, packed, 32);
-            shiftDown(packed, 32);
+            shiftDown(frame, o, packed, 32);
         }
     }
 }
