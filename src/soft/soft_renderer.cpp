@@ -295,9 +295,10 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
 // it draws (lp_rast.c, lp_draw_arrays.c: util_fpstate_set_denorms_to_zero, "the behavior
 // required by D3D10"; GLSL ES 3.00 §4.5.1 lets any denormal be flushed to 0): results flushed to
 // zero (FTZ) and denormal inputs read as zero (DAZ). A denormal costs this CPU a slow path per
-// operation (a lit plane in the span microbenchmark, BM_SoftShadeSpans, took 1.3–1.5× as long
-// where its products underflowed). Set in the caller's thread for the frame and taken by the
-// pool's workers (ThreadPool::parallelFor); the caller's own mode comes back on return.
+// operation (a variant of the span shader whose products underflowed took 1.35–1.47× as long:
+// design notes, "Session 12"), and the frame no longer depends on the caller's rounding mode.
+// Set in the caller's thread for the frame and taken by the pool's workers
+// (ThreadPool::parallelFor); the caller's own mode comes back on return.
 class FrameFloatMode {
   public:
     FrameFloatMode() { _mm_setcsr(kMode); }
