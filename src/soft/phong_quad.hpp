@@ -31,8 +31,10 @@ template <class F> struct Terms {
     Vec3<F> colour() const { return diffuse + specular + lanes3<F>(ambient) + emissive; }
 };
 
-// r = 2n(n·l) − l
-template <class F> inline Vec3<F> reflectToLight(Vec3<F> n, Vec3<F> l) { return (lanes<F>(2.0f) * n) * dot(n, l) - l; }
+// r = 2n(n·l) − l, as n · (2(n·l)) − l: doubling is exact, so (2n)·d and n·(2d) are the same
+// product and every lane rounds as phong.hpp's (2n)·d − l does, fused or not; one multiply
+// instead of three.
+template <class F> inline Vec3<F> reflectToLight(Vec3<F> n, Vec3<F> l) { return n * (lanes<F>(2.0f) * dot(n, l)) - l; }
 
 template <class F> inline F smoothstep(float edge0, float edge1, F x) {
     F t = clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
