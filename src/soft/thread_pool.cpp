@@ -112,10 +112,16 @@ bool ThreadPool::waitForWork(std::size_t seen) {
 void ThreadPool::workerLoop(int thread) {
     for (std::size_t seen = 0; waitForWork(seen);) {
         seen = generation_.load(std::memory_order_acquire);
-        if (_mm_getcsr() != mxcsr_) _mm_setcsr(mxcsr_);
-        runJobs(thread);
-        if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-            std::lock_guard lock(mutex_); // the caller checks busy_ under it before sleeping
+        // Counted first, then the check (both sequentially consistent, as the caller's close
+        // and its read of active_ are): either the caller sees this worker counted and waits
+        // for it, or the worker sees the call closed and touches none of its state.
+        active_.fetch_add(1, std::memory_order_seq_cst);
+        if (open_.load(std::memory_order_seq_cst)) {
+            if (_mm_getcsr() != mxcsr_) _mm_setcsr(mxcsr_);
+            runJobs(thread);
+        }
+        if (active_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+            std::lock_guard lock(mutex_); // the caller checks active_ under it before sleeping
             done_.notify_all();
         }
     }
@@ -136,15 +142,18 @@ void ThreadPool::parallelFor(std::size_t count, const std::function<void(std::si
         for (std::size_t t = 0; t < std::size_t(size()); ++t)
             shares_[t].span.store(t < n ? spanOf(count * t / n, count * (t + 1) / n) : 0, std::memory_order_relaxed);
         if (!alone) {
-            busy_.store(int(workers_.size()), std::memory_order_relaxed);
+            open_.store(true, std::memory_order_seq_cst);
             generation_.fetch_add(1, std::memory_order_release);
         }
     }
     if (!alone) wake_.notify_all();
-    runJobs(0);
-    if (!alone && !spinUntil([&] { return busy_.load(std::memory_order_acquire) == 0; })) {
-        std::unique_lock lock(mutex_);
-        done_.wait(lock, [&] { return busy_.load(std::memory_order_acquire) == 0; });
+    runJobs(0); // returns once every job is taken (the caller steals what no worker took)
+    if (!alone) {
+        open_.store(false, std::memory_order_seq_cst);
+        if (!spinUntil([&] { return active_.load(std::memory_order_seq_cst) == 0; })) {
+            std::unique_lock lock(mutex_);
+            done_.wait(lock, [&] { return active_.load(std::memory_order_acquire) == 0; });
+        }
     }
     job_ = nullptr;
     if (error_) std::rethrow_exception(error_);

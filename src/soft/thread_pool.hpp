@@ -55,7 +55,12 @@ private:
     std::size_t count_ = 0;
     unsigned mxcsr_ = 0;                     // the caller's floating-point mode, for the workers
     std::atomic<std::size_t> generation_{0}; // bumped (under mutex_) when a parallelFor starts
-    std::atomic<int> busy_{0};               // workers still in this parallelFor
+    // A worker joins a parallelFor only while it is open, and the caller, once it has taken the
+    // last job, closes it and waits for the workers that joined: not for one still waking up
+    // (a futex wake-up takes tens of microseconds in a virtual machine), which then joins
+    // nothing. active_ counts the workers that joined, or are checking whether they may.
+    std::atomic<bool> open_{false};
+    std::atomic<int> active_{0};
     bool stop_ = false;
     std::exception_ptr error_;
 };
