@@ -181,7 +181,7 @@ const MapShading& mapOf(const ObjectShading& o, int m) {
 
 // The lanes of a batch's mask, in order, then copies of the first (so that a short row's
 // spare lanes hold a real pixel's values): one compress of the lane numbers, then a permute
-// per value, where a compress of each value cost five times as much as its permute.
+// per value, where a compress of each value costs some nine times its permute here.
 struct Packing {
     __m512i order;
     explicit Packing(__mmask16 mask)
