@@ -219,10 +219,23 @@ PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShadi
     const bool world = readsWorldPos(frame);
     Vec3<F> n[N], v[N], worldPos[N];
     quad::LightFactors<F> first[N];
+#if defined(PHONG_SIMD_AVX512)
+    // With AVX-512 the N batches' texels come from one sampler call (their LOD chains side by
+    // side), which reads the coordinates from memory and leaves RGBA8 there: they are stored
+    // there once, and each batch's texels read back when its sums need them.
+    constexpr bool kPresample = std::is_same_v<F, F16> && N >= 2;
+#else
+    constexpr bool kPresample = false;
+#endif
+    alignas(64) float uvMemory[2][kPresample ? 16 * N : 1];
     F uvS[N], uvT[N];
     for (int k = 0; k < N; ++k) {
         const Pixels<F> pk = pixelsOf(b[k]);
-        uvS[k] = varyingAt(b[k], pk, varying::uv), uvT[k] = varyingAt(b[k], pk, varying::uv + 1);
+        const F s = varyingAt(b[k], pk, varying::uv), t = varyingAt(b[k], pk, varying::uv + 1);
+        if constexpr (kPresample)
+            store(uvMemory[0] + 16 * k, s), store(uvMemory[1] + 16 * k, t);
+        else
+            uvS[k] = s, uvT[k] = t;
         Vec3<F> nk = frame.shading == Shading::Flat ? flatNormalOf(b[k]) : normalize(vec3At(b[k], pk, varying::normal));
         nk = opaque(normalSign(b[k], o.twoSided) * nk);
         const Vec3<F> vk = opaque(normalize(vec3At(b[k], pk, varying::view)));
@@ -230,22 +243,27 @@ PHONG_ALWAYS_INLINE void litColours(const FrameShading& frame, const ObjectShadi
         if (any) first[k] = quad::lightFactors(frame.lights[0], nk, vk, worldPosK, mat.shininess, frame.blinn);
         if (!firstOnly) n[k] = nk, v[k] = vk, worldPos[k] = worldPosK;
     }
-    Vec3<F> texels[N];
-    [[maybe_unused]] bool presampled = false;
+    [[maybe_unused]] alignas(64) std::uint32_t rgba[kPresample ? 16 * N : 1];
+    const bool presampled = kPresample && o.colourMap.texture;
 #if defined(PHONG_SIMD_AVX512)
-    if constexpr (std::is_same_v<F, F16> && N >= 2) {
-        if (o.colourMap.texture) {
-            colourTexels<N>(*o.colourMap.texture, uvS, uvT, texels);
-            presampled = true;
-        }
-    }
+    if constexpr (kPresample)
+        if (presampled) detail::sampleSpansRgba8Avx512(*o.colourMap.texture, uvMemory[0], uvMemory[1], N, rgba);
 #endif
     for (int k = 0; k < N; ++k) {
-        const Vec3<F> md = opaque(presampled ? diffuseOf<F>(o, b[k], nullptr, texels[k])
-                                             : diffuseColour<F>(o, b[k], nullptr, uvS[k], uvT[k]));
+        F sk, tk;
+        if constexpr (kPresample)
+            sk = load(uvMemory[0] + 16 * k, F{}), tk = load(uvMemory[1] + 16 * k, F{});
+        else
+            sk = uvS[k], tk = uvT[k];
+        Vec3<F> md;
+#if defined(PHONG_SIMD_AVX512)
+        if constexpr (kPresample)
+            if (presampled) md = opaque(diffuseOf<F>(o, b[k], nullptr, texelChannels(_mm512_load_si512(rgba + 16 * k))));
+#endif
+        if (!presampled) md = opaque(diffuseColour<F>(o, b[k], nullptr, sk, tk));
         // The specular and emissive maps are read here only: vertex lighting ignores them.
-        const Vec3<F> ms = opaque(texel(o.specularMap, uvS[k], uvT[k]).x * lanes3<F>(mat.specular));
-        const Vec3<F> me = opaque(texel(o.emissiveMap, uvS[k], uvT[k]) * lanes3<F>(mat.emissive));
+        const Vec3<F> ms = opaque(texel(o.specularMap, sk, tk).x * lanes3<F>(mat.specular));
+        const Vec3<F> me = opaque(texel(o.emissiveMap, sk, tk) * lanes3<F>(mat.emissive));
         quad::SurfaceColours<F> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
         quad::Terms<F> t = firstOnly
                                ? quad::firstLightTerms(first[k], m, frame.lights[0])

@@ -78,12 +78,14 @@ template <class F> inline F shadowFactor(const ShadowMap& map, Vec3<F> p) {
     return load(out, F{});
 }
 
-// One light's factors that md and ms multiply last: attenuation · max(n·l, 0) · light.diffuse
-// and attenuation · spec · light.specular. They need neither map, so the fragment shader
-// starts this long chain of dependent operations (normalize, pow) before it samples the maps,
-// and the core runs the sampler's work in its latency.
+// One light's factors that its colours and then md and ms multiply: attenuation · max(n·l, 0)
+// and attenuation · spec. They need neither map, so the fragment shader starts this long chain
+// of dependent operations (normalize, pow) before it samples the maps, and the core runs the
+// sampler's work in its latency. One vector each, not the light's colours times them (three
+// each): the factors wait in memory while the maps are sampled, and stores are what this
+// machine's cores have least of. (f · c) · md is the product phong.hpp rounds either way.
 template <class F> struct LightFactors {
-    Vec3<F> diffuse, specular;
+    F diffuse, specular;
 };
 
 template <class F>
@@ -91,8 +93,7 @@ PHONG_ALWAYS_INLINE LightFactors<F> lightFactors(const ShadingLight& s, Vec3<F> 
                                     bool blinn) {
     Incidence<F> in = incidence(s, worldPos);
     F spec = blinn ? blinnFactor(n, in.l, v, sh) : specularFactor(n, in.l, v, sh);
-    return {in.attenuation * max(dot(n, in.l), lanes<F>(0.0f)) * lanes3<F>(s.light.diffuse),
-            in.attenuation * spec * lanes3<F>(s.light.specular)};
+    return {in.attenuation * max(dot(n, in.l), lanes<F>(0.0f)), in.attenuation * spec};
 }
 
 // sum += the light's terms, in phong.hpp's order: diffuse, specular (both shadowed where the
@@ -100,13 +101,15 @@ PHONG_ALWAYS_INLINE LightFactors<F> lightFactors(const ShadingLight& s, Vec3<F> 
 template <class F>
 PHONG_ALWAYS_INLINE void addLight(Terms<F>& sum, const ShadingLight& s, const LightFactors<F>& f, const SurfaceColours<F>& m,
                      Vec3<F> worldPos) {
+    const Vec3<F> diffuseLight = f.diffuse * lanes3<F>(s.light.diffuse);
+    const Vec3<F> specularLight = f.specular * lanes3<F>(s.light.specular);
     if (!s.shadow) {
-        sum.diffuse += f.diffuse * m.md;
-        sum.specular += f.specular * m.ms;
+        sum.diffuse += diffuseLight * m.md;
+        sum.specular += specularLight * m.ms;
     } else { // issue 17: phong_lighting.glsl's PHONG_SHADOWS, on diffuse and specular only
         const F shadow = shadowFactor(*s.shadow, worldPos);
-        Vec3<F> diffuse = f.diffuse * m.md;
-        Vec3<F> specular = f.specular * m.ms;
+        Vec3<F> diffuse = diffuseLight * m.md;
+        Vec3<F> specular = specularLight * m.ms;
         sum.diffuse += shadow * diffuse;
         sum.specular += shadow * specular;
     }
