@@ -245,16 +245,15 @@ PHONG_ALWAYS_INLINE void packedLitColours(const FrameShading& frame, const Objec
         if (any) first[k] = quad::lightFactors(frame.lights[0], nk, vk, worldPosK, mat.shininess, frame.blinn);
         if (!firstOnly) n[k] = nk, v[k] = vk, worldPos[k] = worldPosK;
     }
-    Vec3<F16> texels[N];
-    if (o.colourMap.texture) {
-        alignas(64) std::uint32_t rgba[16 * N];
+    alignas(64) std::uint32_t rgba[16 * N]; // the texels, read back where each row's sums need them
+    if (o.colourMap.texture)
         detail::sampleLaneRowsRgba8Avx512(*o.colourMap.texture, p.value[kS], p.value[kT], p.level[0], p.weight[0], N,
                                           rgba);
-        for (int k = 0; k < N; ++k) texels[k] = fragment::texelChannels(_mm512_load_si512(rgba + 16 * k));
-    }
     for (int k = 0; k < N; ++k) {
-        const Vec3<F16> md = simd::opaque(
-            packedDiffuseOf(o, p, k, o.colourMap.texture ? texels[k] : simd::lanes3<F16>(o.colourMap.constant)));
+        const Vec3<F16> md = simd::opaque(packedDiffuseOf(o, p, k,
+                                                          o.colourMap.texture
+                                                              ? fragment::texelChannels(_mm512_load_si512(rgba + 16 * k))
+                                                              : simd::lanes3<F16>(o.colourMap.constant)));
         const Vec3<F16> ms = simd::opaque(packedTexel(o.specularMap, 1, p, k).x * simd::lanes3<F16>(mat.specular));
         const Vec3<F16> me = simd::opaque(packedTexel(o.emissiveMap, 2, p, k) * simd::lanes3<F16>(mat.emissive));
         quad::SurfaceColours<F16> m{md, ms, mat.ambient, me, mat.shininess, frame.blinn};
