@@ -338,8 +338,6 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
     packTo(p.value[kS] + at, lanes, s);
     packTo(p.value[kT] + at, lanes, t);
     const bool isLit = lit(frame);
-    alignas(64) float ss[16], ts[16];
-    simd::store(ss, s), simd::store(ts, t);
     float* const n[3] = {p.value[kN], p.value[kN + 1], p.value[kN + 2]};
     float* const v[3] = {p.value[kV], p.value[kV + 1], p.value[kV + 2]};
     float* const w[3] = {p.value[kWorld], p.value[kWorld + 1], p.value[kWorld + 2]};
@@ -374,14 +372,11 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
         packTo(p.pixel + at, lanes, _mm512_add_epi32(_mm512_mullo_epi32(row, _mm512_set1_epi32(img->width)), x));
     }
     // The maps' mip levels last: each is a call into the sampler's file, across which no vector
-    // stays in a register (the ABI saves none), so nothing of the above waits on the stack.
+    // stays in a register (the ABI saves none), so nothing of the above waits on the stack; s, t
+    // and the packing go in registers, the packed levels and weights straight to their rows.
     for (int m = 0; m < (isLit ? 3 : 1); ++m)
-        if (const Texture* texture = mapOf(o, m).texture) {
-            alignas(64) std::int32_t level[16], weight[16];
-            detail::quadMipAvx512(*texture, ss, ts, level, weight);
-            packTo(p.level[m] + at, lanes, _mm512_load_si512(level));
-            packTo(p.weight[m] + at, lanes, _mm512_load_si512(weight));
-        }
+        if (const Texture* texture = mapOf(o, m).texture)
+            detail::quadMipPackedAvx512(*texture, s, t, lanes.order, p.level[m] + at, p.weight[m] + at);
     p.count += __builtin_popcount(mask);
 }
 

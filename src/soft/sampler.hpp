@@ -13,6 +13,7 @@
 #include <phong/texture.hpp>
 
 #include <cstdint>
+#include <immintrin.h>
 
 namespace phong::soft {
 
@@ -76,6 +77,13 @@ void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float*
 bool packedLanesServe(const Texture& texture);
 void quadMipAvx512(const Texture& texture, const float* s, const float* t, std::int32_t level0[16],
                    std::int32_t weight[16]);
+#if defined(__AVX512F__)
+// quadMipAvx512 from and into registers, for the packed lanes: the levels and weights of 4 quads
+// whose coordinates are s, t, permuted by `order` (lane i gets lane order[i]'s) and stored at
+// level0[0..15] and weight[0..15].
+void quadMipPackedAvx512(const Texture& texture, __m512 s, __m512 t, __m512i order, std::int32_t* level0,
+                         std::int32_t* weight);
+#endif
 void sampleLanesAvx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
                        const std::int32_t* weight, QuadsRgb& out);
 // The same texels as RGBA8, alpha 255, of `rows` rows of 16 lanes side by side (the sampler's

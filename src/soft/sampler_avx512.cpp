@@ -244,7 +244,12 @@ struct MipLanes {
     const __m512 tx = _mm512_mul_ps(h, _mm512_sub_ps(t1, t0)), ty = _mm512_mul_ps(h, _mm512_sub_ps(t2, t0));
     const __m512 rhoX = _mm512_add_ps(_mm512_mul_ps(sx, sx), _mm512_mul_ps(tx, tx));
     const __m512 rhoY = _mm512_add_ps(_mm512_mul_ps(sy, sy), _mm512_mul_ps(ty, ty));
-    const __m512i bits = _mm512_castps_si512(_mm512_max_ps(rhoX, rhoY)); // rhoX > rhoY ? rhoX : rhoY
+    const __m512 rho = _mm512_max_ps(rhoX, rhoY); // rhoX > rhoY ? rhoX : rhoY
+    // Magnified everywhere (ρ < 1, so lod < 0): level 0 and no blend for every quad, the result
+    // the steps below reach by clamping, without them.
+    if (_mm512_cmp_ps_mask(rho, _mm512_set1_ps(1.0f), _CMP_LT_OQ) == 0xFFFF)
+        return {_mm512_setzero_si512(), _mm512_setzero_si512()};
+    const __m512i bits = _mm512_castps_si512(rho);
     const __m512i exponent = _mm512_sub_epi32(_mm512_and_si512(_mm512_srli_epi32(bits, 23), _mm512_set1_epi32(0xff)),
                                               _mm512_set1_epi32(128));
     const __m512 mantissa = _mm512_castsi512_ps(
@@ -442,6 +447,14 @@ void quadMipAvx512(const Texture& texture, const float* s, const float* t, std::
     const MipLanes mip = mipLanes(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t));
     _mm512_storeu_si512(level0, mip.level0);
     _mm512_storeu_si512(weight, mip.weight);
+}
+
+void quadMipPackedAvx512(const Texture& texture, __m512 s, __m512 t, __m512i order, std::int32_t* level0,
+                         std::int32_t* weight) {
+    MipLanes mip{_mm512_setzero_si512(), _mm512_setzero_si512()}; // not trilinear: one level, no blend
+    if (texture.filter == Filter::Trilinear) mip = mipLanes(texture, s, t);
+    _mm512_storeu_si512(level0, _mm512_permutexvar_epi32(order, mip.level0));
+    _mm512_storeu_si512(weight, _mm512_permutexvar_epi32(order, mip.weight));
 }
 
 namespace {
