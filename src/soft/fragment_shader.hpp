@@ -152,17 +152,6 @@ PHONG_ALWAYS_INLINE Vec3<F16> texelChannels(__m512i rgba) {
             F16(_mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 8), byte)), scale)),
             F16(_mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(rgba, 16), byte)), scale))};
 }
-
-// The texels of N batches in one sampler call (their LOD chains side by side), as texel() gives
-// them: RGBA8, then each channel v · (1/255) as the sampler makes it.
-template <int N>
-PHONG_ALWAYS_INLINE void colourTexels(const Texture& map, const F16 (&s)[N], const F16 (&t)[N], Vec3<F16> (&out)[N]) {
-    alignas(64) float ss[16 * N], ts[16 * N];
-    alignas(64) std::uint32_t rgba[16 * N];
-    for (int k = 0; k < N; ++k) store(ss + 16 * k, s[k]), store(ts + 16 * k, t[k]);
-    detail::sampleSpansRgba8Avx512(map, ss, ts, N, rgba);
-    for (int k = 0; k < N; ++k) out[k] = texelChannels(_mm512_load_si512(rgba + 16 * k));
-}
 #endif
 
 // ±1 per quad: −1 where twoSided flips a back face's normal toward the viewer.

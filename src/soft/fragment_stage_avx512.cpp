@@ -100,16 +100,23 @@ bool texelIsPixel(const FrameShading& frame, const ObjectShading& o) {
            o.material.diffuse == glm::vec3(1.0f);
 }
 
-// The N spans' texels, as shadeColours computes their texture coordinates, into rgba.
+// The N batches' texture coordinates, as shadeColours computes them, into s and t.
 template <int N>
-void spanTexels(const Texture& map, const fragment::QuadBatch<simd::F16> batch[N], std::uint32_t rgba[16 * N]) {
+PHONG_ALWAYS_INLINE void spanCoordinates(const fragment::QuadBatch<simd::F16> batch[N], float s[16 * N],
+                                         float t[16 * N]) {
     static_assert(N <= detail::kMaxSpanBatches);
-    alignas(64) float s[16 * N], t[16 * N];
     for (int k = 0; k < N; ++k) {
         const fragment::Pixels<simd::F16> p = fragment::pixelsOf(batch[k]);
         simd::store(s + 16 * k, fragment::varyingAt(batch[k], p, varying::uv));
         simd::store(t + 16 * k, fragment::varyingAt(batch[k], p, varying::uv + 1));
     }
+}
+
+// The N batches' texels into rgba.
+template <int N>
+void spanTexels(const Texture& map, const fragment::QuadBatch<simd::F16> batch[N], std::uint32_t rgba[16 * N]) {
+    alignas(64) float s[16 * N], t[16 * N];
+    spanCoordinates<N>(batch, s, t);
     detail::sampleSpansRgba8Avx512(map, s, t, N, rgba);
 }
 
@@ -118,10 +125,12 @@ void shadeSpans(const FrameShading& frame, const FragmentStage::Interpolants& in
     fragment::QuadBatch<simd::F16> batch[N];
     for (int k = 0; k < N; ++k) batch[k] = spanBatch(in, x + 8 * k, y);
     const ObjectShading& o = frame.objects[in.object];
-    if (texelIsPixel(frame, o)) {
-        alignas(64) std::uint32_t rgba[16 * N];
-        spanTexels<N>(*o.colourMap.texture, batch, rgba);
-        for (int k = 0; k < N; ++k) storeSpan(_mm512_load_si512(rgba + 16 * k), x + 8 * k, y, fb);
+    if (texelIsPixel(frame, o)) { // the sampler stores them itself: no trip through an array
+        alignas(64) float s[16 * N], t[16 * N];
+        spanCoordinates<N>(batch, s, t);
+        Image& img = *fb.image;
+        detail::sampleSpansToRowsAvx512(*o.colourMap.texture, s, t, N, img.at(x, img.height - 1 - y),
+                                        img.at(x, img.height - 2 - y));
         return;
     }
     simd::Vec3<simd::F16> c[N];

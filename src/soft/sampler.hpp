@@ -69,6 +69,11 @@ void sampleQuadsRgba8Avx512(const Texture& texture, const float* s, const float*
 // s[16k..16k+15], t[…] → out[16k..16k+15].
 inline constexpr int kMaxSpanBatches = 4;
 void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float* t, int count, std::uint32_t* out);
+// The same texels straight into an image, where they are the pixels (Shading::None, a white
+// colour map): batch k's 16 pixels, 4 quads side by side, as the 8 pixels from row0 + 32k bytes
+// and the 8 from row1 + 32k (the pixel rows of the quads' first and second lines).
+void sampleSpansToRowsAvx512(const Texture& texture, const float* s, const float* t, int count, std::uint8_t* row0,
+                             std::uint8_t* row1);
 // Packed lanes (fragment_stage_avx512.cpp: the covered pixels of several quads in one vector):
 // each lane brings the mip level and weight its quad's LOD gave. quadMipAvx512 computes them for
 // 4 quads in quad layout (as sampleQuadsAvx512 does); sampleLane*Avx512 then filter 16 lanes

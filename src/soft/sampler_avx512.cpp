@@ -412,9 +412,19 @@ void sampleQuadsRgba8Avx512(const Texture& texture, const float* s, const float*
     storeRgba8(rgba, out);
 }
 
-void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float* t, int count, std::uint32_t* out) {
+namespace {
+
+// sampleSpansRgba8Avx512's work, each batch's 16 texels (RGBA8, alpha 255) handed to put(k, rgba).
+template <class Put>
+[[gnu::always_inline]] inline void sampleSpans(const Texture& texture, const float* s, const float* t, int count,
+                                               Put put) {
+    const __m512i alpha = _mm512_set1_epi32(std::int32_t(0xFF000000u));
     if (!vectorFilter(texture) || texture.filter != Filter::Trilinear) {
-        for (int k = 0; k < count; ++k) sampleQuadsRgba8Avx512(texture, s + 16 * k, t + 16 * k, out + 16 * k);
+        for (int k = 0; k < count; ++k) {
+            alignas(64) std::uint32_t rgba[16];
+            sampleQuadsRgba8Avx512(texture, s + 16 * k, t + 16 * k, rgba);
+            put(k, _mm512_load_si512(rgba));
+        }
         return;
     }
     // Every batch's LOD first: these chains have no branch and run side by side; each
@@ -424,11 +434,30 @@ void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float*
         mip[k] = mipLanes(texture, _mm512_loadu_ps(s + 16 * k), _mm512_loadu_ps(t + 16 * k));
     for (int k = 0; k < count; ++k) {
         __m512i rgba;
-        if (trilinearTexels(texture, mip[k], _mm512_loadu_ps(s + 16 * k), _mm512_loadu_ps(t + 16 * k), rgba))
-            storeRgba8(rgba, out + 16 * k);
-        else
-            eachQuadRgba8(texture, s + 16 * k, t + 16 * k, out + 16 * k);
+        if (trilinearTexels(texture, mip[k], _mm512_loadu_ps(s + 16 * k), _mm512_loadu_ps(t + 16 * k), rgba)) {
+            put(k, _mm512_or_si512(rgba, alpha));
+        } else {
+            alignas(64) std::uint32_t each[16];
+            eachQuadRgba8(texture, s + 16 * k, t + 16 * k, each);
+            put(k, _mm512_load_si512(each));
+        }
     }
+}
+
+} // namespace
+
+void sampleSpansRgba8Avx512(const Texture& texture, const float* s, const float* t, int count, std::uint32_t* out) {
+    sampleSpans(texture, s, t, count, [out](int k, __m512i rgba) { _mm512_storeu_si512(out + 16 * k, rgba); });
+}
+
+void sampleSpansToRowsAvx512(const Texture& texture, const float* s, const float* t, int count, std::uint8_t* row0,
+                             std::uint8_t* row1) {
+    sampleSpans(texture, s, t, count, [row0, row1](int k, __m512i rgba) {
+        // Lanes are quad pixels (x, y), (x+1, y), (x, y+1), (x+1, y+1) of 4 quads: rows apart.
+        rgba = _mm512_permutexvar_epi32(_mm512_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13, 2, 3, 6, 7, 10, 11, 14, 15), rgba);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(row0 + 32 * k), _mm512_castsi512_si256(rgba));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(row1 + 32 * k), _mm512_extracti64x4_epi64(rgba, 1));
+    });
 }
 
 } // namespace phong::soft::detail
