@@ -147,7 +147,7 @@ void texelAddresses(const LevelLanes& level, __m512i at, __m512i& lo, __m512i& h
                                              __m512i& v01, __m512i& v10, __m512i& v11) {
     if (!level.base) return false;
     const int width = _mm_cvtsi128_si32(_mm512_castsi512_si128(level.width));
-    const int height = level.texels / std::max(width, 1);
+    const int height = _mm_cvtsi128_si32(_mm512_castsi512_si128(level.height)); // one level: every lane's
     if (width < 16 || height < 4) return false;
     const int bx = std::clamp(_mm_cvtsi128_si32(_mm512_castsi512_si128(x.i0)) - 2, 0, width - 16);
     const int by = std::clamp(_mm_cvtsi128_si32(_mm512_castsi512_si128(y.i0)) - 1, 0, height - 4);
