@@ -1,6 +1,7 @@
 // Framebuffer: clear and store with llvmpipe's float → unorm8 conversion (cvtps2dq).
 #include "soft/framebuffer.hpp"
 
+#include "soft/fragment_stage.hpp"
 #include "shading/phong.hpp"
 
 #include <algorithm>
@@ -18,12 +19,36 @@ Framebuffer makeFramebuffer(Image& image, glm::vec4 background) {
 // Most of a frame is often background (the chapter's teapot covers 7 % of a 1080p frame):
 // streaming stores write it without first reading each line into the cache, which halves
 // the memory traffic of 8 MB per frame. Unaligned heads and tails go pixel by pixel.
+namespace {
+
+// With AVX-512 the aligned middle of each row goes 64 bytes a store, a quarter of the stores
+// (stores are what this machine's cores issue slowest: design notes, "Session 12"); the
+// background-only frame's tile pass went 0.16–0.17 → 0.15–0.16 ms, the rest is memory's.
+__attribute__((target("avx512f"))) void fillRowsAvx512(Image& img, int x0, int x1, int y0, int y1,
+                                                      std::uint32_t pixel) {
+    const __m128i four = _mm_set1_epi32(std::int32_t(pixel));
+    const __m512i sixteen = _mm512_set1_epi32(std::int32_t(pixel));
+    for (int y = y0; y < y1; ++y) {
+        std::uint8_t* p = img.at(x0, img.height - 1 - y);
+        std::uint8_t* end = p + std::size_t(x1 - x0) * 4;
+        for (; p < end && (reinterpret_cast<std::uintptr_t>(p) & 15) != 0; p += 4) std::memcpy(p, &pixel, 4);
+        for (; p + 16 <= end && (reinterpret_cast<std::uintptr_t>(p) & 63) != 0; p += 16)
+            _mm_stream_si128(reinterpret_cast<__m128i*>(p), four);
+        for (; p + 64 <= end; p += 64) _mm512_stream_si512(reinterpret_cast<__m512i*>(p), sixteen);
+        for (; p + 16 <= end; p += 16) _mm_stream_si128(reinterpret_cast<__m128i*>(p), four);
+        for (; p < end; p += 4) std::memcpy(p, &pixel, 4);
+    }
+}
+
+} // namespace
+
 void fillBackground(const Framebuffer& fb, int x0, int y0, int w, int h) {
     Image& img = *fb.image;
     int x1 = std::min(x0 + w, img.width), y1 = std::min(y0 + h, img.height);
     if (x1 <= x0) return;
     std::uint32_t pixel;
     std::memcpy(&pixel, fb.background, 4);
+    if (avx512Available()) return fillRowsAvx512(img, x0, x1, y0, y1, pixel);
     const __m128i four = _mm_set1_epi32(std::int32_t(pixel));
     for (int y = y0; y < y1; ++y) {
         std::uint8_t* p = img.at(x0, img.height - 1 - y);
