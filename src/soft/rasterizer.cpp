@@ -215,6 +215,18 @@ void clearCoveredRows(TileBuffers& buffers) {
     }
 }
 
+bool startTileWithCoveringTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b) {
+    // rasterizeTriangle's whole-tile case on cleared buffers: no region is hidden (every bound is
+    // the clear depth), so every block is depth-tested whole.
+    if (t.small || t.minX > tileX || t.minY > tileY || t.maxX < tileX + kTileSize - 1 || t.maxY < tileY + kTileSize - 1)
+        return false;
+    EdgeAtBlock at[3];
+    unsigned partial;
+    if (classify(t, tileX, tileY, kTileSize, at, partial) != Cover::Full) return false;
+    writeCoveringTriangleAvx512(t, id, tileX, tileY, b);
+    return true;
+}
+
 std::uint32_t depthUnorm24(float z) {
     return std::uint32_t(_mm_cvtss_si32(_mm_set_ss(std::clamp(z, 0.0f, 1.0f) * 16777215.0f)));
 }

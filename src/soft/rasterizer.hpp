@@ -32,6 +32,15 @@ void clearTile(TileBuffers& buffers);
 // The same for buffers that clearTile cleared and the rasterizer then wrote.
 void clearCoveredRows(TileBuffers& buffers);
 
+// clearCoveredRows and then rasterizeTriangle(t, id, …, avx512 = true) in one, where t is the
+// tile's first triangle and covers every pixel of the tile (a full-frame plane's): each row of
+// depth and ids written once, neither cleared first nor read. Returns false, and leaves the
+// buffers as they are, where t does not cover the whole tile. Call only where avx512Available().
+bool startTileWithCoveringTriangle(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY,
+                                   TileBuffers& buffers);
+// Its AVX-512 part (rasterizer_avx512.cpp): t covers the tile.
+void writeCoveringTriangleAvx512(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& buffers);
+
 // z_w → the 24-bit unorm llvmpipe stores: round(clamp(z, 0, 1) · (2^24 − 1)), to nearest even
 // (lp_bld_conv.c: lp_build_clamped_float_to_unsigned_norm for 24 bits).
 std::uint32_t depthUnorm24(float z);

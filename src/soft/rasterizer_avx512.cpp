@@ -48,6 +48,35 @@ __m512i depthTest16(TileBuffers& b, std::size_t at, __m512 zx, float dady, int y
 
 } // namespace
 
+void writeCoveringTriangleAvx512(const SetupTriangle& t, std::uint32_t id, int tileX, int tileY, TileBuffers& b) {
+    // Against the clear depth 2^24 − 1 a pixel passes where its depth is below it: depthTest16's
+    // result on a cleared row, without the load. Every row covered, every block's bound exact.
+    const __m512i clear = _mm512_set1_epi32((1 << 24) - 1), idv = _mm512_set1_epi32(std::int32_t(id));
+    __m512 zx[TileBuffers::kBlocksPerRow];
+    for (int k = 0; k < TileBuffers::kBlocksPerRow; ++k) zx[k] = zAlongRow(t, tileX + 16 * k);
+    for (int by = 0; by < TileBuffers::kBlocksPerRow; ++by) {
+        __m512i most[TileBuffers::kBlocksPerRow];
+        for (__m512i& m : most) m = _mm512_setzero_si512();
+        for (int ly = 16 * by; ly < 16 * by + 16; ++ly) {
+            const __m512 dy = _mm512_mul_ps(_mm512_set1_ps(t.z.dady), _mm512_set1_ps(float(tileY + ly)));
+            for (int k = 0; k < TileBuffers::kBlocksPerRow; ++k) {
+                __m512 z = _mm512_add_ps(zx[k], dy);
+                z = _mm512_min_ps(_mm512_max_ps(z, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+                const __m512i zq = _mm512_cvtps_epi32(_mm512_mul_ps(z, _mm512_set1_ps(16777215.0f)));
+                const __mmask16 pass = _mm512_cmplt_epi32_mask(zq, clear);
+                const __m512i depth = _mm512_mask_blend_epi32(pass, clear, zq);
+                const std::size_t at = std::size_t(ly * kTileSize + 16 * k);
+                _mm512_store_si512(&b.depth[at], depth);
+                _mm512_store_si512(&b.id[at], _mm512_maskz_mov_epi32(pass, idv));
+                most[k] = _mm512_max_epu32(most[k], depth);
+            }
+        }
+        for (int k = 0; k < TileBuffers::kBlocksPerRow; ++k)
+            b.blockMax[by * TileBuffers::kBlocksPerRow + k] = std::uint32_t(_mm512_reduce_max_epu32(most[k]));
+    }
+    std::fill(std::begin(b.rowCovered), std::end(b.rowCovered), std::uint8_t(1));
+}
+
 std::uint32_t depthTestCoveredBlockAvx512(const SetupTriangle& t, std::uint32_t id, int x, int x0, int x1, int y0,
                                           int y1, int tileX, int tileY, TileBuffers& b) {
     const __m512 zx = zAlongRow(t, x);

@@ -198,5 +198,61 @@ TEST(Rasterizer, HiddenBlocksAreSkippedWithoutChangingDepthOrIds) {
     }
 }
 
+// A tile's first triangle that covers it, written without a clear (startTileWithCoveringTriangle),
+// leaves the buffers — depth, ids, covered rows and block bounds — exactly as clearing the
+// last frame's rows and drawing it do, also where its depth reaches 1 and beyond (those pixels
+// fail against the clear depth) or below 0; and a first triangle that leaves a pixel of the
+// tile uncovered is refused with the buffers untouched.
+TEST(Rasterizer, CoveringFirstTriangleLeavesTheTileAsClearingAndDrawingIt) {
+    if (!avx512Available()) GTEST_SKIP() << "this CPU has no AVX-512: tiles are always cleared";
+    std::mt19937 rng(29);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f), tilt(-0.004f, 0.004f);
+    const std::vector<SetupTriangle> before = randomTriangles(rng, 40.0f, 400); // last frame's, in some tiles
+    int covering = 0, refused = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        // A large triangle over the 192×192 frame (or, every fourth, one that leaves a corner
+        // of some tile out), a depth plane from below 0 to beyond 1, then a few more.
+        const float near = 1.3f * unit(rng) - 0.15f;
+        const float reach = trial % 4 == 3 ? 150.0f : 500.0f;
+        auto depthAt = [&](float x, float y) { return near + tilt(rng) * x + tilt(rng) * y; };
+        const glm::vec4 w[3] = {{-4.0f, -4.0f, depthAt(0, 0), 1.0f},
+                                {reach, -4.0f, depthAt(reach, 0), 1.0f},
+                                {-4.0f, reach, depthAt(0, reach), 1.0f}};
+        std::vector<SetupTriangle> tris(1);
+        int order[3];
+        ASSERT_TRUE(setupTriangle(w, Cull::None, 192, 192, tris[0], order));
+        const std::vector<SetupTriangle> more = randomTriangles(rng, 60.0f, 30);
+        tris.insert(tris.end(), more.begin(), more.end());
+        for (int tile = 0; tile < 9; ++tile) {
+            const int tileX = (tile % 3) * kTileSize, tileY = (tile / 3) * kTileSize;
+            auto cleared = std::make_unique<TileBuffers>(), started = std::make_unique<TileBuffers>();
+            clearTile(*cleared);
+            if (trial % 2 == 0) // else a tile that nothing covered last frame
+                for (std::size_t i = 0; i < before.size(); ++i)
+                    rasterizeTriangle(before[i], std::uint32_t(i + 1), tileX, tileY, *cleared, true, true);
+            std::memcpy(started.get(), cleared.get(), sizeof(TileBuffers));
+            clearCoveredRows(*cleared);
+            std::size_t first = 0;
+            if (startTileWithCoveringTriangle(tris[0], 1, tileX, tileY, *started)) {
+                first = 1, ++covering;
+            } else {
+                ++refused;
+                clearCoveredRows(*started);
+            }
+            if (first == 0) { // refused: untouched, so clearing it gives the same
+                ASSERT_EQ(std::memcmp(started.get(), cleared.get(), sizeof(TileBuffers)), 0) << "tile " << tile;
+            }
+            for (std::size_t i = 0; i < tris.size(); ++i) {
+                rasterizeTriangle(tris[i], std::uint32_t(i + 1), tileX, tileY, *cleared, true, true);
+                if (i >= first) rasterizeTriangle(tris[i], std::uint32_t(i + 1), tileX, tileY, *started, true, true);
+            }
+            ASSERT_EQ(std::memcmp(cleared.get(), started.get(), sizeof(TileBuffers)), 0)
+                << "trial " << trial << " tile " << tile << (first ? " (covering)" : " (refused)");
+        }
+    }
+    EXPECT_GT(covering, 300);
+    EXPECT_GT(refused, 30);
+}
+
 } // namespace
 } // namespace phong::soft

@@ -124,10 +124,11 @@ struct TileScratch {
 
 // Pass 1 of a tile. A dense mesh's triangle records are scattered over its chunks and long out
 // of cache: each is fetched a few triangles ahead, which no hardware prefetcher can guess.
-void rasterizeTiles(std::span<const TileTriangle> triangles, int tileX, int tileY, TileBuffers& buffers, bool avx2,
-                    bool avx512) {
+// Triangles from `first` on (their ids 1 + their index, as every triangle's).
+void rasterizeTiles(std::span<const TileTriangle> triangles, std::size_t first, int tileX, int tileY,
+                    TileBuffers& buffers, bool avx2, bool avx512) {
     constexpr std::size_t kAhead = 8;
-    for (std::size_t i = 0; i < triangles.size(); ++i) {
+    for (std::size_t i = first; i < triangles.size(); ++i) {
         if (i + kAhead < triangles.size()) {
             const char* next = reinterpret_cast<const char*>(triangles[i + kAhead].triangle);
             __builtin_prefetch(next), __builtin_prefetch(next + sizeof(SetupTriangle) - 1);
@@ -282,10 +283,17 @@ void SoftRenderer::runTiles(const FrameShading& frame, std::span<const TriangleC
             for (std::uint32_t k = chunk.binStart[tile]; k < chunk.binStart[tile + 1]; ++k)
                 s.triangles.push_back({&chunk.triangles[chunk.binTriangles[k]], &chunk});
         if (samples > 1) return runMsaaTile(s, frame, tileX, tileY, fb, avx512);
-        if (s.fresh) clearTile(*s.buffers);
-        else clearCoveredRows(*s.buffers);
+        // A tile whose first triangle covers it (a full-frame plane's) is not cleared: that
+        // triangle writes every row of it as clearing and drawing it would leave them.
+        std::size_t first = 0;
+        if (s.fresh)
+            clearTile(*s.buffers);
+        else if (avx512 && startTileWithCoveringTriangle(*s.triangles[0].triangle, 1, tileX, tileY, *s.buffers))
+            first = 1;
+        else
+            clearCoveredRows(*s.buffers);
         s.fresh = false;
-        rasterizeTiles(s.triangles, tileX, tileY, *s.buffers, avx2, avx512);
+        rasterizeTiles(s.triangles, first, tileX, tileY, *s.buffers, avx2, avx512);
         s.fragmentsShaded += s.fragments.shadeTile(frame, s.triangles, *s.buffers, tileX, tileY, fb);
     });
 }

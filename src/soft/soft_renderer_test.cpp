@@ -69,6 +69,29 @@ TEST(SoftRenderer, ImagesAreByteIdenticalForAnyThreadCount) {
     }
 }
 
+// A renderer reuses its tile buffers from frame to frame, and a tile whose first triangle
+// covers it is not cleared (rasterizer.hpp: startTileWithCoveringTriangle): frames drawn after
+// other scenes — the teapot, the plane and two stacked planes, in turns — equal the same
+// frames drawn by a new renderer.
+TEST(SoftRenderer, FramesAfterOtherScenesEqualFirstFrames) {
+    Scene plane = topDownScene(), stacked = topDownScene(), teapot;
+    plane.objects = {planeObject(40.0f, 0.0f, {1, 1, 1})};
+    stacked.objects = {planeObject(40.0f, 0.0f, {1, 0, 0}), planeObject(40.0f, 2.0f, {0, 1, 0}),
+                       planeObject(40.0f, -2.0f, {0, 0, 1})};
+    Object pot;
+    pot.mesh = std::make_shared<Mesh>(makeTeapot(6));
+    teapot.objects = {pot};
+    RenderOptions options;
+    options.width = 300, options.height = 200, options.threads = 2;
+    const Scene* scenes[] = {&plane, &teapot, &stacked, &plane, &stacked, &teapot, &plane};
+    std::unique_ptr<Renderer> reused = makeSoftRenderer();
+    for (std::size_t k = 0; k < std::size(scenes); ++k) {
+        const Image again = reused->render(*scenes[k], options);
+        const Image first = makeSoftRenderer()->render(*scenes[k], options);
+        ASSERT_EQ(again.pixels, first.pixels) << "frame " << k;
+    }
+}
+
 TEST(SoftRenderer, LitPlaneCentreEqualsThePhongModel) {
     Scene scene = topDownScene();
     scene.objects = {planeObject(20.0f, 0.0f, {0.8f, 0.6f, 0.4f})};
