@@ -16,9 +16,6 @@ Framebuffer makeFramebuffer(Image& image, glm::vec4 background) {
     return fb;
 }
 
-// Most of a frame is often background (the chapter's teapot covers 7 % of a 1080p frame):
-// streaming stores write it without first reading each line into the cache, which halves
-// the memory traffic of 8 MB per frame. Unaligned heads and tails go pixel by pixel.
 namespace {
 
 // With AVX-512 the aligned middle of each row goes 64 bytes a store, a quarter of the stores
@@ -42,6 +39,9 @@ __attribute__((target("avx512f"))) void fillRowsAvx512(Image& img, int x0, int x
 
 } // namespace
 
+// Most of a frame is often background (the chapter's teapot covers 7 % of a 1080p frame):
+// streaming stores write it without first reading each line into the cache, which halves
+// the memory traffic of 8 MB per frame. Unaligned heads and tails go pixel by pixel.
 void fillBackground(const Framebuffer& fb, int x0, int y0, int w, int h) {
     Image& img = *fb.image;
     int x1 = std::min(x0 + w, img.width), y1 = std::min(y0 + h, img.height);

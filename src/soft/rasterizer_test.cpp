@@ -214,7 +214,8 @@ TEST(Rasterizer, CoveringFirstTriangleLeavesTheTileAsClearingAndDrawingIt) {
         // of some tile out), a depth plane from below 0 to beyond 1, then a few more.
         const float near = 1.3f * unit(rng) - 0.15f;
         const float reach = trial % 4 == 3 ? 150.0f : 500.0f;
-        auto depthAt = [&](float x, float y) { return near + tilt(rng) * x + tilt(rng) * y; };
+        const float dx = tilt(rng), dy = tilt(rng);
+        auto depthAt = [&](float x, float y) { return near + dx * x + dy * y; };
         const glm::vec4 w[3] = {{-4.0f, -4.0f, depthAt(0, 0), 1.0f},
                                 {reach, -4.0f, depthAt(reach, 0), 1.0f},
                                 {-4.0f, reach, depthAt(0, reach), 1.0f}};
@@ -225,11 +226,16 @@ TEST(Rasterizer, CoveringFirstTriangleLeavesTheTileAsClearingAndDrawingIt) {
         tris.insert(tris.end(), more.begin(), more.end());
         for (int tile = 0; tile < 9; ++tile) {
             const int tileX = (tile % 3) * kTileSize, tileY = (tile / 3) * kTileSize;
+            // As the binner hands them out: only triangles whose bounds reach into the tile.
+            auto inTile = [&](const SetupTriangle& t) {
+                return t.maxX >= tileX && t.minX < tileX + kTileSize && t.maxY >= tileY && t.minY < tileY + kTileSize;
+            };
             auto cleared = std::make_unique<TileBuffers>(), started = std::make_unique<TileBuffers>();
             clearTile(*cleared);
             if (trial % 2 == 0) // else a tile that nothing covered last frame
                 for (std::size_t i = 0; i < before.size(); ++i)
-                    rasterizeTriangle(before[i], std::uint32_t(i + 1), tileX, tileY, *cleared, true, true);
+                    if (inTile(before[i]))
+                        rasterizeTriangle(before[i], std::uint32_t(i + 1), tileX, tileY, *cleared, true, true);
             std::memcpy(started.get(), cleared.get(), sizeof(TileBuffers));
             clearCoveredRows(*cleared);
             std::size_t first = 0;
@@ -243,6 +249,7 @@ TEST(Rasterizer, CoveringFirstTriangleLeavesTheTileAsClearingAndDrawingIt) {
                 ASSERT_EQ(std::memcmp(started.get(), cleared.get(), sizeof(TileBuffers)), 0) << "tile " << tile;
             }
             for (std::size_t i = 0; i < tris.size(); ++i) {
+                if (!inTile(tris[i])) continue;
                 rasterizeTriangle(tris[i], std::uint32_t(i + 1), tileX, tileY, *cleared, true, true);
                 if (i >= first) rasterizeTriangle(tris[i], std::uint32_t(i + 1), tileX, tileY, *started, true, true);
             }
