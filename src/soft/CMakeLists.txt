@@ -16,4 +16,4 @@ endif()
 set_source_files_properties(fragment_stage_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PHONG_AVX512_FLAGS};-mfma;-ffp-contract=fast")
 # The 4× resolve's listing also finds a quad's distinct triangles with AVX-512 CD (vpconflictd).
 set_source_files_properties(resolve_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PHONG_AVX512_FLAGS};-mavx512cd;-ffp-contract=off")
-set_source_files_properties(sampler_avx512.cpp rasterizer_avx512.cpp rasterizer_msaa_avx512.cpp setup_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PHONG_AVX512_FLAGS};-ffp-contract=off")
+set_source_files_properties(sampler_avx512.cpp sampler_lanes_avx512.cpp rasterizer_avx512.cpp rasterizer_msaa_avx512.cpp setup_avx512.cpp PROPERTIES COMPILE_OPTIONS "${PHONG_AVX512_FLAGS};-ffp-contract=off")
