@@ -259,6 +259,22 @@ void prefetchVertices(const FrameShading& frame, const TileTriangle& t) {
     }
 }
 
+// PREFETCHW: the line into this core's cache, owned, as a store would take it, without anything
+// waiting for it. A read prefetch (prefetcht0) in its place gave back most of the gain. Every
+// AVX-512 CPU has the instruction, which GCC emits for __builtin_prefetch only in files compiled
+// for it (this one is not).
+inline void prefetchForWriting(const char* p) { asm volatile("prefetchw %0" ::"m"(*p)); }
+
+// Rows y and y + 1 (GL window rows; the second only where rows > 1) of the image, w pixels from
+// x: every line they touch.
+void prefetchRowPairForWriting(const Image& img, int x, int y, int w, int rows) {
+    for (int r = 0; r < 2 && r < rows; ++r) {
+        const char* p = reinterpret_cast<const char*>(img.at(x, img.height - 1 - (y + r)));
+        for (int b = 0; b < w * 4; b += 64) prefetchForWriting(p + b);
+        prefetchForWriting(p + w * 4 - 1);
+    }
+}
+
 } // namespace
 
 const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShading& frame, const TileTriangle& t,
@@ -391,7 +407,18 @@ std::uint32_t FragmentStage::shadeTile(const FrameShading& frame, std::span<cons
     slot_.assign(triangles.size(), 0), slots_ = 0;
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     if (triangles.size() >= kPrebuiltFrom) prebuildInterpolants(frame, triangles, buffers, h);
+    // A covered row pair's image lines are fetched for writing while the row pair before it is
+    // shaded: its stores then find them in the cache. Where another renderer's frame or any other
+    // work has pushed the image out of the caches (the speed suite's turns), each store's line
+    // otherwise came from memory when the store reached it, one after another: the full-frame lit
+    // plane 0.93× the time with this (docs/design-notes.md, "Session 14").
+    auto fetch = [&](int ly) {
+        if (batch_ == 4 && ly < h && buffers.rowCovered[ly >> 1])
+            prefetchRowPairForWriting(img, tileX, tileY + ly, w, h - ly);
+    };
+    fetch(0);
     for (int ly = 0; ly < h; ly += 2) {
+        fetch(ly + 2);
         if (buffers.rowCovered[ly >> 1])
             shaded += shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
         else
