@@ -7,6 +7,7 @@
 #include "shading/faces.hpp"
 #include "shading/phong.hpp"
 #include "soft/fragment_shader.hpp"
+#include "soft/prefetch.hpp"
 #include "soft/setup.hpp"
 
 #include <phong/error.hpp>
@@ -259,20 +260,11 @@ void prefetchVertices(const FrameShading& frame, const TileTriangle& t) {
     }
 }
 
-// PREFETCHW: the line into this core's cache, owned, as a store would take it, without anything
-// waiting for it. A read prefetch (prefetcht0) in its place gave back most of the gain. Every
-// AVX-512 CPU has the instruction, which GCC emits for __builtin_prefetch only in files compiled
-// for it (this one is not).
-inline void prefetchForWriting(const char* p) { asm volatile("prefetchw %0" ::"m"(*p)); }
-
 // Rows y and y + 1 (GL window rows; the second only where rows > 1) of the image, w pixels from
-// x: every line they touch.
+// x, fetched for writing.
 void prefetchRowPairForWriting(const Image& img, int x, int y, int w, int rows) {
-    for (int r = 0; r < 2 && r < rows; ++r) {
-        const char* p = reinterpret_cast<const char*>(img.at(x, img.height - 1 - (y + r)));
-        for (int b = 0; b < w * 4; b += 64) prefetchForWriting(p + b);
-        prefetchForWriting(p + w * 4 - 1);
-    }
+    for (int r = 0; r < 2 && r < rows; ++r)
+        prefetchRangeForWriting(img.at(x, img.height - 1 - (y + r)), std::size_t(w) * 4);
 }
 
 } // namespace
@@ -408,10 +400,7 @@ std::uint32_t FragmentStage::shadeTile(const FrameShading& frame, std::span<cons
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     if (triangles.size() >= kPrebuiltFrom) prebuildInterpolants(frame, triangles, buffers, h);
     // A covered row pair's image lines are fetched for writing while the row pair before it is
-    // shaded: its stores then find them in the cache. Where another renderer's frame or any other
-    // work has pushed the image out of the caches (the speed suite's turns), each store's line
-    // otherwise came from memory when the store reached it, one after another: the full-frame lit
-    // plane 0.93× the time with this (docs/design-notes.md, "Session 14").
+    // shaded (prefetch.hpp): the full-frame lit plane 0.93× the time in the suite's turns.
     auto fetch = [&](int ly) {
         if (batch_ == 4 && ly < h && buffers.rowCovered[ly >> 1])
             prefetchRowPairForWriting(img, tileX, tileY + ly, w, h - ly);

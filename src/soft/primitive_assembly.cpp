@@ -4,6 +4,7 @@
 
 #include "soft/clipper.hpp"
 #include "soft/fragment_stage.hpp" // avx2Available
+#include "soft/prefetch.hpp"
 #include "soft/setup.hpp"
 
 #include <phong/error.hpp>
@@ -73,6 +74,10 @@ struct SetupBatch {
             // over its fields' narrower stores, failed store forwards that led assembly's time.
             const std::size_t n = chunk.triangles.size();
             chunk.triangles.resize(n + std::size_t(count));
+            // The next batch's records (prefetch.hpp), within the capacity a chunk keeps from frame
+            // to frame: the teapot's geometry pass 0.75× the time in the suite's turns.
+            if (wide && n + 2 * std::size_t(count) <= chunk.triangles.capacity())
+                prefetchRangeForWriting(chunk.triangles.data() + n + count, std::size_t(count) * sizeof(SetupTriangle));
             int order[16][3];
             SetupTriangle* t = chunk.triangles.data() + n;
             const bool msaa = in.samples > 1;
