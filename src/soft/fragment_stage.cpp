@@ -13,6 +13,7 @@
 #include <phong/error.hpp>
 
 #include <atomic>
+#include <cstddef>
 
 namespace phong::soft {
 
@@ -172,6 +173,7 @@ FrameShading frameShading(const Scene& scene, const RenderOptions& options, std:
         f.objects.push_back(objectShading(scene.objects[i], vertices[i], *meshes[i], options));
     for (const Light& light : scene.lights)
         f.lights.push_back({light, glm::normalize(light.direction), glm::normalize(light.spotDirection)});
+    for (const VertexBuffer& v : vertices) f.stride = std::max(f.stride, v.stride);
     // worldPos: point and spot lights, and shadows (their maps are attached after this, so any
     // light that may cast one counts).
     bool worldPos = false;
@@ -272,9 +274,9 @@ void prefetchRowPairForWriting(const Image& img, int x, int y, int w, int rows) 
 const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShading& frame, const TileTriangle& t,
                                                                std::uint32_t index) {
     std::uint32_t& slot = slot_[index];
-    if (slot) return cache_[slot - 1];
+    if (slot) return slotAt(slot - 1);
     slot = ++slots_;
-    Interpolants& in = cache_[slot - 1];
+    Interpolants& in = slotAt(slot - 1);
     const bool avx2 = batch_ > 1 && !forcedSse2Planes.load(std::memory_order_relaxed); // batch_ > 1: avx2Available()
     (avx2 ? buildAvx2 : buildSse2)(frame, t, in);
     return in;
@@ -395,7 +397,11 @@ std::uint32_t FragmentStage::shadeTile(const FrameShading& frame, std::span<cons
         return 0;
     }
     std::uint32_t shaded = 0;
-    cache_.resize(std::max(cache_.size(), triangles.size()));
+    // Packed slots (slotAt): the frame's planes and the 4 bytes planeAt reads past the last; the
+    // last slot's whole struct inside the vector.
+    static_assert(alignof(Interpolants) == 4 && sizeof(Interpolants) % 4 == 0);
+    slotWords_ = (offsetof(Interpolants, attribute) + sizeof(Plane) * std::size_t(frame.stride) + sizeof(float)) / 4;
+    cache_.resize(std::max(cache_.size(), triangles.size() * slotWords_ + sizeof(Interpolants) / 4));
     slot_.assign(triangles.size(), 0), slots_ = 0;
     batch_ = avx512Available() ? 4 : avx2Available() ? 2 : 1;
     if (triangles.size() >= kPrebuiltFrom) prebuildInterpolants(frame, triangles, buffers, h);

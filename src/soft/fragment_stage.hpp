@@ -66,6 +66,9 @@ struct FrameShading {
     // where no light needs it, v_normal in flat shading, all but v_texCoord and after in Vertex
     // and None). The shader may still evaluate them (litColours' worldPos): stale, unused values.
     int firstVarying = 0;
+    // The largest vertex stride (VertexBuffer::stride) of the frame's objects: the planes an
+    // Interpolants slot holds (FragmentStage::slotAt).
+    int stride = varying::uv + 2;
 };
 
 FrameShading frameShading(const Scene& scene, const RenderOptions& options, std::span<const VertexBuffer> vertices,
@@ -121,8 +124,11 @@ class FragmentStage {
     void shadeQuadList(const FrameShading& frame, std::span<const TileTriangle> triangles,
                        std::span<const MsaaQuad> quads, std::uint32_t* rgba);
 
-    // The per-triangle fields first, beside 1/w: with the 11 planes of Shading::Fragment they
-    // fill 3 cache lines, not 4 (a tile of 1-pixel triangles holds some 4,000 of these).
+    // The per-triangle fields first, beside 1/w. A tile's are stored packed (slotAt): each slot
+    // holds the planes below the frame's stride, and the next slot begins where the frame's
+    // planes end, over the rest of this one — so an Interpolants is never copied whole, and only
+    // its fields and planes below the stride are written. (Shading::Fragment's 11 planes: 164
+    // bytes a triangle instead of 308; a tile of 1-pixel triangles holds some 4,000 of these.)
     struct Interpolants {
         Plane oneOverW;
         bool front = true;
@@ -161,7 +167,12 @@ class FragmentStage {
     // Slots in the order triangles are first seen, not by id: the visible triangles' planes lie
     // together (a dense mesh's ids are half hidden back faces, or more), so a tile's writes stay
     // within fewer cache lines and stream, instead of spreading over 300 bytes × every id.
-    std::vector<Interpolants> cache_;
+    // Slot i of the tile's interpolants: slotWords_ 4-byte words from cache_'s word i · slotWords_.
+    Interpolants& slotAt(std::uint32_t i) {
+        return *reinterpret_cast<Interpolants*>(cache_.data() + std::size_t(i) * slotWords_);
+    }
+    std::vector<std::uint32_t> cache_;
+    std::size_t slotWords_ = sizeof(Interpolants) / 4;
     std::vector<std::uint32_t> slot_; // per triangle of the tile: 1 + its slot in cache_, 0 until seen
     std::uint32_t slots_ = 0;
     std::vector<std::uint8_t> shown_;         // prebuildInterpolants: per id (0: none), whether a pixel shows it
