@@ -339,6 +339,8 @@ void shadeQuadsAvx512(const FrameShading& frame, const FragmentStage::QuadJob jo
 // spans of 8×2, each shaded as 4 quads by shadeStoreQuadsAvx512's code, up to kSpansAtOnce
 // of them together (shadeColours), and stored straight into the framebuffer.
 inline constexpr int kSpansAtOnce = 4;
+// The first `quads` (1 to 32) quads of the row pair (row0, row1: a tile's id rows) into `out`.
+void classifyRowPairAvx512(const std::uint32_t* row0, const std::uint32_t* row1, int quads, RowPairQuads& out);
 void shadeSpansAvx512(const FrameShading& frame, const FragmentStage::Interpolants& in, int x, int y, int count,
                       const Framebuffer& fb);
 

@@ -356,17 +356,74 @@ std::uint32_t FragmentStage::shadeRowPair(const FrameShading& frame, std::span<c
                 continue;
             }
         const std::uint32_t ids[4] = {row0[lx], row0[lx + 1], row1[lx], row1[lx + 1]};
-        unsigned todo = (ids[0] ? 1u : 0u) | (ids[1] ? 2u : 0u) | (ids[2] ? 4u : 0u) | (ids[3] ? 8u : 0u);
-        constexpr std::uint8_t kPixels[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4}; // bits of todo
-        shaded += kPixels[todo];
-        if (todo != 0xF) storeBackground(fb, tileX + lx, tileY + ly, ~todo & 0xF);
-        while (todo) {
-            std::uint32_t id = ids[__builtin_ctz(todo)];
-            unsigned lanes = 0;
-            for (unsigned i = 0; i < 4; ++i) lanes |= (ids[i] == id ? 1u : 0u) << i;
-            shade(frame, fb, {&interpolants(frame, triangles[id - 1], id - 1), tileX + lx, tileY + ly, lanes});
-            todo &= ~lanes;
+        shaded += shadeMixedQuad(frame, triangles, ids, tileX + lx, tileY + ly, fb);
+    }
+    return shaded;
+}
+
+[[gnu::always_inline]] inline std::uint32_t FragmentStage::shadeMixedQuad(const FrameShading& frame,
+                                                                          std::span<const TileTriangle> triangles,
+                                                                          const std::uint32_t ids[4], int x, int y,
+                                                                          const Framebuffer& fb) {
+    unsigned todo = (ids[0] ? 1u : 0u) | (ids[1] ? 2u : 0u) | (ids[2] ? 4u : 0u) | (ids[3] ? 8u : 0u);
+    constexpr std::uint8_t kPixels[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4}; // bits of todo
+    const std::uint32_t shaded = kPixels[todo];
+    if (todo != 0xF) storeBackground(fb, x, y, ~todo & 0xF);
+    while (todo) {
+        std::uint32_t id = ids[__builtin_ctz(todo)];
+        unsigned lanes = 0;
+        for (unsigned i = 0; i < 4; ++i) lanes |= (ids[i] == id ? 1u : 0u) << i;
+        shade(frame, fb, {&interpolants(frame, triangles[id - 1], id - 1), x, y, lanes});
+        todo &= ~lanes;
+    }
+    return shaded;
+}
+
+// As shadeRowPair, quad by quad in the same order, so the same jobs in the same order: the quads
+// that one triangle covers whole (most of a 20-pixel triangle's) and the empty ones come from the
+// row pair's classification, only the others pixel by pixel.
+std::uint32_t FragmentStage::shadeRowPairAvx512(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                                                const TileBuffers& buffers, int ly, int w, int tileX, int tileY,
+                                                const Framebuffer& fb) {
+    const std::uint32_t* row0 = &buffers.id[ly * kTileSize];
+    const std::uint32_t* row1 = row0 + kTileSize;
+    const int quads = (w + 1) / 2;
+    RowPairQuads& q = rowPair_;
+    classifyRowPairAvx512(row0, row1, quads, q);
+    const bool spans = tileY + ly + 1 < fb.image->height; // as shadeRowPair's
+    std::uint32_t shaded = 0;
+    for (int k = 0; k < quads;) {
+        const int x = tileX + 2 * k, y = tileY + ly;
+        if (q.empty >> k & 1u) { // the run of empty quads from k
+            const int run = std::min(quads - k, __builtin_ctz(~(q.empty >> k)));
+            storeBackgroundRun(fb, x, y, std::min(2 * run, w - 2 * k));
+            k += run;
+            continue;
         }
+        const std::uint32_t id = q.id[k];
+        if (!id) {
+            const std::uint32_t ids[4] = {row0[2 * k], row0[2 * k + 1], row1[2 * k], row1[2 * k + 1]};
+            shaded += shadeMixedQuad(frame, triangles, ids, x, y, fb);
+            ++k;
+            continue;
+        }
+        const Interpolants& in = interpolants(frame, triangles[id - 1], id - 1);
+        // A span: 4 quads of one triangle, within the row pair's first w columns.
+        auto spanAt = [&](int first) {
+            return 2 * first + 8 <= w && q.id[first + 1] == id && q.id[first + 2] == id && q.id[first + 3] == id &&
+                   q.id[first] == id;
+        };
+        if (spans && spanAt(k)) {
+            int count = 1;
+            while (count < kSpansAtOnce && spanAt(k + 4 * count)) ++count;
+            shaded += 16u * unsigned(count);
+            shadeSpansAvx512(frame, in, x, y, count, fb);
+            k += 4 * count;
+            continue;
+        }
+        shaded += 4;
+        shade(frame, fb, {&in, x, y, 0xFu});
+        ++k;
     }
     return shaded;
 }
@@ -415,7 +472,8 @@ std::uint32_t FragmentStage::shadeTile(const FrameShading& frame, std::span<cons
     for (int ly = 0; ly < h; ly += 2) {
         fetch(ly + 2);
         if (buffers.rowCovered[ly >> 1])
-            shaded += shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
+            shaded += batch_ == 4 ? shadeRowPairAvx512(frame, triangles, buffers, ly, w, tileX, tileY, fb)
+                                  : shadeRowPair(frame, triangles, buffers, ly, w, tileX, tileY, fb);
         else
             fillBackground(fb, tileX, tileY + ly, w, 2);
     }

@@ -100,6 +100,15 @@ struct PackedFragments {
     std::uint32_t* target = nullptr;
 };
 
+// The quads of one row pair of a tile's id buffer, sorted out 8 at a time with AVX-512
+// (fragment_stage_avx512.cpp: classifyRowPairAvx512): bit q of `empty` where no triangle won any
+// of quad q's 4 pixels, of `uniform` where one triangle won all 4, and then id[q] its id (0
+// elsewhere).
+struct RowPairQuads {
+    std::uint32_t empty = 0, uniform = 0;
+    alignas(32) std::uint32_t id[kTileSize / 2] = {};
+};
+
 // Per-thread scratch: the interpolant planes of the tile's triangles, built when a triangle
 // is first seen in pass 2 (most triangles of a dense mesh are never visible).
 class FragmentStage {
@@ -158,6 +167,14 @@ class FragmentStage {
     static std::uint32_t spanId(const TileBuffers& buffers, int lx, int ly);
     std::uint32_t shadeRowPair(const FrameShading& frame, std::span<const TileTriangle> triangles,
                                const TileBuffers& buffers, int ly, int w, int tileX, int tileY, const Framebuffer& fb);
+    // shadeRowPair with AVX-512: its quads sorted out first (RowPairQuads), so that empty and
+    // uniform ones skip the per-pixel comparisons.
+    std::uint32_t shadeRowPairAvx512(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                                     const TileBuffers& buffers, int ly, int w, int tileX, int tileY,
+                                     const Framebuffer& fb);
+    // One quad's triangles, pixel by pixel: its jobs and its background. Returns its pixels shaded.
+    std::uint32_t shadeMixedQuad(const FrameShading& frame, std::span<const TileTriangle> triangles,
+                                 const std::uint32_t ids[4], int x, int y, const Framebuffer& fb);
     const Interpolants& interpolants(const FrameShading& frame, const TileTriangle& t, std::uint32_t index);
     // Builds the interpolants of every triangle that a shaded pixel of the tile (rows [0, h))
     // shows, one after another, before any is shaded.
@@ -178,6 +195,7 @@ class FragmentStage {
     std::vector<std::uint8_t> shown_;         // prebuildInterpolants: per id (0: none), whether a pixel shows it
     std::unique_ptr<PackedFragments> packed_; // AVX-512: made on first use
     QuadJob pending_[8];                      // quads of one object waiting for a full batch (2 batches with AVX-512)
+    RowPairQuads rowPair_;                    // shadeRowPairAvx512's classification
     int pendingCount_ = 0;
     int batch_ = 1; // quads per shader call: 1, 2 or 4
 };

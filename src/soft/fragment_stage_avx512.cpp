@@ -391,6 +391,25 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
 
 } // namespace
 
+// Each quad's two ids of a row as one 64-bit lane: 8 quads a vector.
+void classifyRowPairAvx512(const std::uint32_t* row0, const std::uint32_t* row1, int quads, RowPairQuads& out) {
+    std::uint32_t empty = 0, uniform = 0;
+    for (int q = 0; q < quads; q += 8) {
+        const __mmask8 in = __mmask8(quads - q >= 8 ? 0xFF : (1u << (quads - q)) - 1u);
+        const __m512i top = _mm512_maskz_loadu_epi64(in, row0 + 2 * q),
+                      bottom = _mm512_maskz_loadu_epi64(in, row1 + 2 * q);
+        // One id in all 4 pixels: the rows equal, and each row's two ids (its 32-bit halves).
+        const __mmask8 one =
+            _mm512_mask_cmpeq_epi64_mask(_mm512_cmpeq_epi64_mask(top, bottom), top, _mm512_rol_epi64(top, 32)) &
+            _mm512_test_epi64_mask(top, top);
+        const __m512i any = _mm512_or_si512(top, bottom);
+        empty |= std::uint32_t(_mm512_mask_testn_epi64_mask(in, any, any)) << q;
+        uniform |= std::uint32_t(one) << q;
+        _mm256_store_si256(reinterpret_cast<__m256i*>(out.id + q), _mm512_maskz_cvtepi64_epi32(one, top));
+    }
+    out.empty = empty, out.uniform = uniform;
+}
+
 bool packsAvx512(const FrameShading& frame, std::uint16_t object) {
     if (frame.shading == Shading::Vertex) return false;
     const ObjectShading& o = frame.objects[object];

@@ -107,6 +107,19 @@ void storeQuad(const Framebuffer& fb, int x, int y, unsigned laneMask, const Qua
     storeLanes(fb, x, y, laneMask, packQuad(c));
 }
 
+void storeBackgroundRun(const Framebuffer& fb, int x, int y, int pixels) {
+    Image& img = *fb.image;
+    std::uint32_t pixel;
+    std::memcpy(&pixel, fb.background, 4);
+    const __m128i four = _mm_set1_epi32(std::int32_t(pixel));
+    for (int r = 0; r < 2 && y + r < img.height; ++r) {
+        std::uint8_t* p = img.at(x, img.height - 1 - (y + r));
+        int i = 0;
+        for (; i + 4 <= pixels; i += 4) _mm_storeu_si128(reinterpret_cast<__m128i*>(p + 4 * i), four);
+        for (; i < pixels; ++i) std::memcpy(p + 4 * i, &pixel, 4);
+    }
+}
+
 void storeBackground(const Framebuffer& fb, int x, int y, unsigned laneMask) {
     std::uint32_t pixel;
     std::memcpy(&pixel, fb.background, 4);

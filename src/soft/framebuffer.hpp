@@ -38,5 +38,8 @@ struct QuadColour {
 void storeQuad(const Framebuffer& fb, int x, int y, unsigned laneMask, const QuadColour& c);
 // Stores the background in the lanes of `laneMask` (the quad's pixels no triangle won).
 void storeBackground(const Framebuffer& fb, int x, int y, unsigned laneMask);
+// Stores the background in the `pixels` pixels from x of rows y and y + 1 (GL window rows; the
+// second only inside the image), with ordinary stores: part of a row pair that triangles share.
+void storeBackgroundRun(const Framebuffer& fb, int x, int y, int pixels);
 
 } // namespace phong::soft
