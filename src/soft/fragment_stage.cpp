@@ -395,7 +395,7 @@ std::uint32_t FragmentStage::shadeRowPairAvx512(const FrameShading& frame, std::
     for (int k = 0; k < quads;) {
         const int x = tileX + 2 * k, y = tileY + ly;
         if (q.empty >> k & 1u) { // the run of empty quads from k
-            const int run = std::min(quads - k, __builtin_ctz(~(q.empty >> k)));
+            const int run = std::min(quads - k, int(__builtin_ctzll(~(std::uint64_t(q.empty) >> k))));
             storeBackgroundRun(fb, x, y, std::min(2 * run, w - 2 * k));
             k += run;
             continue;
