@@ -271,11 +271,10 @@ void prefetchRowPairForWriting(const Image& img, int x, int y, int w, int rows) 
 
 } // namespace
 
-const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShading& frame, const TileTriangle& t,
-                                                               std::uint32_t index) {
-    std::uint32_t& slot = slot_[index];
-    if (slot) return slotAt(slot - 1);
-    slot = ++slots_;
+// The first sight of a triangle in the tile: its interpolants in the next slot.
+const FragmentStage::Interpolants& FragmentStage::build(const FrameShading& frame, const TileTriangle& t,
+                                                        std::uint32_t index) {
+    const std::uint32_t slot = slot_[index] = ++slots_;
     Interpolants& in = slotAt(slot - 1);
     const bool avx2 = batch_ > 1 && !forcedSse2Planes.load(std::memory_order_relaxed); // batch_ > 1: avx2Available()
     (avx2 ? buildAvx2 : buildSse2)(frame, t, in);
@@ -285,7 +284,8 @@ const FragmentStage::Interpolants& FragmentStage::interpolants(const FrameShadin
 // With AVX2 or AVX-512, quads wait in `pending_` for partners of the same object and are
 // shaded 2 or 4 at a time; a batch left short is filled with copies of its first quad, so
 // that every quad of the frame is shaded by the same code and rounds the same way.
-void FragmentStage::shade(const FrameShading& frame, const Framebuffer& fb, const QuadJob& job) {
+[[gnu::always_inline]] inline void FragmentStage::shade(const FrameShading& frame, const Framebuffer& fb,
+                                                        const QuadJob& job) {
     if (batch_ == 1) {
         storeQuad(fb, job.x, job.y, job.lanes, shadeQuad(frame, *job.in, job.x, job.y));
         return;

@@ -175,7 +175,12 @@ class FragmentStage {
     // One quad's triangles, pixel by pixel: its jobs and its background. Returns its pixels shaded.
     std::uint32_t shadeMixedQuad(const FrameShading& frame, std::span<const TileTriangle> triangles,
                                  const std::uint32_t ids[4], int x, int y, const Framebuffer& fb);
-    const Interpolants& interpolants(const FrameShading& frame, const TileTriangle& t, std::uint32_t index);
+    // Triangle triangles[index]'s interpolants: built on first sight (build), then its slot's.
+    const Interpolants& interpolants(const FrameShading& frame, const TileTriangle& t, std::uint32_t index) {
+        const std::uint32_t slot = slot_[index];
+        return slot ? slotAt(slot - 1) : build(frame, t, index);
+    }
+    const Interpolants& build(const FrameShading& frame, const TileTriangle& t, std::uint32_t index);
     // Builds the interpolants of every triangle that a shaded pixel of the tile (rows [0, h))
     // shows, one after another, before any is shaded.
     void prebuildInterpolants(const FrameShading& frame, std::span<const TileTriangle> triangles,
