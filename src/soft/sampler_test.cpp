@@ -314,7 +314,9 @@ TEST(SamplerTest, FourQuadAvx512PathMatchesTheAvx2PathBitForBit) {
     std::mt19937 rng(12);
     std::uniform_real_distribution<float> coord(-3.0f, 3.0f), jitter(0.9f, 1.1f);
     std::uniform_real_distribution<float> logScale(-12.0f, 4.0f);
-    for (auto [w, h] : {std::pair{64, 64}, std::pair{37, 23}, std::pair{2, 1}, std::pair{16, 5}}) {
+    // 128 × 32 and 96 × 40: wide levels, whose right edge the quads cross where they repeat.
+    for (auto [w, h] : {std::pair{64, 64}, std::pair{37, 23}, std::pair{2, 1}, std::pair{16, 5}, std::pair{128, 32},
+                        std::pair{96, 40}}) {
         const std::vector<Image> levels = randomChain(w, h, rng);
         for (Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge})
             for (Filter filter : {Filter::Trilinear, Filter::Bilinear, Filter::Nearest}) {
