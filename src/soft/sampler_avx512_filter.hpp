@@ -191,6 +191,8 @@ template <bool Packed>
     broadcastWeights(x.weight, wxLo, wxHi);
     broadcastWeights(y.weight, wyLo, wyHi);
     const __m512i zero = _mm512_setzero_si512();
+    // Across (s) on both rows, then down (t): lp_build_lerp_2d, the same steps as the 4- and
+    // 8-lane samplers' (sampler_simd.cpp, sampler_avx2.cpp), each written for its register width.
     const __m512i topLo = lerp16(_mm512_unpacklo_epi8(v00, zero), _mm512_unpacklo_epi8(v01, zero), wxLo);
     const __m512i topHi = lerp16(_mm512_unpackhi_epi8(v00, zero), _mm512_unpackhi_epi8(v01, zero), wxHi);
     const __m512i botLo = lerp16(_mm512_unpacklo_epi8(v10, zero), _mm512_unpacklo_epi8(v11, zero), wxLo);
