@@ -11,6 +11,7 @@
 // Produces: their RGBA8 pixels in the framebuffer (framebuffer.cpp's conversion: clamp, × 255,
 //           round to nearest even, alpha 255), quads through masked stores of their lanes.
 #include "soft/fragment_shader.hpp"
+#include "soft/sampler_mip_avx512.hpp"
 
 #if !defined(PHONG_SIMD_AVX512)
 #error "fragment_stage_avx512.cpp must be compiled with -mavx512f -mavx512dq -mavx512bw -mavx512vl -mfma"
@@ -380,12 +381,15 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
         const __m512i row = _mm512_sub_epi32(_mm512_set1_epi32(img->height - 1), y);
         packTo(p.pixel + at, lanes, _mm512_add_epi32(_mm512_mullo_epi32(row, _mm512_set1_epi32(img->width)), x));
     }
-    // The maps' mip levels last: each is a call into the sampler's file, across which no vector
-    // stays in a register (the ABI saves none), so nothing of the above waits on the stack; s, t
-    // and the packing go in registers, the packed levels and weights straight to their rows.
+    // The maps' mip levels (each quad's LOD, inline: sampler_mip_avx512.hpp keeps it unfused in
+    // this FMA-contracted file), permuted as the lanes were packed, straight to their rows.
     for (int m = 0; m < (isLit ? 3 : 1); ++m)
-        if (const Texture* texture = mapOf(o, m).texture)
-            detail::quadMipPackedAvx512(*texture, s, t, lanes.order, p.level[m] + at, p.weight[m] + at);
+        if (const Texture* texture = mapOf(o, m).texture) {
+            detail::filter16::MipLanes mip{_mm512_setzero_si512(), _mm512_setzero_si512()}; // one level, no blend
+            if (texture->filter == Filter::Trilinear) mip = detail::filter16::mipLanes(*texture, s, t);
+            _mm512_storeu_si512(p.level[m] + at, _mm512_permutexvar_epi32(lanes.order, mip.level0));
+            _mm512_storeu_si512(p.weight[m] + at, _mm512_permutexvar_epi32(lanes.order, mip.weight));
+        }
     p.count += __builtin_popcount(mask);
 }
 

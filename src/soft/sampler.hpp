@@ -76,19 +76,13 @@ void sampleSpansToRowsAvx512(const Texture& texture, const float* s, const float
                              std::uint8_t* row1);
 // Packed lanes (fragment_stage_avx512.cpp: the covered pixels of several quads in one vector):
 // each lane brings the mip level and weight its quad's LOD gave. quadMipAvx512 computes them for
-// 4 quads in quad layout (as sampleQuadsAvx512 does); sampleLane*Avx512 then filter 16 lanes
+// 4 quads in quad layout (as sampleQuadsAvx512 does; the fragment stage's packed lanes inline
+// the same, sampler_mip_avx512.hpp); sampleLane*Avx512 then filter 16 lanes
 // each at its own level, texels identical to its quad's sampleQuadsAvx512. Only for textures
 // where packedLanesServe (not Nearest, a level 0, at most 16 levels).
 bool packedLanesServe(const Texture& texture);
 void quadMipAvx512(const Texture& texture, const float* s, const float* t, std::int32_t level0[16],
                    std::int32_t weight[16]);
-#if defined(__AVX512F__)
-// quadMipAvx512 from and into registers, for the packed lanes: the levels and weights of 4 quads
-// whose coordinates are s, t, permuted by `order` (lane i gets lane order[i]'s) and stored at
-// level0[0..15] and weight[0..15].
-void quadMipPackedAvx512(const Texture& texture, __m512 s, __m512 t, __m512i order, std::int32_t* level0,
-                         std::int32_t* weight);
-#endif
 void sampleLanesAvx512(const Texture& texture, const float* s, const float* t, const std::int32_t* level0,
                        const std::int32_t* weight, QuadsRgb& out);
 // The same texels as RGBA8, alpha 255, of `rows` rows of 16 lanes side by side (the sampler's

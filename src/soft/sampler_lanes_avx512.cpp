@@ -26,14 +26,6 @@ void quadMipAvx512(const Texture& texture, const float* s, const float* t, std::
     _mm512_storeu_si512(weight, mip.weight);
 }
 
-void quadMipPackedAvx512(const Texture& texture, __m512 s, __m512 t, __m512i order, std::int32_t* level0,
-                         std::int32_t* weight) {
-    MipLanes mip{_mm512_setzero_si512(), _mm512_setzero_si512()}; // not trilinear: one level, no blend
-    if (texture.filter == Filter::Trilinear) mip = mipLanes(texture, s, t);
-    _mm512_storeu_si512(level0, _mm512_permutexvar_epi32(order, mip.level0));
-    _mm512_storeu_si512(weight, _mm512_permutexvar_epi32(order, mip.weight));
-}
-
 namespace {
 
 // The texels of 16 lanes that each bring their quad's level and weight (quadMipAvx512).
