@@ -218,6 +218,11 @@ void forceSse2ForTesting(bool force);
 bool avx512Available();
 // For tests that compare the AVX-512 and AVX2 paths: true turns AVX-512 off.
 void forceAvx2ForTesting(bool force);
+// The packed lanes' mip levels and weights for 4 quads' (s, t), as the AVX-512 fragment stage
+// computes them in its own (FMA-contracted) file: for the test that they are the sampler's
+// quadMipAvx512 bit for bit. Call only where avx512Available().
+void packedQuadMipForTesting(const Texture& texture, const float* s, const float* t, std::int32_t level0[16],
+                             std::int32_t weight[16]);
 // For the test that the AVX2 interpolant planes are the SSE2 ones bit for bit: true builds them
 // with SSE2 while the shader stays as it is.
 void forceSse2PlanesForTesting(bool force);

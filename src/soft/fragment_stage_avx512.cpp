@@ -330,6 +330,14 @@ void shiftDown(const FrameShading& frame, const ObjectShading& o, Packed& p, int
 
 // Packs the covered pixels of up to 4 jobs (one batch): into the image `img`, or, where it is
 // null, into the --msaa 4 colour list (whose resolve stores only the pixels inside the image).
+// Each quad's mip level and weight (sampler_lanes_avx512.cpp: quadMipAvx512), inline in this
+// FMA-contracted file: sampler_mip_avx512.hpp keeps the LOD's products unfused, so the bits are
+// the sampler's (FragmentStageAvx512.PackedLodIsTheSamplersBitForBit).
+[[gnu::always_inline]] inline detail::filter16::MipLanes quadMip(const Texture& texture, __m512 s, __m512 t) {
+    if (texture.filter != Filter::Trilinear) return {_mm512_setzero_si512(), _mm512_setzero_si512()}; // one level
+    return detail::filter16::mipLanes(texture, s, t);
+}
+
 void packBatch(const FrameShading& frame, const ObjectShading& o, const FragmentStage::QuadJob* jobs, int count,
                Packed& p, const Image* img) {
     unsigned mask = 0;
@@ -381,12 +389,10 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
         const __m512i row = _mm512_sub_epi32(_mm512_set1_epi32(img->height - 1), y);
         packTo(p.pixel + at, lanes, _mm512_add_epi32(_mm512_mullo_epi32(row, _mm512_set1_epi32(img->width)), x));
     }
-    // The maps' mip levels (each quad's LOD, inline: sampler_mip_avx512.hpp keeps it unfused in
-    // this FMA-contracted file), permuted as the lanes were packed, straight to their rows.
+    // The maps' mip levels, permuted as the lanes were packed, straight to their rows.
     for (int m = 0; m < (isLit ? 3 : 1); ++m)
         if (const Texture* texture = mapOf(o, m).texture) {
-            detail::filter16::MipLanes mip{_mm512_setzero_si512(), _mm512_setzero_si512()}; // one level, no blend
-            if (texture->filter == Filter::Trilinear) mip = detail::filter16::mipLanes(*texture, s, t);
+            const detail::filter16::MipLanes mip = quadMip(*texture, s, t);
             _mm512_storeu_si512(p.level[m] + at, _mm512_permutexvar_epi32(lanes.order, mip.level0));
             _mm512_storeu_si512(p.weight[m] + at, _mm512_permutexvar_epi32(lanes.order, mip.weight));
         }
@@ -412,6 +418,13 @@ void classifyRowPairAvx512(const std::uint32_t* row0, const std::uint32_t* row1,
         _mm256_store_si256(reinterpret_cast<__m256i*>(out.id + q), _mm512_maskz_cvtepi64_epi32(one, top));
     }
     out.empty = empty, out.uniform = uniform;
+}
+
+void packedQuadMipForTesting(const Texture& texture, const float* s, const float* t, std::int32_t level0[16],
+                             std::int32_t weight[16]) {
+    const detail::filter16::MipLanes mip = quadMip(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t));
+    _mm512_storeu_si512(level0, mip.level0);
+    _mm512_storeu_si512(weight, mip.weight);
 }
 
 bool packsAvx512(const FrameShading& frame, std::uint16_t object) {

@@ -350,6 +350,38 @@ TEST(SamplerTest, FourQuadAvx512PathMatchesTheAvx2PathBitForBit) {
     }
 }
 
+// The fragment stage computes the packed lanes' LOD inline, in a file compiled with FMA
+// contraction (sampler_mip_avx512.hpp keeps its products unfused): the same levels and weights
+// as the sampler's own file, bit for bit, over minified, magnified and anisotropic quads.
+TEST(FragmentStageAvx512, PackedLodIsTheSamplersBitForBit) {
+    if (!avx512Available()) GTEST_SKIP() << "this CPU has no AVX-512: packed lanes are not used";
+    std::mt19937 rng(29);
+    std::uniform_real_distribution<float> coord(-3.0f, 3.0f), unit(0.0f, 1.0f), logScale(-9.0f, 2.0f);
+    int blended = 0;
+    for (auto [w, h] : {std::pair{512, 512}, std::pair{37, 23}, std::pair{256, 8}}) {
+        const Texture tex = texture(randomChain(w, h, rng), Wrap::Repeat, Filter::Trilinear);
+        for (int i = 0; i < 20000; ++i) {
+            alignas(64) float s[16], t[16];
+            for (int q = 0; q < 4; ++q) {
+                const float scale = std::exp2(logScale(rng)); // texture units per pixel
+                const QuadCoords c = stepped(coord(rng), coord(rng), scale, scale * (unit(rng) - 0.5f),
+                                             scale * (unit(rng) - 0.5f), scale * (0.25f + unit(rng)));
+                std::memcpy(s + 4 * q, c.s, sizeof c.s);
+                std::memcpy(t + 4 * q, c.t, sizeof c.t);
+            }
+            alignas(64) std::int32_t level[16], weight[16], packedLevel[16], packedWeight[16];
+            detail::quadMipAvx512(tex, s, t, level, weight);
+            packedQuadMipForTesting(tex, s, t, packedLevel, packedWeight);
+            for (int k = 0; k < 16; ++k) {
+                ASSERT_EQ(packedLevel[k], level[k]) << w << "x" << h << " case " << i << " lane " << k;
+                ASSERT_EQ(packedWeight[k], weight[k]) << w << "x" << h << " case " << i << " lane " << k;
+                blended += weight[k] != 0;
+            }
+        }
+    }
+    EXPECT_GT(blended, 100000); // most quads blend two levels: the weights were compared, not only zeros
+}
+
 // Packed lanes (the covered pixels of several quads in one vector, each at its quad's level
 // and weight) equal their quads' AVX2 texels bit for bit: lanes drawn from 4 quads a few texels
 // apart (what the 4 × 16 texel box holds: boxTexels) and from quads far apart (gathers).
