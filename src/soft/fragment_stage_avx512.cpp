@@ -328,8 +328,6 @@ void shiftDown(const FrameShading& frame, const ObjectShading& o, Packed& p, int
     p.count = left;
 }
 
-// Packs the covered pixels of up to 4 jobs (one batch): into the image `img`, or, where it is
-// null, into the --msaa 4 colour list (whose resolve stores only the pixels inside the image).
 // Each quad's mip level and weight (sampler_lanes_avx512.cpp: quadMipAvx512), inline in this
 // FMA-contracted file: sampler_mip_avx512.hpp keeps the LOD's products unfused, so the bits are
 // the sampler's (FragmentStageAvx512.PackedLodIsTheSamplersBitForBit).
@@ -338,6 +336,8 @@ void shiftDown(const FrameShading& frame, const ObjectShading& o, Packed& p, int
     return detail::filter16::mipLanes(texture, s, t);
 }
 
+// Packs the covered pixels of up to 4 jobs (one batch): into the image `img`, or, where it is
+// null, into the --msaa 4 colour list (whose resolve stores only the pixels inside the image).
 void packBatch(const FrameShading& frame, const ObjectShading& o, const FragmentStage::QuadJob* jobs, int count,
                Packed& p, const Image* img) {
     unsigned mask = 0;
