@@ -328,14 +328,6 @@ void shiftDown(const FrameShading& frame, const ObjectShading& o, Packed& p, int
     p.count = left;
 }
 
-// Each quad's mip level and weight (sampler_lanes_avx512.cpp: quadMipAvx512), inline in this
-// FMA-contracted file: sampler_mip_avx512.hpp keeps the LOD's products unfused, so the bits are
-// the sampler's (FragmentStageAvx512.PackedLodIsTheSamplersBitForBit).
-[[gnu::always_inline]] inline detail::filter16::MipLanes quadMip(const Texture& texture, __m512 s, __m512 t) {
-    if (texture.filter != Filter::Trilinear) return {_mm512_setzero_si512(), _mm512_setzero_si512()}; // one level
-    return detail::filter16::mipLanes(texture, s, t);
-}
-
 // Packs the covered pixels of up to 4 jobs (one batch): into the image `img`, or, where it is
 // null, into the --msaa 4 colour list (whose resolve stores only the pixels inside the image).
 void packBatch(const FrameShading& frame, const ObjectShading& o, const FragmentStage::QuadJob* jobs, int count,
@@ -392,7 +384,9 @@ void packBatch(const FrameShading& frame, const ObjectShading& o, const Fragment
     // The maps' mip levels, permuted as the lanes were packed, straight to their rows.
     for (int m = 0; m < (isLit ? 3 : 1); ++m)
         if (const Texture* texture = mapOf(o, m).texture) {
-            const detail::filter16::MipLanes mip = quadMip(*texture, s, t);
+            // Inline in this FMA-contracted file: sampler_mip_avx512.hpp keeps the LOD's products
+            // unfused, so the bits are the sampler's (FragmentStageAvx512.PackedLodIsTheSamplersBitForBit).
+            const detail::filter16::MipLanes mip = detail::filter16::quadMipLanes(*texture, s, t);
             _mm512_storeu_si512(p.level[m] + at, _mm512_permutexvar_epi32(lanes.order, mip.level0));
             _mm512_storeu_si512(p.weight[m] + at, _mm512_permutexvar_epi32(lanes.order, mip.weight));
         }
@@ -422,7 +416,8 @@ void classifyRowPairAvx512(const std::uint32_t* row0, const std::uint32_t* row1,
 
 void packedQuadMipForTesting(const Texture& texture, const float* s, const float* t, std::int32_t level0[16],
                              std::int32_t weight[16]) {
-    const detail::filter16::MipLanes mip = quadMip(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t));
+    const detail::filter16::MipLanes mip =
+        detail::filter16::quadMipLanes(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t));
     _mm512_storeu_si512(level0, mip.level0);
     _mm512_storeu_si512(weight, mip.weight);
 }

@@ -16,12 +16,7 @@ bool packedLanesServe(const Texture& texture) { return vectorFilter(texture) && 
 
 void quadMipAvx512(const Texture& texture, const float* s, const float* t, std::int32_t level0[16],
                    std::int32_t weight[16]) {
-    if (texture.filter != Filter::Trilinear) { // one level, no blend
-        _mm512_storeu_si512(level0, _mm512_setzero_si512());
-        _mm512_storeu_si512(weight, _mm512_setzero_si512());
-        return;
-    }
-    const MipLanes mip = mipLanes(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t));
+    const MipLanes mip = quadMipLanes(texture, _mm512_loadu_ps(s), _mm512_loadu_ps(t));
     _mm512_storeu_si512(level0, mip.level0);
     _mm512_storeu_si512(weight, mip.weight);
 }

@@ -67,4 +67,10 @@ struct MipLanes {
     return {clamped, _mm512_maskz_mov_epi32(inside, weight)};
 }
 
+// mipLanes where the texture is trilinear; elsewhere level 0 and no blend for every quad.
+[[gnu::always_inline]] inline MipLanes quadMipLanes(const Texture& texture, __m512 s, __m512 t) {
+    if (texture.filter != Filter::Trilinear) return {_mm512_setzero_si512(), _mm512_setzero_si512()};
+    return mipLanes(texture, s, t);
+}
+
 } // namespace phong::soft::detail::filter16
